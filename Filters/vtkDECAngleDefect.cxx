@@ -1,0 +1,3 @@
+#include "vtkDECAngleDefect.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkDECAngleDefect);

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDECComplexPrivate
+ * @brief   C++ core of vtkDECComplex: tables, lazily cached geometry, Eigen operators
+ *
+ * Private to the DEC::Filters module (not wrapped). Every quantity is computed
+ * on first request and cached; each accessor asks for what it depends on.
+ * Element-first plural names follow geometry-central (EdgeLengths,
+ * VertexDualAreas). Conventions are those of vtkDECComplex.h.
+ */
+
+#ifndef vtkDECComplexPrivate_h
+#define vtkDECComplexPrivate_h
+
+#include "vtkType.h"
+
+#include <Eigen/Sparse>
+
+#include <array>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+class vtkDECComplexPrivate
+{
+public:
+  using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  using Vector = Eigen::VectorXd;
+  using Triplet = Eigen::Triplet<double, int>;
+
+  /// Read triangles and points; false with `error` set on invalid input.
+  bool Build(vtkPolyData* mesh, std::string& error);
+  /// Forget everything (an empty complex).
+  void Reset();
+
+  // ---- topology (filled by Build) -------------------------------------
+  vtkIdType NumberOfVertices = 0;
+  vtkIdType CellOffset = 0; ///< cell id of triangle 0 (verts + lines)
+  std::vector<std::array<vtkIdType, 3>> Triangles;
+  std::vector<std::array<vtkIdType, 2>> Edges;         ///< (i < j), sorted
+  std::vector<std::array<vtkIdType, 3>> TriangleEdges; ///< edge k is opposite corner k
+  std::vector<std::array<signed char, 3>> TriangleEdgeSigns;
+  std::vector<vtkIdType> EdgeTriangleOffsets{ 0 }; ///< CSR: triangles of edge e
+  std::vector<vtkIdType> EdgeTriangles;       ///< triangle ids
+  std::vector<double> Points;                 ///< 3V coordinates
+  std::vector<unsigned char> VertexIsReferenced;
+  std::vector<unsigned char> VertexIsBoundary;
+  vtkIdType NumberOfReferencedVertices = 0;
+  vtkIdType NumberOfBoundaryEdges = 0;
+  vtkIdType NumberOfNonManifoldEdges = 0;
+  vtkIdType FirstNonManifoldEdge = -1;
+
+  vtkIdType NumberOfEdges() const { return static_cast<vtkIdType>(this->Edges.size()); }
+  vtkIdType NumberOfTriangles() const { return static_cast<vtkIdType>(this->Triangles.size()); }
+  vtkIdType EdgeDegree(vtkIdType e) const
+  {
+    return this->EdgeTriangleOffsets[e + 1] - this->EdgeTriangleOffsets[e];
+  }
+  const double* Point(vtkIdType v) const { return this->Points.data() + 3 * v; }
+
+  /// Number of boundary loops (components of the boundary-edge graph).
+  vtkIdType NumberOfBoundaryLoops();
+
+  // ---- geometry (lazy) ------------------------------------------------
+  const std::vector<double>& EdgeLengths();
+  const std::vector<double>& TriangleAreas();
+  /// Interior angle at corner k of triangle t: index 3t + k.
+  const std::vector<double>& CornerAngles();
+  /// Cotangent of the angle at corner k (opposite edge k): index 3t + k.
+  const std::vector<double>& CornerCotangents();
+  /// Triangles whose area is zero relative to their longest edge.
+  vtkIdType NumberOfDegenerateTriangles();
+  vtkIdType FirstDegenerateTriangle();
+
+  /// 3F coordinates of the dual vertex of each triangle.
+  const std::vector<double>& TriangleDualPoints(int dualType);
+  /// Length of the dual edge (signed for Circumcentric).
+  const std::vector<double>& EdgeDualLengths(int dualType);
+  /// Area of the dual cell of each vertex (signed for Circumcentric).
+  const std::vector<double>& VertexDualAreas(int dualType);
+  /// Meyer et al. 2003 mixed area: Voronoi, clamped on obtuse triangles.
+  const std::vector<double>& VertexMixedAreas();
+
+  /// Diagonals of the Hodge stars.
+  Vector Star0(int dualType);
+  Vector Star1(int dualType);
+  Vector Star2();
+
+  // ---- operators (lazy) -----------------------------------------------
+  const SparseMatrix& D0();
+  const SparseMatrix& D1();
+  /// K = d0^T diag(w) d0 assembled from edge weights w (positive semi-definite
+  /// when w >= 0). The analyst's-sign Laplacian is -K.
+  SparseMatrix Stiffness(const Vector& edgeWeights) const;
+
+private:
+  std::recursive_mutex Mutex; // lazy caches may be filled from several filters
+  std::vector<double> EdgeLengthsCache, TriangleAreasCache, CornerAnglesCache,
+    CornerCotangentsCache, MixedAreasCache;
+  std::array<std::vector<double>, 3> DualPointsCache, DualLengthsCache, DualAreasCache;
+  std::unique_ptr<SparseMatrix> D0Cache, D1Cache;
+  vtkIdType DegenerateCount = -1;
+  vtkIdType FirstDegenerate = -1;
+  vtkIdType BoundaryLoops = -1;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDECComplexPrivate.h

@@ -1,0 +1,3 @@
+#include "vtkDECDualMesh.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkDECDualMesh);

@@ -1,0 +1,3 @@
+#include "vtkDECExteriorDerivative.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkDECExteriorDerivative);

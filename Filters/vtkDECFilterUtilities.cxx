@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECFilterUtilities.h"
+
+#include "vtkCellData.h"
+#include "vtkDECComplex.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace vtkDECFilterUtilities
+{
+const char* ElementName(Element element)
+{
+  switch (element)
+  {
+    case Element::Vertex:
+      return "vertices (point data)";
+    case Element::Edge:
+      return "edges (field data in DECEdges order)";
+    default:
+      return "triangles (cell data)";
+  }
+}
+
+bool ReadSelectedForm(vtkInformation* arrayInfo, vtkPolyData* input, vtkDECComplex* complex,
+  InputForm& form, std::string& error)
+{
+  const char* name =
+    arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME()) ? arrayInfo->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  if ((!name || !*name) && arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
+  {
+    // Selected by attribute type (the default: active point scalars).
+    const int type = arrayInfo->Get(vtkDataObject::FIELD_ATTRIBUTE_TYPE());
+    const int assoc = arrayInfo->Has(vtkDataObject::FIELD_ASSOCIATION())
+      ? arrayInfo->Get(vtkDataObject::FIELD_ASSOCIATION())
+      : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataSetAttributes* attributes = assoc == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? static_cast<vtkDataSetAttributes*>(input->GetCellData())
+      : static_cast<vtkDataSetAttributes*>(input->GetPointData());
+    vtkAbstractArray* active = attributes->GetAbstractAttribute(type);
+    name = active ? active->GetName() : nullptr;
+  }
+  if (!name || !*name)
+  {
+    error = "no input array selected: call SetInputArrayToProcess(0, 0, 0, association, name)";
+    return false;
+  }
+  const int association = arrayInfo->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? arrayInfo->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkAbstractArray* abstract = nullptr;
+  switch (association)
+  {
+    case vtkDataObject::FIELD_ASSOCIATION_POINTS:
+      abstract = input->GetPointData()->GetAbstractArray(name);
+      form.Where = Element::Vertex;
+      break;
+    case vtkDataObject::FIELD_ASSOCIATION_CELLS:
+      abstract = input->GetCellData()->GetAbstractArray(name);
+      form.Where = Element::Triangle;
+      break;
+    case vtkDataObject::FIELD_ASSOCIATION_NONE:
+      abstract = input->GetFieldData()->GetAbstractArray(name);
+      form.Where = Element::Edge;
+      break;
+    case vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS:
+      abstract = input->GetPointData()->GetAbstractArray(name);
+      form.Where = Element::Vertex;
+      if (!abstract)
+      {
+        abstract = input->GetCellData()->GetAbstractArray(name);
+        form.Where = Element::Triangle;
+      }
+      break;
+    default:
+      error = "input array '" + std::string(name) +
+        "': association must be points, cells or none (field data)";
+      return false;
+  }
+  if (!abstract)
+  {
+    error = "input array '" + std::string(name) + "' not found on " + ElementName(form.Where);
+    return false;
+  }
+  form.Array = vtkDataArray::SafeDownCast(abstract);
+  if (!form.Array)
+  {
+    error = "input array '" + std::string(name) + "' is not numeric";
+    return false;
+  }
+  const int ncomp = form.Array->GetNumberOfComponents();
+  vtkIdType expected = 0, first = 0;
+  switch (form.Where)
+  {
+    case Element::Vertex:
+      expected = complex->GetNumberOfVertices();
+      break;
+    case Element::Edge:
+      expected = complex->GetNumberOfEdges();
+      break;
+    case Element::Triangle:
+      expected = complex->GetNumberOfTriangles();
+      first = complex->GetTriangleCellOffset();
+      break;
+  }
+  const vtkIdType available = form.Array->GetNumberOfTuples() - first;
+  if (available < expected || (form.Where == Element::Edge && available != expected))
+  {
+    std::ostringstream msg;
+    msg << "input array '" << name << "' has " << form.Array->GetNumberOfTuples()
+        << " tuples but a form on " << ElementName(form.Where) << " needs " << expected;
+    error = msg.str();
+    return false;
+  }
+  form.Values.resize(expected, ncomp);
+  for (vtkIdType i = 0; i < expected; ++i)
+  {
+    for (int c = 0; c < ncomp; ++c)
+    {
+      form.Values(i, c) = form.Array->GetComponent(first + i, c);
+    }
+  }
+  if (!form.Values.allFinite())
+  {
+    error = "input array '" + std::string(name) + "' contains NaN or Inf values";
+    return false;
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkDECComplex> AcquireComplex(
+  vtkPolyData* input, bool needMetric, std::string& error)
+{
+  vtkSmartPointer<vtkDECComplex> complex = vtkDECComplex::Acquire(input, error);
+  if (!complex)
+  {
+    return nullptr;
+  }
+  if (auto* edges = vtkIdTypeArray::SafeDownCast(
+        input->GetFieldData()->GetAbstractArray(vtkDECComplex::EdgesArrayName())))
+  {
+    // A DECEdges table from upstream must be this mesh's, or its 1-forms are meaningless.
+    bool same = edges->GetNumberOfComponents() == 2 &&
+      edges->GetNumberOfTuples() == complex->GetNumberOfEdges();
+    const auto& table = complex->GetPrivate().Edges;
+    for (vtkIdType e = 0; same && e < complex->GetNumberOfEdges(); ++e)
+    {
+      same = edges->GetTypedComponent(e, 0) == table[e][0] &&
+        edges->GetTypedComponent(e, 1) == table[e][1];
+    }
+    if (!same)
+    {
+      error = "the input's DECEdges field array does not match the mesh's edges (was the "
+              "mesh changed after a DEC filter?); remove it or recompute the 1-forms";
+      return nullptr;
+    }
+  }
+  if (needMetric && !complex->IsMetricValid())
+  {
+    const vtkIdType t = complex->GetFirstDegenerateTriangle();
+    error = "triangle " + std::to_string(t) + " (cell " +
+      std::to_string(t + complex->GetTriangleCellOffset()) + ") has zero area (" +
+      std::to_string(complex->GetNumberOfDegenerateTriangles()) +
+      " such triangles): the Hodge star needs a metric; remove them first (Clean with a "
+      "tolerance, or Decimate)";
+    return nullptr;
+  }
+  return complex;
+}
+
+std::string DescribeMeshWarnings(vtkDECComplex* complex)
+{
+  std::ostringstream msg;
+  if (complex->GetNumberOfIsolatedVertices() > 0)
+  {
+    msg << complex->GetNumberOfIsolatedVertices()
+        << " points are used by no triangle; they are not part of the complex and get 0. ";
+  }
+  if (complex->GetNumberOfNonManifoldEdges() > 0)
+  {
+    const auto& edge = complex->GetPrivate().Edges[complex->GetFirstNonManifoldEdge()];
+    msg << complex->GetNumberOfNonManifoldEdges()
+        << " edges have more than two triangles (first: edge " << complex->GetFirstNonManifoldEdge()
+        << " = (" << edge[0] << ", " << edge[1]
+        << ")); operators there sum over all incident triangles. ";
+  }
+  return msg.str();
+}
+
+vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element where,
+  const Eigen::MatrixXd& values, const std::string& name, int degree, bool dual)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name.c_str());
+  const int ncomp = static_cast<int>(values.cols());
+  array->SetNumberOfComponents(ncomp);
+  vtkIdType first = 0;
+  vtkIdType total = values.rows();
+  if (where == Element::Triangle)
+  {
+    first = complex->GetTriangleCellOffset();
+    total = output->GetNumberOfCells();
+  }
+  array->SetNumberOfTuples(total);
+  array->Fill(0.0);
+  for (vtkIdType i = 0; i < values.rows(); ++i)
+  {
+    for (int c = 0; c < ncomp; ++c)
+    {
+      array->SetTypedComponent(first + i, c, values(i, c));
+    }
+  }
+  vtkDECComplex::MarkForm(array, degree, dual);
+  switch (where)
+  {
+    case Element::Vertex:
+      output->GetPointData()->AddArray(array);
+      if (ncomp == 3)
+      {
+        output->GetPointData()->SetActiveVectors(name.c_str());
+      }
+      else
+      {
+        output->GetPointData()->SetActiveScalars(name.c_str());
+      }
+      break;
+    case Element::Triangle:
+      output->GetCellData()->AddArray(array);
+      if (ncomp == 3)
+      {
+        output->GetCellData()->SetActiveVectors(name.c_str());
+      }
+      else
+      {
+        output->GetCellData()->SetActiveScalars(name.c_str());
+      }
+      break;
+    case Element::Edge:
+      output->GetFieldData()->AddArray(array);
+      break;
+  }
+  return array;
+}
+
+void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)
+{
+  // An input table passed through was checked by AcquireComplex; share it.
+  if (!output->GetFieldData()->GetAbstractArray(vtkDECComplex::EdgesArrayName()))
+  {
+    output->GetFieldData()->AddArray(complex->NewEdgesArray());
+  }
+}
+
+vtkDECComplexPrivate::SparseMatrix Diagonal(const Eigen::VectorXd& d)
+{
+  vtkDECComplexPrivate::SparseMatrix m(d.size(), d.size());
+  m.reserve(Eigen::VectorXi::Constant(d.size(), 1));
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+  {
+    m.insert(i, i) = d[i];
+  }
+  m.makeCompressed();
+  return m;
+}
+}

@@ -1,0 +1,3 @@
+#include "vtkDECHeatSolve.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkDECHeatSolve);

@@ -1,0 +1,3 @@
+#include "vtkDECHodgeStar.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkDECHodgeStar);

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECLaplacian.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
+vtkStandardNewMacro(vtkDECLaplacian);
+
+namespace utils = vtkDECFilterUtilities;
+
+vtkDECLaplacian::vtkDECLaplacian()
+{
+  // Default input: the active point scalars.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+int vtkDECLaplacian::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("input and output must be vtkPolyData");
+    return 0;
+  }
+  output->ShallowCopy(input);
+  if (input->GetNumberOfPolys() == 0)
+  {
+    vtkWarningMacro("input has no triangles; nothing to compute");
+    return 1;
+  }
+
+  std::string error;
+  auto complex = utils::AcquireComplex(input, /*needMetric=*/true, error);
+  if (!complex)
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  utils::InputForm form;
+  if (!utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (form.Where != utils::Element::Vertex)
+  {
+    vtkErrorMacro("the Laplacian acts on 0-forms: select a point-data array, not one on "
+      << utils::ElementName(form.Where));
+    return 0;
+  }
+  const std::string warnings = utils::DescribeMeshWarnings(complex);
+  if (!warnings.empty())
+  {
+    vtkWarningMacro(<< warnings);
+  }
+  this->UpdateProgress(0.2);
+
+  auto& core = complex->GetPrivate();
+  const int starType =
+    this->Formulation == COTAN ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;
+  const vtkDECComplexPrivate::SparseMatrix stiffness = core.Stiffness(core.Star1(starType));
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.6);
+  Eigen::MatrixXd result = -(stiffness * form.Values);
+
+  if (!this->Weak)
+  {
+    const std::vector<double>& mass = this->Mass == MASS_MIXED
+      ? core.VertexMixedAreas()
+      : core.VertexDualAreas(
+          this->Mass == MASS_BARYCENTRIC ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
+    vtkIdType nonPositive = 0, firstNonPositive = -1;
+    for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)
+    {
+      if (mass[v] > 0.0)
+      {
+        result.row(v) /= mass[v];
+      }
+      else
+      {
+        if (core.VertexIsReferenced[v] && nonPositive++ == 0)
+        {
+          firstNonPositive = v;
+        }
+        result.row(v).setZero();
+      }
+    }
+    if (nonPositive > 0)
+    {
+      vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive
+                      << ") have a non-positive circumcentric dual area; their Laplacian is set "
+                         "to 0. Use the Mixed mass on meshes with obtuse triangles.");
+    }
+  }
+  utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,
+    this->Weak ? 2 : 0, this->Weak);
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECLaplacian::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mass: " << this->Mass << "\n";
+  os << indent << "Formulation: " << this->Formulation << "\n";
+  os << indent << "Weak: " << this->Weak << "\n";
+  os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
+}
