@@ -1,3 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECAngleDefect.h"
+
+#include "vtkDECFilterUtilities.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
 vtkStandardNewMacro(vtkDECAngleDefect);
+
+namespace utils = vtkDECFilterUtilities;
+
+namespace
+{
+template <typename ArrayT, typename ValueT>
+void AddFieldValue(vtkPolyData* output, const char* name, ValueT value)
+{
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(1);
+  array->SetValue(0, value);
+  output->GetFieldData()->RemoveArray(name);
+  output->GetFieldData()->AddArray(array);
+}
+}
+
+int vtkDECAngleDefect::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("input and output must be vtkPolyData");
+    return 0;
+  }
+  output->ShallowCopy(input);
+  if (input->GetNumberOfPolys() == 0)
+  {
+    vtkWarningMacro("input has no triangles; nothing to compute");
+    return 1;
+  }
+  std::string error;
+  // Angles exist for zero-area triangles too (0, 0, pi): no metric needed.
+  auto complex = utils::AcquireComplex(input, /*needMetric=*/false, error);
+  if (!complex)
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const std::string warnings = utils::DescribeMeshWarnings(complex);
+  if (!warnings.empty())
+  {
+    vtkWarningMacro(<< warnings);
+  }
+  auto& core = complex->GetPrivate();
+  const vtkIdType nv = core.NumberOfVertices;
+  const auto& angles = core.CornerAngles();
+  this->UpdateProgress(0.3);
+
+  // Start from 2 pi, subtract angles, and (pi/2)(2 - m_e) per incident edge
+  // with m_e triangles: pi at ordinary boundary vertices, 0 inside.
+  Eigen::VectorXd defect = Eigen::VectorXd::Zero(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    defect[v] = core.VertexIsReferenced[v] ? 2.0 * vtkMath::Pi() : 0.0;
+  }
+  for (vtkIdType t = 0; t < core.NumberOfTriangles(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      defect[core.Triangles[t][k]] -= angles[3 * t + k];
+    }
+  }
+  for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
+  {
+    const double correction = 0.5 * vtkMath::Pi() * (2.0 - static_cast<double>(core.EdgeDegree(e)));
+    if (correction != 0.0)
+    {
+      defect[core.Edges[e][0]] -= correction;
+      defect[core.Edges[e][1]] -= correction;
+    }
+  }
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.6);
+
+  const bool metric = complex->IsMetricValid();
+  Eigen::VectorXd curvature = Eigen::VectorXd::Zero(nv);
+  vtkIdType nonPositive = 0, firstNonPositive = -1;
+  if (metric)
+  {
+    const auto& area = core.VertexDualAreas(this->DualType);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (area[v] > 0.0)
+      {
+        curvature[v] = defect[v] / area[v];
+      }
+      else if (core.VertexIsReferenced[v] && nonPositive++ == 0)
+      {
+        firstNonPositive = v;
+      }
+    }
+  }
+  else
+  {
+    vtkWarningMacro("triangle " << complex->GetFirstDegenerateTriangle()
+                                << " has zero area: GaussianCurvature is set to 0 everywhere; "
+                                   "AngleDefect is still exact");
+  }
+  if (nonPositive > 0)
+  {
+    vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive
+                    << ") have a non-positive " << vtkDECComplex::GetDualTypeName(this->DualType)
+                    << " dual area; their GaussianCurvature is set to 0");
+  }
+
+  // The defect is integrated over the dual cell (dual 2-form); K is pointwise (0-form).
+  Eigen::Map<Eigen::MatrixXd> defectColumn(defect.data(), nv, 1);
+  Eigen::Map<Eigen::MatrixXd> curvatureColumn(curvature.data(), nv, 1);
+  utils::StoreForm(output, complex, utils::Element::Vertex, curvatureColumn, "GaussianCurvature", 0,
+    false);
+  utils::StoreForm(output, complex, utils::Element::Vertex, defectColumn, "AngleDefect", 2, true);
+
+  auto boundary = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  boundary->SetName("IsBoundary");
+  boundary->SetNumberOfValues(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    boundary->SetValue(v, core.VertexIsBoundary[v]);
+  }
+  output->GetPointData()->AddArray(boundary);
+
+  AddFieldValue<vtkIdTypeArray>(output, "EulerCharacteristic", complex->GetEulerCharacteristic());
+  AddFieldValue<vtkIdTypeArray>(output, "BoundaryLoops", complex->GetNumberOfBoundaryLoops());
+  AddFieldValue<vtkDoubleArray>(output, "TotalAngleDefect", defect.sum());
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECAngleDefect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DualType: " << vtkDECComplex::GetDualTypeName(this->DualType) << "\n";
+}

@@ -1,13 +1,68 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDECAngleDefect
+ * @brief   angle defect (integrated Gaussian curvature), Euler characteristic and boundary loops
+ *
+ * Point arrays:
+ * - "AngleDefect": the integrated Gaussian curvature of the dual cell,
+ *   2 pi - sum of angles at an interior vertex and pi - sum of angles at a
+ *   boundary vertex. In general the filter uses
+ *   2 pi - sum(theta) - (pi/2) sum over incident edges of (2 - triangles at the edge),
+ *   which is exactly those two values on manifold meshes and keeps
+ *   sum(AngleDefect) = 2 pi chi exact on every triangle mesh (bow-tie vertices and
+ *   edges with three triangles included). A dual 2-form (point data).
+ * - "GaussianCurvature": AngleDefect / dual cell area (the DualType's *0),
+ *   a pointwise value in 1/length^2. Where the dual area is not positive
+ *   (Circumcentric on obtuse triangles) it is set to 0 with a warning.
+ * - "IsBoundary": 1 on vertices of boundary edges (one triangle), else 0.
+ *
+ * Field data (one tuple each): "EulerCharacteristic" (V - E + F over the
+ * cells: V counts the points used by a triangle), "BoundaryLoops" (connected
+ * pieces of the boundary-edge graph) and "TotalAngleDefect".
+ *
+ * Points that no triangle uses are not part of the complex: they get 0 in
+ * every array and a warning. Zero-area triangles are allowed (their angles are
+ * 0, 0 and pi, computed with atan2). Default DualType Barycentric, because its
+ * dual areas are always positive; Circumcentric gives the Voronoi-area
+ * curvature on non-obtuse meshes.
+ *
+ * @sa vtkDECComplex
+ */
+
 #ifndef vtkDECAngleDefect_h
 #define vtkDECAngleDefect_h
-#include "DECFiltersModule.h"
+
+#include "DECFiltersModule.h" // For export macro
+#include "vtkDECComplex.h"    // For DualTypes
 #include "vtkPolyDataAlgorithm.h"
+
 class DECFILTERS_EXPORT vtkDECAngleDefect : public vtkPolyDataAlgorithm
 {
 public:
   static vtkDECAngleDefect* New();
   vtkTypeMacro(vtkDECAngleDefect, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Dual cells whose area divides the defect in GaussianCurvature. Default Barycentric.
+  vtkSetClampMacro(DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
+  vtkGetMacro(DualType, int);
+  void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
+  void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }
+  void SetDualTypeToIncentric() { this->SetDualType(vtkDECComplex::Incentric); }
+  ///@}
+
 protected:
   vtkDECAngleDefect() = default;
+  ~vtkDECAngleDefect() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int DualType = vtkDECComplex::Barycentric;
+
+private:
+  vtkDECAngleDefect(const vtkDECAngleDefect&) = delete;
+  void operator=(const vtkDECAngleDefect&) = delete;
 };
+
 #endif

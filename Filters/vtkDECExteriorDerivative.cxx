@@ -1,3 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECExteriorDerivative.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
 vtkStandardNewMacro(vtkDECExteriorDerivative);
+
+namespace utils = vtkDECFilterUtilities;
+
+vtkDECExteriorDerivative::vtkDECExteriorDerivative()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+int vtkDECExteriorDerivative::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("input and output must be vtkPolyData");
+    return 0;
+  }
+  output->ShallowCopy(input);
+  if (input->GetNumberOfPolys() == 0)
+  {
+    vtkWarningMacro("input has no triangles; nothing to compute");
+    return 1;
+  }
+  std::string error;
+  // d is topological: no metric needed, zero-area triangles are fine.
+  auto complex = utils::AcquireComplex(input, /*needMetric=*/false, error);
+  utils::InputForm form;
+  if (!complex ||
+    !utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  this->UpdateProgress(0.3);
+  auto& core = complex->GetPrivate();
+  Eigen::MatrixXd result;
+  utils::Element where;
+  int degree;
+  if (!this->Dual && form.Where == utils::Element::Vertex)
+  {
+    result = core.D0() * form.Values;
+    where = utils::Element::Edge;
+    degree = 1;
+  }
+  else if (!this->Dual && form.Where == utils::Element::Edge)
+  {
+    result = core.D1() * form.Values;
+    where = utils::Element::Triangle;
+    degree = 2;
+  }
+  else if (this->Dual && form.Where == utils::Element::Triangle)
+  {
+    result = core.D1().transpose() * form.Values;
+    where = utils::Element::Edge;
+    degree = 1;
+  }
+  else if (this->Dual && form.Where == utils::Element::Edge)
+  {
+    result = -(core.D0().transpose() * form.Values);
+    where = utils::Element::Vertex;
+    degree = 2;
+  }
+  else
+  {
+    vtkErrorMacro("the input is a " << (this->Dual ? "dual" : "primal")
+                                    << " 2-form (array on " << utils::ElementName(form.Where)
+                                    << "); its exterior derivative on a surface is zero. Select "
+                                    << (this->Dual ? "a cell or field array"
+                                                   : "a point or field array")
+                                    << (this->Dual ? "" : ", or turn Dual on for a dual form"));
+    return 0;
+  }
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  utils::StoreForm(output, complex, where, result, this->OutputArrayName, degree, this->Dual);
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECExteriorDerivative::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Dual: " << this->Dual << "\n";
+  os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
+}
