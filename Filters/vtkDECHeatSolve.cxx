@@ -1,3 +1,323 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECHeatSolve.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDECLinearSolver.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkWeakPointer.h"
+
+#include <cmath>
+
 vtkStandardNewMacro(vtkDECHeatSolve);
+
+namespace utils = vtkDECFilterUtilities;
+using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
+
+/// The factorization kept between executions, with what identifies its matrix.
+struct vtkDECHeatSolve::vtkInternals
+{
+  vtkDECLinearSolver Solver;
+  vtkWeakPointer<vtkDECComplex> Complex;
+  vtkMTimeType ComplexTime = 0;
+  double Shift = -1.0; // alpha * dt (or alpha * dt / 2 for Crank-Nicolson)
+  int Scheme = -1;
+  int BoundaryCondition = -1;
+  int Mass = -1;
+
+  bool Matches(vtkDECComplex* complex, double shift, int scheme, int bc, int mass) const
+  {
+    return this->Solver.IsFactored() && this->Complex == complex &&
+      this->ComplexTime == complex->GetMTime() && this->Shift == shift &&
+      this->Scheme == scheme && this->BoundaryCondition == bc && this->Mass == mass;
+  }
+};
+
+vtkDECHeatSolve::vtkDECHeatSolve()
+  : Internals(new vtkInternals)
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkDECHeatSolve::~vtkDECHeatSolve() = default;
+
+const char* vtkDECHeatSolve::GetSolverName()
+{
+  return vtkDECLinearSolver::BackendName();
+}
+
+namespace
+{
+/// Largest eigenvalue of M^-1 K over the free vertices, by power iteration in
+/// the M inner product (a lower bound that converges from below).
+double EstimateLargestEigenvalue(
+  const SparseMatrix& k, const Eigen::VectorXd& mass, const std::vector<unsigned char>& free)
+{
+  const Eigen::Index n = mass.size();
+  Eigen::VectorXd x(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    // A deterministic start rich in high frequencies.
+    x[i] = free[i] ? ((i * 2654435761u) % 1000) / 1000.0 - 0.5 : 0.0;
+  }
+  double lambda = 0.0;
+  for (int iteration = 0; iteration < 100; ++iteration)
+  {
+    Eigen::VectorXd y = k * x;
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      y[i] = free[i] ? y[i] / mass[i] : 0.0;
+    }
+    const double norm = std::sqrt(y.dot(mass.cwiseProduct(y)));
+    if (!(norm > 0.0))
+    {
+      break;
+    }
+    x = y / norm;
+    lambda = x.dot(k * x) / x.dot(mass.cwiseProduct(x));
+  }
+  return lambda;
+}
+}
+
+int vtkDECHeatSolve::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("input and output must be vtkPolyData");
+    return 0;
+  }
+  output->ShallowCopy(input);
+  if (input->GetNumberOfPolys() == 0)
+  {
+    vtkWarningMacro("input has no triangles; nothing to compute");
+    return 1;
+  }
+  if (!(this->DiffusionCoefficient > 0.0) || !std::isfinite(this->Time))
+  {
+    vtkErrorMacro("DiffusionCoefficient must be positive and Time finite (got "
+      << this->DiffusionCoefficient << ", " << this->Time << ")");
+    return 0;
+  }
+  std::string error;
+  auto complex = utils::AcquireComplex(input, /*needMetric=*/true, error);
+  utils::InputForm form;
+  if (!complex ||
+    !utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (form.Where != utils::Element::Vertex)
+  {
+    vtkErrorMacro("heat flow acts on 0-forms: select a point-data array, not one on "
+      << utils::ElementName(form.Where));
+    return 0;
+  }
+  const std::string warnings = utils::DescribeMeshWarnings(complex);
+  if (!warnings.empty())
+  {
+    vtkWarningMacro(<< warnings);
+  }
+
+  auto& core = complex->GetPrivate();
+  const vtkIdType nv = core.NumberOfVertices;
+  const std::vector<double>& massValues = this->Mass == MASS_MIXED
+    ? core.VertexMixedAreas()
+    : core.VertexDualAreas(
+        this->Mass == MASS_BARYCENTRIC ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
+  const Eigen::VectorXd mass = Eigen::Map<const Eigen::VectorXd>(massValues.data(), nv);
+
+  // Free vertices are the unknowns: referenced, and not held by Dirichlet.
+  bool dirichlet = this->BoundaryCondition == DIRICHLET;
+  if (dirichlet && core.NumberOfBoundaryEdges == 0)
+  {
+    vtkWarningMacro("Dirichlet boundary condition on a closed mesh: there is no boundary to "
+                    "hold, the solve is the Neumann one");
+    dirichlet = false;
+  }
+  std::vector<unsigned char> free(nv, 0);
+  std::vector<int> freeIndex(nv, -1);
+  int numberOfFree = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (core.VertexIsReferenced[v] && !(dirichlet && core.VertexIsBoundary[v]))
+    {
+      if (!(mass[v] > 0.0))
+      {
+        vtkErrorMacro("vertex " << v << " has a non-positive mass (" << mass[v]
+                                << "); heat flow needs a positive mass: use Mass Mixed or "
+                                   "Barycentric");
+        return 0;
+      }
+      free[v] = 1;
+      freeIndex[v] = numberOfFree++;
+    }
+  }
+
+  Eigen::MatrixXd u = form.Values;
+  const int steps = this->NumberOfSteps;
+  const double dt = this->Time / steps;
+  const double alphaDt = this->DiffusionCoefficient * dt;
+  std::string solverName = "none (explicit)";
+  if (this->Time > 0.0 && numberOfFree > 0)
+  {
+    const SparseMatrix stiffness = core.Stiffness(core.Star1(vtkDECComplex::Circumcentric));
+    // Boundary values enter the free rows through K u; they never change.
+    Eigen::MatrixXd held = u;
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (free[v])
+      {
+        held.row(v).setZero();
+      }
+    }
+    const Eigen::MatrixXd heldFlux = stiffness * held;
+
+    if (this->Scheme == FORWARD_EULER)
+    {
+      const double lambda = EstimateLargestEigenvalue(stiffness, mass, free);
+      if (alphaDt * lambda > 2.0)
+      {
+        vtkWarningMacro("ForwardEuler is unstable with this step: alpha dt = "
+          << alphaDt << " exceeds 2 / lambda_max = " << 2.0 / lambda
+          << " (power-iteration estimate); use at least "
+          << static_cast<long long>(std::ceil(this->DiffusionCoefficient * this->Time * lambda / 2.0))
+          << " steps or BackwardEuler");
+      }
+      for (int step = 0; step < steps; ++step)
+      {
+        const Eigen::MatrixXd flux = stiffness * u;
+        for (vtkIdType v = 0; v < nv; ++v)
+        {
+          if (free[v])
+          {
+            u.row(v) -= (alphaDt / mass[v]) * flux.row(v);
+          }
+        }
+        this->UpdateProgress(static_cast<double>(step + 1) / steps);
+        if (this->CheckAbort())
+        {
+          return 1;
+        }
+      }
+    }
+    else
+    {
+      const double shift = this->Scheme == CRANK_NICOLSON ? 0.5 * alphaDt : alphaDt;
+      vtkInternals& cache = *this->Internals;
+      if (!cache.Matches(complex, shift, this->Scheme, this->BoundaryCondition, this->Mass))
+      {
+        std::vector<vtkDECComplexPrivate::Triplet> triplets;
+        triplets.reserve(stiffness.nonZeros() + numberOfFree);
+        for (int c = 0; c < stiffness.outerSize(); ++c)
+        {
+          for (SparseMatrix::InnerIterator it(stiffness, c); it; ++it)
+          {
+            const int i = freeIndex[it.row()], j = freeIndex[it.col()];
+            if (i >= 0 && j >= 0)
+            {
+              triplets.emplace_back(i, j, shift * it.value());
+            }
+          }
+        }
+        for (vtkIdType v = 0; v < nv; ++v)
+        {
+          if (free[v])
+          {
+            triplets.emplace_back(freeIndex[v], freeIndex[v], mass[v]);
+          }
+        }
+        SparseMatrix system(numberOfFree, numberOfFree);
+        system.setFromTriplets(triplets.begin(), triplets.end());
+        this->UpdateProgress(0.1);
+        if (!cache.Solver.Factorize(system, error))
+        {
+          cache.Complex = nullptr;
+          vtkErrorMacro(<< error);
+          return 0;
+        }
+        ++this->NumberOfFactorizations;
+        cache.Complex = complex;
+        cache.ComplexTime = complex->GetMTime();
+        cache.Shift = shift;
+        cache.Scheme = this->Scheme;
+        cache.BoundaryCondition = this->BoundaryCondition;
+        cache.Mass = this->Mass;
+      }
+      solverName = vtkDECLinearSolver::BackendName();
+      Eigen::MatrixXd rhs(numberOfFree, u.cols());
+      for (int step = 0; step < steps; ++step)
+      {
+        // rhs = M u_n - (K u_n for Crank-Nicolson) - (held boundary flux), free rows only.
+        Eigen::MatrixXd flux;
+        if (this->Scheme == CRANK_NICOLSON)
+        {
+          flux = stiffness * u;
+        }
+        for (vtkIdType v = 0; v < nv; ++v)
+        {
+          if (free[v])
+          {
+            auto row = rhs.row(freeIndex[v]);
+            row = mass[v] * u.row(v) - shift * heldFlux.row(v);
+            if (this->Scheme == CRANK_NICOLSON)
+            {
+              row -= shift * flux.row(v);
+            }
+          }
+        }
+        const Eigen::MatrixXd next = cache.Solver.Solve(rhs);
+        for (vtkIdType v = 0; v < nv; ++v)
+        {
+          if (free[v])
+          {
+            u.row(v) = next.row(freeIndex[v]);
+          }
+        }
+        this->UpdateProgress(0.2 + 0.8 * (step + 1) / steps);
+        if (this->CheckAbort())
+        {
+          return 1;
+        }
+      }
+    }
+  }
+  if (!u.allFinite())
+  {
+    vtkErrorMacro("the solution is not finite (ForwardEuler beyond its stability bound?)");
+    return 0;
+  }
+  utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
+  auto solver = vtkSmartPointer<vtkStringArray>::New();
+  solver->SetName("DECSolver");
+  solver->InsertNextValue(solverName);
+  output->GetFieldData()->RemoveArray("DECSolver");
+  output->GetFieldData()->AddArray(solver);
+  utils::AddEdgesArray(output, complex);
+  return 1;
+}
+
+void vtkDECHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Time: " << this->Time << "\n";
+  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "DiffusionCoefficient: " << this->DiffusionCoefficient << "\n";
+  os << indent << "Scheme: " << this->Scheme << "\n";
+  os << indent << "BoundaryCondition: " << this->BoundaryCondition << "\n";
+  os << indent << "Mass: " << this->Mass << "\n";
+  os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
+  os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
+  os << indent << "Solver: " << vtkDECLinearSolver::BackendName() << "\n";
+}

@@ -1,13 +1,152 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDECHeatSolve
+ * @brief   heat flow du/dt = alpha Delta u of a point array, with a reused sparse Cholesky factor
+ *
+ * Integrates M du/dt = -alpha K u from u(0) = u0 (the selected point array,
+ * any number of components) to t = Time in NumberOfSteps equal steps
+ * dt = Time / NumberOfSteps. K = d0^T *1 d0 is the cotan stiffness (circumcentric
+ * *1) and M the lumped mass chosen by Mass (default Mixed, always positive; see
+ * vtkDECLaplacian), so Delta = -M^-1 K has the analyst's sign and u = z on the
+ * unit sphere decays like exp(-2 alpha t) z.
+ *
+ * Schemes:
+ * - BackwardEuler (default): (M + alpha dt K) u_(n+1) = M u_n; unconditionally stable.
+ * - CrankNicolson: (M + alpha dt/2 K) u_(n+1) = (M - alpha dt/2 K) u_n; second order in time.
+ * - ForwardEuler: u_(n+1) = u_n - alpha dt M^-1 K u_n; stable only for
+ *   alpha dt lambda_max(M^-1 K) <= 2. lambda_max is estimated by power
+ *   iteration and a warning says when the step exceeds the bound.
+ *
+ * Boundary conditions: Neumann (default, natural: no flux through the
+ * boundary; sum_i M_ii u_i is conserved by all three schemes) or Dirichlet
+ * (boundary vertices keep their u0 values). On a closed mesh Dirichlet has no
+ * boundary to hold and acts like Neumann (with a warning).
+ *
+ * One sparse Cholesky factorization (CHOLMOD when built with it, Eigen's
+ * SimplicialLDLT otherwise; field data string "DECSolver" says which) per
+ * execution, reused for every step. The factor is kept between executions and
+ * reused as long as the system matrix is the same: same mesh (complex), Mass,
+ * Scheme, BoundaryCondition and alpha * dt. Changing u0, the output name,
+ * or Time together with NumberOfSteps at a fixed step does not refactor.
+ * GetNumberOfFactorizations() counts factorizations over the filter's life.
+ *
+ * Output: point array (default "Heat"), a primal 0-form; points used by no
+ * triangle keep their u0 value.
+ *
+ * @sa vtkDECLaplacian vtkDECComplex
+ */
+
 #ifndef vtkDECHeatSolve_h
 #define vtkDECHeatSolve_h
-#include "DECFiltersModule.h"
+
+#include "DECFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // For std::unique_ptr
+#include <string> // For std::string
+
 class DECFILTERS_EXPORT vtkDECHeatSolve : public vtkPolyDataAlgorithm
 {
 public:
   static vtkDECHeatSolve* New();
   vtkTypeMacro(vtkDECHeatSolve, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SchemeTypes
+  {
+    BACKWARD_EULER = 0,
+    FORWARD_EULER = 1,
+    CRANK_NICOLSON = 2
+  };
+  enum BoundaryConditionTypes
+  {
+    NEUMANN = 0,
+    DIRICHLET = 1
+  };
+  enum MassTypes
+  {
+    MASS_BARYCENTRIC = 0,
+    MASS_CIRCUMCENTRIC = 1,
+    MASS_MIXED = 2
+  };
+
+  ///@{
+  /// Final time t (same units as alpha * t / length^2). Default 0.01. Time 0 returns u0.
+  vtkSetClampMacro(Time, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Time, double);
+  ///@}
+
+  ///@{
+  /// Number of equal time steps. Default 10.
+  vtkSetClampMacro(NumberOfSteps, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfSteps, int);
+  ///@}
+
+  ///@{
+  /// Diffusion coefficient alpha (> 0). Default 1.
+  vtkSetClampMacro(DiffusionCoefficient, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(DiffusionCoefficient, double);
+  ///@}
+
+  ///@{
+  /// Time integration scheme. Default BACKWARD_EULER.
+  vtkSetClampMacro(Scheme, int, BACKWARD_EULER, CRANK_NICOLSON);
+  vtkGetMacro(Scheme, int);
+  void SetSchemeToBackwardEuler() { this->SetScheme(BACKWARD_EULER); }
+  void SetSchemeToForwardEuler() { this->SetScheme(FORWARD_EULER); }
+  void SetSchemeToCrankNicolson() { this->SetScheme(CRANK_NICOLSON); }
+  ///@}
+
+  ///@{
+  /// Boundary condition. Default NEUMANN.
+  vtkSetClampMacro(BoundaryCondition, int, NEUMANN, DIRICHLET);
+  vtkGetMacro(BoundaryCondition, int);
+  void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(NEUMANN); }
+  void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(DIRICHLET); }
+  ///@}
+
+  ///@{
+  /// Lumped mass. Default MASS_MIXED (must be positive: signed circumcentric areas may fail).
+  vtkSetClampMacro(Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+  vtkGetMacro(Mass, int);
+  void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
+  void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
+  void SetMassToMixed() { this->SetMass(MASS_MIXED); }
+  ///@}
+
+  ///@{
+  /// Name of the output point array. Default "Heat".
+  vtkSetStdStringFromCharMacro(OutputArrayName);
+  vtkGetCharFromStdStringMacro(OutputArrayName);
+  ///@}
+
+  /// Number of sparse factorizations done by this filter so far.
+  vtkGetMacro(NumberOfFactorizations, int);
+
+  /// The sparse Cholesky backend: "CHOLMOD" or "Eigen SimplicialLDLT".
+  static const char* GetSolverName();
+
 protected:
-  vtkDECHeatSolve() = default;
+  vtkDECHeatSolve();
+  ~vtkDECHeatSolve() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Time = 0.01;
+  int NumberOfSteps = 10;
+  double DiffusionCoefficient = 1.0;
+  int Scheme = BACKWARD_EULER;
+  int BoundaryCondition = NEUMANN;
+  int Mass = MASS_MIXED;
+  std::string OutputArrayName = "Heat";
+  int NumberOfFactorizations = 0;
+
+private:
+  vtkDECHeatSolve(const vtkDECHeatSolve&) = delete;
+  void operator=(const vtkDECHeatSolve&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
 };
+
 #endif

@@ -1,0 +1,165 @@
+"""Exact identities of the DEC operators on the project's meshes.
+
+References are computed here from coordinates with numpy (areas, cotangents,
+edge tables); nothing is copied from the code under test.
+"""
+import numpy as np
+import pytest
+import scipy.sparse as sp
+
+import vtkdec
+from vtkdec import meshes
+
+MESHES = {
+    "sphere": lambda: meshes.icosphere(3),
+    "torus": lambda: meshes.torus(),
+    "hemisphere": lambda: meshes.hemisphere(3),
+    "disk": lambda: meshes.disk(),
+    "obtuse_grid": lambda: meshes.obtuse_grid(),
+}
+DUAL_TYPES = ["barycentric", "circumcentric", "incentric"]
+
+
+def reference_edges(triangles):
+    """Sorted unique (i < j) edges of a triangle array."""
+    e = np.concatenate([triangles[:, [1, 2]], triangles[:, [2, 0]], triangles[:, [0, 1]]])
+    e.sort(axis=1)
+    return np.unique(e, axis=0)
+
+
+def triangle_areas(points, triangles):
+    a, b, c = (points[triangles[:, k]] for k in range(3))
+    return 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+
+
+def cotan_stiffness(points, triangles):
+    """The cotan matrix K = sum over corners of cot/2 on the opposite edge."""
+    n = len(points)
+    rows, cols, vals = [], [], []
+    for k in range(3):
+        i, j, o = triangles[:, (k + 1) % 3], triangles[:, (k + 2) % 3], triangles[:, k]
+        u, w = points[i] - points[o], points[j] - points[o]
+        cot = np.einsum("ij,ij->i", u, w) / np.linalg.norm(np.cross(u, w), axis=1)
+        half = 0.5 * cot
+        rows += [i, j, i, j]
+        cols += [j, i, i, j]
+        vals += [-half, -half, half, half]
+    return sp.csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
+
+
+@pytest.fixture(params=sorted(MESHES))
+def mesh(request):
+    pd = MESHES[request.param]()
+    points, triangles = meshes.to_arrays(pd)
+    return request.param, pd, points, triangles
+
+
+def test_edge_table_is_sorted_unique_and_canonical(mesh):
+    _, pd, _, triangles = mesh
+    complex_ = vtkdec.vtkDECComplex()
+    assert complex_.Build(pd)
+    from vtkmodules.vtkCommonCore import vtkIdTypeArray
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    edges = vtkIdTypeArray()
+    complex_.GetEdges(edges)
+    table = vtk_to_numpy(edges).reshape(-1, 2)
+    np.testing.assert_array_equal(table, reference_edges(triangles))
+
+
+def test_d1_d0_is_exactly_zero(mesh):
+    _, pd, _, _ = mesh
+    ops = vtkdec.operators(pd)
+    product = (ops.d1 @ ops.d0).tocsr()
+    product.eliminate_zeros()
+    assert product.nnz == 0
+    # Integer entries: the boundary operators are exact.
+    assert set(np.unique(ops.d0.data)) <= {-1.0, 1.0}
+    assert set(np.unique(ops.d1.data)) <= {-1.0, 1.0}
+
+
+def test_laplacian_is_symmetric_and_kills_constants(mesh):
+    _, pd, _, _ = mesh
+    for dual in DUAL_TYPES:
+        lap = vtkdec.operators(pd, dual_type=dual).laplacian
+        assert abs(lap - lap.T).max() < 1e-12
+        assert np.abs(lap @ np.ones(lap.shape[0])).max() < 1e-12
+
+
+def test_circumcentric_laplacian_is_the_cotan_matrix(mesh):
+    _, pd, points, triangles = mesh
+    ops = vtkdec.operators(pd, dual_type="circumcentric")
+    stiffness = (ops.d0.T @ ops.star1 @ ops.d0).tocsr()
+    reference = cotan_stiffness(points, triangles)
+    assert abs(stiffness - reference).max() < 1e-11
+    assert abs(ops.laplacian + reference).max() < 1e-11
+
+
+def test_dual_areas_partition_the_surface(mesh):
+    name, pd, points, triangles = mesh
+    total = triangle_areas(points, triangles).sum()
+    for dual in DUAL_TYPES:
+        star0 = vtkdec.operators(pd, dual_type=dual).star0.diagonal()
+        assert abs(star0.sum() - total) < 1e-12 * max(1.0, total), (name, dual)
+    # Barycentric: a third of every incident triangle.
+    areas = triangle_areas(points, triangles)
+    third = np.zeros(len(points))
+    for k in range(3):
+        np.add.at(third, triangles[:, k], areas / 3.0)
+    star0 = vtkdec.operators(pd, dual_type="barycentric").star0.diagonal()
+    np.testing.assert_allclose(star0, third, rtol=1e-12, atol=1e-15)
+
+
+def test_star2_is_inverse_area(mesh):
+    _, pd, points, triangles = mesh
+    star2 = vtkdec.operators(pd).star2.diagonal()
+    np.testing.assert_allclose(star2, 1.0 / triangle_areas(points, triangles), rtol=1e-12)
+
+
+def test_mixed_mass_equals_voronoi_without_obtuse_triangles():
+    pd = meshes.icosphere(3)  # no obtuse triangle
+    ops = vtkdec.operators(pd, dual_type="circumcentric")
+    np.testing.assert_allclose(ops.mixed_mass.diagonal(), ops.star0.diagonal(), rtol=1e-12)
+
+
+def test_circumcentric_star1_is_negative_on_non_delaunay_edges():
+    pd = meshes.obtuse_grid()
+    points, triangles = meshes.to_arrays(pd)
+    ops = vtkdec.operators(pd, dual_type="circumcentric")
+    reference = cotan_stiffness(points, triangles)
+    # Off-diagonal of the cotan matrix is -w: positive entries mean negative weights.
+    edges = reference_edges(triangles)
+    weights = -np.asarray(reference[edges[:, 0], edges[:, 1]]).ravel()
+    lengths = np.linalg.norm(points[edges[:, 1]] - points[edges[:, 0]], axis=1)
+    star1 = ops.star1.diagonal()
+    assert (weights < 0).sum() > 10
+    np.testing.assert_allclose(star1, weights, rtol=1e-10, atol=1e-13)
+    assert np.all(np.sign(star1[weights < -1e-9]) < 0)
+    assert lengths.min() > 0
+
+
+def test_signs_of_boundary_operators_on_one_triangle():
+    pd = meshes.single_triangle()  # triangle (0, 1, 2)
+    ops = vtkdec.operators(pd)
+    # Edges sorted: (0,1), (0,2), (1,2); d0 row e = (i, j): -1 at i, +1 at j.
+    np.testing.assert_array_equal(
+        ops.d0.toarray(), [[-1, 1, 0], [-1, 0, 1], [0, -1, 1]])
+    # Boundary of (0,1,2) = [0,1] + [1,2] + [2,0] = e01 + e12 - e02.
+    np.testing.assert_array_equal(ops.d1.toarray(), [[1, -1, 1]])
+
+
+def test_signs_flip_on_the_reversed_triangle():
+    pd = meshes.reversed_copy(meshes.single_triangle())  # triangle (2, 1, 0)
+    ops = vtkdec.operators(pd)
+    np.testing.assert_array_equal(
+        ops.d0.toarray(), [[-1, 1, 0], [-1, 0, 1], [0, -1, 1]])
+    np.testing.assert_array_equal(ops.d1.toarray(), [[-1, 1, -1]])
+
+
+def test_right_triangle_hypotenuse_has_zero_circumcentric_star():
+    # Circumcenter of a right triangle is the hypotenuse midpoint: dual half-edge 0.
+    ops = vtkdec.operators(meshes.single_triangle(), dual_type="circumcentric")
+    star1 = ops.star1.diagonal()  # edges (0,1), (0,2), (1,2)
+    assert abs(star1[2]) < 1e-15
+    # Legs: (|e|/2) cot(45 deg) / |e| = 1/2.
+    np.testing.assert_allclose(star1[:2], [0.5, 0.5], rtol=1e-14)
