@@ -42,23 +42,18 @@ int vtkDECAngleDefect::RequestData(
     return 0;
   }
   output->ShallowCopy(input);
-  if (input->GetNumberOfPolys() == 0)
+  const utils::InputStatus status = utils::CheckInput(this, input);
+  if (status != utils::InputStatus::Proceed)
   {
-    vtkWarningMacro("input has no triangles; nothing to compute");
-    return 1;
+    return status == utils::InputStatus::Empty ? 1 : 0;
   }
   std::string error;
   // Angles exist for zero-area triangles too (0, 0, pi): no metric needed.
-  auto complex = utils::AcquireComplex(input, /*needMetric=*/false, error);
+  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/false, error);
   if (!complex)
   {
     vtkErrorMacro(<< error);
     return 0;
-  }
-  const std::string warnings = utils::DescribeMeshWarnings(complex);
-  if (!warnings.empty())
-  {
-    vtkWarningMacro(<< warnings);
   }
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;

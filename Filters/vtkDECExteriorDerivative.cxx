@@ -30,14 +30,14 @@ int vtkDECExteriorDerivative::RequestData(
     return 0;
   }
   output->ShallowCopy(input);
-  if (input->GetNumberOfPolys() == 0)
+  const utils::InputStatus status = utils::CheckInput(this, input);
+  if (status != utils::InputStatus::Proceed)
   {
-    vtkWarningMacro("input has no triangles; nothing to compute");
-    return 1;
+    return status == utils::InputStatus::Empty ? 1 : 0;
   }
   std::string error;
   // d is topological: no metric needed, zero-area triangles are fine.
-  auto complex = utils::AcquireComplex(input, /*needMetric=*/false, error);
+  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/false, error);
   utils::InputForm form;
   if (!complex ||
     !utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))

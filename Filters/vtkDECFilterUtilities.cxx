@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECFilterUtilities.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkDECComplex.h"
 #include "vtkDataObject.h"
@@ -135,8 +136,27 @@ bool ReadSelectedForm(vtkInformation* arrayInfo, vtkPolyData* input, vtkDECCompl
   return true;
 }
 
+InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input)
+{
+  if (input->GetNumberOfStrips() > 0)
+  {
+    vtkErrorWithObjectMacro(self, "the mesh has " << input->GetNumberOfStrips()
+                                                  << " triangle strips; DEC filters need "
+                                                     "triangles: apply Triangulate "
+                                                     "(vtkTriangleFilter) first");
+    return InputStatus::Invalid;
+  }
+  if (input->GetNumberOfPolys() == 0)
+  {
+    vtkWarningWithObjectMacro(self, "input has no triangles (verts and lines are ignored); "
+                                    "nothing to compute");
+    return InputStatus::Empty;
+  }
+  return InputStatus::Proceed;
+}
+
 vtkSmartPointer<vtkDECComplex> AcquireComplex(
-  vtkPolyData* input, bool needMetric, std::string& error)
+  vtkAlgorithm* self, vtkPolyData* input, bool needMetric, std::string& error)
 {
   vtkSmartPointer<vtkDECComplex> complex = vtkDECComplex::Acquire(input, error);
   if (!complex)
@@ -172,7 +192,18 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
       "tolerance, or Decimate)";
     return nullptr;
   }
+  const std::string warnings = DescribeMeshWarnings(complex);
+  if (self && !warnings.empty())
+  {
+    vtkWarningWithObjectMacro(self, << warnings);
+  }
   return complex;
+}
+
+vtkSmartPointer<vtkDECComplex> AcquireComplex(
+  vtkPolyData* input, bool needMetric, std::string& error)
+{
+  return AcquireComplex(nullptr, input, needMetric, error);
 }
 
 std::string DescribeMeshWarnings(vtkDECComplex* complex)

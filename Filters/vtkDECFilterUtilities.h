@@ -52,11 +52,27 @@ struct InputForm
 bool ReadSelectedForm(vtkInformation* arrayInfo, vtkPolyData* input, vtkDECComplex* complex,
   InputForm& form, std::string& error);
 
+/// What a filter should do with its input before building anything.
+enum class InputStatus
+{
+  Proceed,
+  Empty,   // no triangles: warned; output the shallow copy, return 1
+  Invalid, // triangle strips: error reported; return 0
+};
+
+/// Common first check of every DEC filter, reporting through `self`.
+InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input);
+
 /**
  * Acquire the shared complex for `input`; check that a DECEdges array in the
  * input's field data, if any, is the complex's edge table. When `needMetric`,
  * refuse meshes with a zero-area triangle. Returns nullptr with `error`.
+ * Mesh warnings (isolated points, non-manifold edges) go out through `self`.
  */
+vtkSmartPointer<vtkDECComplex> AcquireComplex(
+  vtkAlgorithm* self, vtkPolyData* input, bool needMetric, std::string& error);
+
+/// Same, without reporting warnings (transitional).
 vtkSmartPointer<vtkDECComplex> AcquireComplex(
   vtkPolyData* input, bool needMetric, std::string& error);
 

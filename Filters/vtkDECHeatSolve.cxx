@@ -98,10 +98,10 @@ int vtkDECHeatSolve::RequestData(
     return 0;
   }
   output->ShallowCopy(input);
-  if (input->GetNumberOfPolys() == 0)
+  const utils::InputStatus status = utils::CheckInput(this, input);
+  if (status != utils::InputStatus::Proceed)
   {
-    vtkWarningMacro("input has no triangles; nothing to compute");
-    return 1;
+    return status == utils::InputStatus::Empty ? 1 : 0;
   }
   if (!(this->DiffusionCoefficient > 0.0) || !std::isfinite(this->Time))
   {
@@ -110,7 +110,7 @@ int vtkDECHeatSolve::RequestData(
     return 0;
   }
   std::string error;
-  auto complex = utils::AcquireComplex(input, /*needMetric=*/true, error);
+  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/true, error);
   utils::InputForm form;
   if (!complex ||
     !utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))
@@ -123,11 +123,6 @@ int vtkDECHeatSolve::RequestData(
     vtkErrorMacro("heat flow acts on 0-forms: select a point-data array, not one on "
       << utils::ElementName(form.Where));
     return 0;
-  }
-  const std::string warnings = utils::DescribeMeshWarnings(complex);
-  if (!warnings.empty())
-  {
-    vtkWarningMacro(<< warnings);
   }
 
   auto& core = complex->GetPrivate();

@@ -31,13 +31,13 @@ int vtkDECHodgeStar::RequestData(
     return 0;
   }
   output->ShallowCopy(input);
-  if (input->GetNumberOfPolys() == 0)
+  const utils::InputStatus status = utils::CheckInput(this, input);
+  if (status != utils::InputStatus::Proceed)
   {
-    vtkWarningMacro("input has no triangles; nothing to compute");
-    return 1;
+    return status == utils::InputStatus::Empty ? 1 : 0;
   }
   std::string error;
-  auto complex = utils::AcquireComplex(input, /*needMetric=*/true, error);
+  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/true, error);
   utils::InputForm form;
   if (!complex ||
     !utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))

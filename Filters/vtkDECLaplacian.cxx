@@ -31,14 +31,14 @@ int vtkDECLaplacian::RequestData(
     return 0;
   }
   output->ShallowCopy(input);
-  if (input->GetNumberOfPolys() == 0)
+  const utils::InputStatus status = utils::CheckInput(this, input);
+  if (status != utils::InputStatus::Proceed)
   {
-    vtkWarningMacro("input has no triangles; nothing to compute");
-    return 1;
+    return status == utils::InputStatus::Empty ? 1 : 0;
   }
 
   std::string error;
-  auto complex = utils::AcquireComplex(input, /*needMetric=*/true, error);
+  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/true, error);
   if (!complex)
   {
     vtkErrorMacro(<< error);
@@ -55,11 +55,6 @@ int vtkDECLaplacian::RequestData(
     vtkErrorMacro("the Laplacian acts on 0-forms: select a point-data array, not one on "
       << utils::ElementName(form.Where));
     return 0;
-  }
-  const std::string warnings = utils::DescribeMeshWarnings(complex);
-  if (!warnings.empty())
-  {
-    vtkWarningMacro(<< warnings);
   }
   this->UpdateProgress(0.2);
 
