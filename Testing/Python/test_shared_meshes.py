@@ -1,0 +1,118 @@
+"""Every filter on the third-party meshes of ../shared/data/meshes.
+
+Each file is read (OBJ on its ``v`` indices, polygons fan-triangulated), then
+Triangulate + Clean (exact point merging) as a user would in ParaView. The
+expected Euler characteristics and boundary loops are those of SOURCES.md
+(for tref.off, the figures it gives after merging coincident points).
+Skipped when the folder is absent.
+"""
+import os
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+
+import vtkdec
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
+
+import dectest
+
+# file: (chi, boundary loops), from SOURCES.md.
+EXPECTED = {
+    "double-torus-3-holes.off": (-5, 3),
+    "tref.off": (0, 2),
+    "nefertiti-face.off": (1, 1),
+    "eight.off": (-2, 0),
+    "sphere.obj": (2, 0),
+    "hand_lowres.obj": (1, 1),
+    "torus.obj": (0, 0),
+    "spot.obj": (2, 0),
+    "fertility.off": (-6, 0),
+    "makehuman-base-hm08.obj": (280, 28),
+    "sword-quad-dominant.obj": (2, 0),
+    "polygon_mesh.off": (-23, 14),
+    "stanford-bunny.obj": (-3, 5),
+    "nefertiti.obj": (2, 0),
+    "koala.obj": (2, 0),
+}
+
+
+def prepared(path):
+    triangulate = vtkTriangleFilter()
+    triangulate.SetInputData(dectest.read_mesh(path))
+    clean = vtkCleanPolyData()
+    clean.SetInputConnection(triangulate.GetOutputPort())
+    clean.PointMergingOn()
+    clean.SetTolerance(0.0)
+    clean.Update()
+    pd = clean.GetOutput()
+    z = numpy_to_vtk(vtk_to_numpy(pd.GetPoints().GetData())[:, 2].copy(), deep=1)
+    z.SetName("z")
+    pd.GetPointData().AddArray(z)
+    return pd
+
+
+@pytest.fixture(params=sorted(EXPECTED))
+def mesh(request, shared_meshes_dir):
+    path = os.path.join(shared_meshes_dir, request.param)
+    if not os.path.isfile(path):
+        pytest.skip("missing " + path)
+    return request.param, prepared(path)
+
+
+def test_topology_and_gauss_bonnet_match_sources(mesh):
+    name, pd = mesh
+    out, errors, _ = dectest.run_filter(_filter("vtkDECAngleDefect", pd))
+    assert not errors, errors
+    chi, loops = EXPECTED[name]
+    assert out.GetFieldData().GetArray("EulerCharacteristic").GetValue(0) == chi
+    assert out.GetFieldData().GetArray("BoundaryLoops").GetValue(0) == loops
+    total = vtk_to_numpy(out.GetPointData().GetArray("AngleDefect")).sum()
+    assert abs(total - 2 * np.pi * chi) < 1e-9
+
+
+def test_d1_d0_vanishes(mesh):
+    _, pd = mesh
+    ops = vtkdec.operators(pd)
+    product = sp.csr_matrix(ops.d1 @ ops.d0)
+    product.eliminate_zeros()
+    assert product.nnz == 0
+
+
+def _filter(name, pd):
+    f = getattr(vtkdec, name)()
+    f.SetInputData(pd)
+    if name not in ("vtkDECAngleDefect", "vtkDECDualMesh"):
+        f.SetInputArrayToProcess(0, 0, 0, 0, "z")
+    return f
+
+
+@pytest.mark.parametrize("name", ["vtkDECDualMesh", "vtkDECExteriorDerivative",
+                                  "vtkDECHodgeStar", "vtkDECLaplacian", "vtkDECHeatSolve"])
+def test_every_filter_runs_and_gives_finite_values(mesh, name):
+    mesh_name, pd = mesh
+    out, errors, _ = dectest.run_filter(_filter(name, pd))
+    assert not errors, (mesh_name, errors)
+    for data in (out.GetPointData(), out.GetCellData(), out.GetFieldData()):
+        for i in range(data.GetNumberOfArrays()):
+            array = data.GetArray(i)
+            if array is not None:
+                assert np.all(np.isfinite(vtk_to_numpy(array))), (mesh_name, array.GetName())
+
+
+def test_heat_conserves_total_heat(mesh):
+    _, pd = mesh
+    f = _filter("vtkDECHeatSolve", pd)
+    f.SetTime(1e-3 * _squared_size(pd))
+    out, errors, _ = dectest.run_filter(f)
+    assert not errors
+    mass = vtkdec.operators(pd).mixed_mass.diagonal()
+    z = vtk_to_numpy(pd.GetPointData().GetArray("z")) + 1.0
+    u = vtk_to_numpy(out.GetPointData().GetArray("Heat")) + 1.0  # linear: shift commutes
+    assert abs(np.sum(mass * u) - np.sum(mass * z)) <= 1e-10 * np.sum(mass * z)
+
+
+def _squared_size(pd):
+    b = pd.GetBounds()
+    return (b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2
