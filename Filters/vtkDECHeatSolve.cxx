@@ -10,6 +10,7 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkWeakPointer.h"
 
@@ -37,6 +38,29 @@ struct vtkDECHeatSolve::vtkInternals
       this->ComplexTime == complex->GetMTime() && this->Shift == shift &&
       this->Scheme == scheme && this->BoundaryCondition == bc && this->Mass == mass;
   }
+
+  // The last state of an animated run (ReportTimeSteps), to continue forward.
+  struct StateKey
+  {
+    vtkDECComplex* Complex = nullptr;
+    vtkMTimeType ComplexTime = 0;
+    vtkDataArray* Array = nullptr;
+    vtkMTimeType ArrayTime = 0;
+    double Dt = 0, Alpha = 0;
+    int Scheme = -1, BoundaryCondition = -1, Mass = -1;
+    bool operator==(const StateKey& o) const
+    {
+      return this->Complex == o.Complex && this->ComplexTime == o.ComplexTime &&
+        this->Array == o.Array && this->ArrayTime == o.ArrayTime && this->Dt == o.Dt &&
+        this->Alpha == o.Alpha && this->Scheme == o.Scheme &&
+        this->BoundaryCondition == o.BoundaryCondition && this->Mass == o.Mass;
+    }
+  };
+  StateKey LastKey;
+  vtkWeakPointer<vtkDECComplex> LastComplex; // guards LastKey.Complex against reuse
+  vtkWeakPointer<vtkDataArray> LastArray;
+  Eigen::MatrixXd LastState;
+  int LastSteps = -1;
 };
 
 vtkDECHeatSolve::vtkDECHeatSolve()
@@ -85,6 +109,26 @@ double EstimateLargestEigenvalue(
   }
   return lambda;
 }
+}
+
+int vtkDECHeatSolve::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (this->ReportTimeSteps)
+  {
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    const int n = this->Time > 0.0 ? this->NumberOfSteps : 0;
+    std::vector<double> times(n + 1);
+    for (int k = 0; k <= n; ++k)
+    {
+      times[k] = n > 0 ? this->Time * k / n : 0.0;
+    }
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
+      static_cast<int>(times.size()));
+    double range[2] = { 0.0, this->Time };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
+  return 1;
 }
 
 int vtkDECHeatSolve::RequestData(
@@ -161,11 +205,31 @@ int vtkDECHeatSolve::RequestData(
   }
 
   Eigen::MatrixXd u = form.Values;
-  const int steps = this->NumberOfSteps;
-  const double dt = this->Time / steps;
+  const double dt = this->Time / this->NumberOfSteps;
   const double alphaDt = this->DiffusionCoefficient * dt;
+  int steps = this->Time > 0.0 ? this->NumberOfSteps : 0;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const bool animated =
+    this->ReportTimeSteps && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  int firstStep = 0;
+  vtkInternals::StateKey key{ complex, complex->GetMTime(), form.Array, form.Array->GetMTime(),
+    dt, this->DiffusionCoefficient, this->Scheme, this->BoundaryCondition, this->Mass };
+  if (animated)
+  {
+    const double requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    steps = steps > 0 ? static_cast<int>(std::min<double>(
+                          steps, std::max(0.0, std::round(requested / dt))))
+                      : 0;
+    vtkInternals& last = *this->Internals;
+    if (last.LastComplex == complex.Get() && last.LastArray == form.Array &&
+      last.LastKey == key && last.LastSteps >= 0 && last.LastSteps <= steps)
+    {
+      u = last.LastState;
+      firstStep = last.LastSteps;
+    }
+  }
   std::string solverName = "none (explicit)";
-  if (this->Time > 0.0 && numberOfFree > 0)
+  if (steps > firstStep && numberOfFree > 0)
   {
     const SparseMatrix stiffness = core.Stiffness(core.Star1(vtkDECComplex::Circumcentric));
     // Boundary values enter the free rows through K u; they never change.
@@ -190,7 +254,7 @@ int vtkDECHeatSolve::RequestData(
           << static_cast<long long>(std::ceil(this->DiffusionCoefficient * this->Time * lambda / 2.0))
           << " steps or BackwardEuler");
       }
-      for (int step = 0; step < steps; ++step)
+      for (int step = firstStep; step < steps; ++step)
       {
         const Eigen::MatrixXd flux = stiffness * u;
         for (vtkIdType v = 0; v < nv; ++v)
@@ -252,7 +316,7 @@ int vtkDECHeatSolve::RequestData(
       }
       solverName = vtkDECLinearSolver::BackendName();
       Eigen::MatrixXd rhs(numberOfFree, u.cols());
-      for (int step = 0; step < steps; ++step)
+      for (int step = firstStep; step < steps; ++step)
       {
         // rhs = M u_n - (K u_n for Crank-Nicolson) - (held boundary flux), free rows only.
         Eigen::MatrixXd flux;
@@ -293,6 +357,16 @@ int vtkDECHeatSolve::RequestData(
     vtkErrorMacro("the solution is not finite (ForwardEuler beyond its stability bound?)");
     return 0;
   }
+  if (animated)
+  {
+    vtkInternals& last = *this->Internals;
+    last.LastKey = key;
+    last.LastComplex = complex;
+    last.LastArray = form.Array;
+    last.LastState = u;
+    last.LastSteps = steps;
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), steps * dt);
+  }
   utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
   auto solver = vtkSmartPointer<vtkStringArray>::New();
   solver->SetName("DECSolver");
@@ -313,6 +387,7 @@ void vtkDECHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BoundaryCondition: " << this->BoundaryCondition << "\n";
   os << indent << "Mass: " << this->Mass << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
+  os << indent << "ReportTimeSteps: " << this->ReportTimeSteps << "\n";
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
   os << indent << "Solver: " << vtkDECLinearSolver::BackendName() << "\n";
 }

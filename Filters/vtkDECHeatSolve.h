@@ -30,6 +30,15 @@
  * or Time together with NumberOfSteps at a fixed step does not refactor.
  * GetNumberOfFactorizations() counts factorizations over the filter's life.
  *
+ * Animation (ReportTimeSteps on): the filter advertises the times
+ * t_k = k dt, k = 0..NumberOfSteps, to the pipeline, so ParaView's animation
+ * controls scrub through the flow. A request for time t outputs the state after
+ * round(t / dt) steps (clamped to [0, NumberOfSteps]) and marks the output with
+ * that time. The step dt, hence the factorization, does not depend on the
+ * requested time; moving forward continues from the last computed state instead
+ * of starting again from u0. Off by default, so that a static mesh is solved to
+ * Time whatever the animation time is.
+ *
  * Output: point array (default "Heat"), a primal 0-form; points used by no
  * triangle keep their u0 value.
  *
@@ -120,6 +129,13 @@ public:
   vtkGetCharFromStdStringMacro(OutputArrayName);
   ///@}
 
+  ///@{
+  /// Advertise the step times to the pipeline and honour time requests. Default off.
+  vtkSetMacro(ReportTimeSteps, bool);
+  vtkGetMacro(ReportTimeSteps, bool);
+  vtkBooleanMacro(ReportTimeSteps, bool);
+  ///@}
+
   /// Number of sparse factorizations done by this filter so far.
   vtkGetMacro(NumberOfFactorizations, int);
 
@@ -130,6 +146,7 @@ protected:
   vtkDECHeatSolve();
   ~vtkDECHeatSolve() override;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Time = 0.01;
@@ -139,6 +156,7 @@ protected:
   int BoundaryCondition = NEUMANN;
   int Mass = MASS_MIXED;
   std::string OutputArrayName = "Heat";
+  bool ReportTimeSteps = false;
   int NumberOfFactorizations = 0;
 
 private:

@@ -156,3 +156,30 @@ def test_circumcentric_mass_on_obtuse_mesh_is_refused_with_a_reason():
         assert any("mass" in e for e in errors), errors
     else:
         assert not errors
+
+
+def test_report_time_steps_scrubs_with_one_factorization():
+    pd, z = with_coordinate(meshes.icosphere(3))
+    solver = H()
+    solver.SetInputData(pd)
+    solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
+    solver.SetTime(0.2)
+    solver.SetNumberOfSteps(20)
+    solver.ReportTimeStepsOn()
+    solver.UpdateInformation()
+    from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
+    info = solver.GetOutputInformation(0)
+    times = [info.Get(SDDP.TIME_STEPS(), k) for k in range(info.Length(SDDP.TIME_STEPS()))]
+    np.testing.assert_allclose(times, np.linspace(0, 0.2, 21), atol=1e-15)
+    results = {}
+    for t in (0.05, 0.1, 0.2, 0.0, 0.12):  # forward, forward, backward, forward
+        solver.UpdateTimeStep(t)
+        out = solver.GetOutput()
+        assert abs(out.GetInformation().Get(out.DATA_TIME_STEP()) - t) < 1e-12
+        results[t] = vtk_to_numpy(out.GetPointData().GetArray("Heat")).copy()
+    assert solver.GetNumberOfFactorizations() == 1
+    np.testing.assert_array_equal(results[0.0], z)
+    # Same answer as a plain solve to that time with the same step.
+    for t, steps in ((0.1, 10), (0.12, 12), (0.2, 20)):
+        _, _, u, _ = heat(pd, Time=t, NumberOfSteps=steps)
+        np.testing.assert_allclose(results[t], u, rtol=0, atol=1e-13)
