@@ -479,7 +479,9 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType
         const double sum = w0 + w1 + w2;
         for (int i = 0; i < 3; ++i)
         {
-          center[i] = (w0 * a[i] + w1 * b[i] + w2 * c[i]) / sum;
+          // Three coincident points: the incenter is that point (the barycenter).
+          center[i] = sum > 0.0 ? (w0 * a[i] + w1 * b[i] + w2 * c[i]) / sum
+                                : (a[i] + b[i] + c[i]) / 3.0;
         }
       }
       else

@@ -1,3 +1,632 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECDualMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
 vtkStandardNewMacro(vtkDECDualMesh);
+
+namespace
+{
+namespace utils = vtkDECFilterUtilities;
+using Core = vtkDECComplexPrivate;
+
+/// Vertices between two abort checks (from the main thread).
+constexpr vtkIdType VertexBlock = 8192;
+
+/**
+ * Output points: F centers, E midpoints, then a copy of each vertex in `copies`.
+ */
+vtkSmartPointer<vtkPoints> MakePoints(
+  const Core& core, const std::vector<double>& centers, const std::vector<vtkIdType>& copies)
+{
+  const vtkIdType nf = core.NumberOfTriangles();
+  const vtkIdType ne = core.NumberOfEdges();
+  const vtkIdType nc = static_cast<vtkIdType>(copies.size());
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nf + ne + nc);
+  double* xyz = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
+  std::copy(centers.begin(), centers.begin() + 3 * nf, xyz);
+  vtkSMPTools::For(0, ne, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType e = begin; e < end; ++e)
+    {
+      const double* p = core.Point(core.Edges[e][0]);
+      const double* q = core.Point(core.Edges[e][1]);
+      double* m = xyz + 3 * (nf + e);
+      for (int i = 0; i < 3; ++i)
+      {
+        m[i] = 0.5 * (p[i] + q[i]);
+      }
+    }
+  });
+  for (vtkIdType r = 0; r < nc; ++r)
+  {
+    std::copy(core.Point(copies[r]), core.Point(copies[r]) + 3, xyz + 3 * (nf + ne + r));
+  }
+  return points;
+}
+
+/**
+ * Triangle cell data -> point data of the output: center t gets triangle t,
+ * midpoint e the mean of e's triangles, the copy of vertex copies[r] the mean of
+ * its triangles (cornerOffsets/corners: the vertex -> corner CSR; may be empty
+ * when there are no copies). Returns the number of cell arrays too short to map.
+ */
+int MapTriangleData(vtkCellData* inCD, vtkPointData* outPD, const Core& core,
+  const std::vector<vtkIdType>& copies, const std::vector<vtkIdType>& cornerOffsets,
+  const std::vector<vtkIdType>& corners, std::string& skipped)
+{
+  const vtkIdType nf = core.NumberOfTriangles();
+  const vtkIdType ne = core.NumberOfEdges();
+  const vtkIdType offset = core.CellOffset;
+  int nskipped = 0;
+  int mapped = 0;
+  for (int a = 0; a < inCD->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = inCD->GetAbstractArray(a);
+    if (!array || !array->GetName())
+    {
+      continue;
+    }
+    if (array->GetNumberOfTuples() < offset + nf)
+    {
+      outPD->CopyFieldOff(array->GetName());
+      skipped += (nskipped++ ? ", '" : "'") + std::string(array->GetName()) + "'";
+    }
+    else if (std::string(array->GetName()) != vtkDataSetAttributes::GhostArrayName())
+    {
+      ++mapped;
+    }
+  }
+  if (mapped == 0)
+  {
+    return nskipped;
+  }
+  outPD->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
+  const vtkIdType total = nf + ne + static_cast<vtkIdType>(copies.size());
+  outPD->InterpolateAllocate(inCD, total);
+  for (vtkIdType t = 0; t < nf; ++t)
+  {
+    outPD->CopyData(inCD, offset + t, t);
+  }
+  vtkNew<vtkIdList> ids;
+  std::vector<double> weights;
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    const vtkIdType first = core.EdgeTriangleOffsets[e];
+    const vtkIdType degree = core.EdgeDegree(e);
+    if (degree == 1)
+    {
+      outPD->CopyData(inCD, offset + core.EdgeTriangles[first], nf + e);
+      continue;
+    }
+    ids->SetNumberOfIds(degree);
+    weights.assign(degree, 1.0 / static_cast<double>(degree));
+    for (vtkIdType h = 0; h < degree; ++h)
+    {
+      ids->SetId(h, offset + core.EdgeTriangles[first + h]);
+    }
+    outPD->InterpolatePoint(inCD, nf + e, ids, weights.data());
+  }
+  for (std::size_t r = 0; r < copies.size(); ++r)
+  {
+    const vtkIdType v = copies[r];
+    const vtkIdType to = nf + ne + static_cast<vtkIdType>(r);
+    const vtkIdType begin = cornerOffsets[v], count = cornerOffsets[v + 1] - begin;
+    if (count == 0)
+    {
+      outPD->NullData(to);
+      continue;
+    }
+    ids->SetNumberOfIds(count);
+    weights.assign(count, 1.0 / static_cast<double>(count));
+    for (vtkIdType h = 0; h < count; ++h)
+    {
+      ids->SetId(h, offset + corners[begin + h] / 3);
+    }
+    outPD->InterpolatePoint(inCD, to, ids, weights.data());
+  }
+  return nskipped;
+}
+
+/**
+ * Walk the fan of triangles around vertex v and write its dual polygon to
+ * `out` (capacity 2 * count + 2). `vertexCorners` are v's corners (3t + k);
+ * `open` flags the edges with other than two triangles; `scratch` is reused
+ * memory. The fan is found from v's own corners (no global lookup): the next
+ * triangle across a two-triangle edge is the other corner of v holding that
+ * edge. Returns the number of point ids written; `complete` is false when some
+ * of v's triangles were not reached (more than one fan, or a non-manifold edge).
+ */
+vtkIdType WalkFan(const Core& core, const vtkIdType* vertexCorners, vtkIdType count,
+  const unsigned char* open, vtkIdType copyId, std::vector<vtkIdType>& scratch, vtkIdType* out,
+  bool& complete)
+{
+  const vtkIdType nf = core.NumberOfTriangles();
+  // Per corner h: edgeA = {v, a} (a follows v, edge opposite corner k + 2) and
+  // edgeB = {v, b} (b precedes v, opposite corner k + 1).
+  scratch.resize(2 * count);
+  vtkIdType* edgeA = scratch.data();
+  vtkIdType* edgeB = scratch.data() + count;
+  for (vtkIdType h = 0; h < count; ++h)
+  {
+    const auto& te = core.TriangleEdges[vertexCorners[h] / 3];
+    const int k = static_cast<int>(vertexCorners[h] % 3);
+    edgeA[h] = te[(k + 2) % 3];
+    edgeB[h] = te[(k + 1) % 3];
+  }
+  vtkIdType start = -1;
+  bool forward = true;
+  if (copyId >= 0)
+  {
+    // v is on an open (boundary or non-manifold) edge: start the fan there.
+    for (vtkIdType h = 0; h < count && start < 0; ++h)
+    {
+      if (open[edgeA[h]])
+      {
+        start = h;
+      }
+    }
+    for (vtkIdType h = 0; h < count && start < 0; ++h)
+    {
+      if (open[edgeB[h]])
+      {
+        start = h;
+        forward = false; // inconsistent orientation: the fan opens the other way
+      }
+    }
+  }
+  const bool isOpen = start >= 0;
+  if (!isOpen)
+  {
+    start = 0;
+  }
+  vtkIdType h = start;
+  vtkIdType in = forward ? edgeA[h] : edgeB[h];
+  const vtkIdType first = in;
+  vtkIdType n = 0;
+  if (isOpen)
+  {
+    out[n++] = copyId;
+  }
+  out[n++] = nf + first;
+  vtkIdType visited = 0;
+  while (true)
+  {
+    out[n++] = vertexCorners[h] / 3;
+    ++visited;
+    const vtkIdType exit = edgeA[h] == in ? edgeB[h] : edgeA[h];
+    if (!isOpen && exit == first)
+    {
+      break; // closed cycle
+    }
+    out[n++] = nf + exit;
+    if (open[exit] || visited >= count)
+    {
+      break;
+    }
+    vtkIdType next = -1;
+    for (vtkIdType g = 0; g < count; ++g)
+    {
+      if (g != h && (edgeA[g] == exit || edgeB[g] == exit))
+      {
+        next = g;
+        break;
+      }
+    }
+    if (next < 0)
+    {
+      break; // cannot happen for a two-triangle edge; defensive
+    }
+    h = next;
+    in = exit;
+  }
+  complete = visited == count;
+  return n;
+}
+
+/// Copy a field array with E tuples to a cell array of `lines` tuples (0 after E).
+vtkSmartPointer<vtkAbstractArray> EdgeArrayToLines(vtkAbstractArray* source, vtkIdType lines)
+{
+  auto array = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
+  array->SetName(source->GetName());
+  array->SetNumberOfComponents(source->GetNumberOfComponents());
+  array->CopyComponentNames(source);
+  array->SetNumberOfTuples(lines);
+  if (auto* data = vtkDataArray::SafeDownCast(array))
+  {
+    data->Fill(0.0);
+  }
+  array->InsertTuples(0, source->GetNumberOfTuples(), 0, source);
+  if (source->HasInformation())
+  {
+    array->CopyInformation(source->GetInformation(), /*deep=*/1);
+  }
+  return array;
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkDECDualMesh::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("input and output must be vtkPolyData");
+    return 0;
+  }
+  const utils::InputStatus status = utils::CheckInput(this, input);
+  if (status != utils::InputStatus::Proceed)
+  {
+    return status == utils::InputStatus::Empty ? 1 : 0;
+  }
+  const int dualType = this->DualType;
+  std::string error;
+  auto complex =
+    utils::AcquireComplex(this, input, /*needMetric=*/dualType == vtkDECComplex::Circumcentric, error);
+  if (!complex)
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  Core& core = complex->GetPrivate();
+  const vtkIdType nv = core.NumberOfVertices;
+  const vtkIdType ne = core.NumberOfEdges();
+  const vtkIdType nf = core.NumberOfTriangles();
+
+  const std::vector<double>& centers = core.TriangleDualPoints(dualType);
+  this->UpdateProgress(0.1);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+
+  if (this->OutputDualEdges)
+  {
+    // ---- one polyline per edge ---------------------------------------------
+    const std::vector<vtkIdType> noCopies, noOffsets, noCorners;
+    output->SetPoints(MakePoints(core, centers, noCopies));
+    vtkIdType extra = 0;
+    for (vtkIdType e = 0; e < ne; ++e)
+    {
+      extra += std::max<vtkIdType>(0, core.EdgeDegree(e) - 2);
+    }
+    const vtkIdType nlines = ne + extra;
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->SetNumberOfTuples(nlines + 1);
+    connectivity->SetNumberOfTuples(3 * ne - core.NumberOfBoundaryEdges + 2 * extra);
+    vtkIdType* off = offsets->GetPointer(0);
+    vtkIdType* conn = connectivity->GetPointer(0);
+    vtkIdType pos = 0;
+    std::vector<vtkIdType> extraOffsets; // positions of the appended 2-point lines
+    extraOffsets.reserve(extra);
+    std::vector<vtkIdType> extraConn;
+    extraConn.reserve(2 * extra);
+    for (vtkIdType e = 0; e < ne; ++e)
+    {
+      if (e % (16 * VertexBlock) == 0 && e > 0)
+      {
+        this->UpdateProgress(0.1 + 0.6 * e / ne);
+        if (this->CheckAbort())
+        {
+          return 1;
+        }
+      }
+      const vtkIdType h0 = core.EdgeTriangleOffsets[e];
+      const vtkIdType degree = core.EdgeDegree(e);
+      // Sign of e in each incident triangle: +1 where it runs i -> j.
+      auto sign = [&](vtkIdType t) {
+        const auto& te = core.TriangleEdges[t];
+        const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
+        return core.TriangleEdgeSigns[t][k];
+      };
+      off[e] = pos;
+      if (degree == 1)
+      {
+        const vtkIdType t = core.EdgeTriangles[h0];
+        if (sign(t) > 0)
+        {
+          conn[pos++] = nf + e;
+          conn[pos++] = t;
+        }
+        else
+        {
+          conn[pos++] = t;
+          conn[pos++] = nf + e;
+        }
+        continue;
+      }
+      // From the first triangle where e runs j -> i to the first where it runs i -> j.
+      vtkIdType minus = -1, plus = -1;
+      for (vtkIdType h = h0; h < h0 + degree; ++h)
+      {
+        const vtkIdType t = core.EdgeTriangles[h];
+        if (sign(t) < 0 && minus < 0)
+        {
+          minus = h;
+        }
+        else if (sign(t) > 0 && plus < 0)
+        {
+          plus = h;
+        }
+      }
+      if (minus < 0 || plus < 0)
+      {
+        minus = h0;
+        plus = h0 + 1;
+      }
+      conn[pos++] = core.EdgeTriangles[minus];
+      conn[pos++] = nf + e;
+      conn[pos++] = core.EdgeTriangles[plus];
+      for (vtkIdType h = h0; h < h0 + degree; ++h)
+      {
+        if (h == minus || h == plus)
+        {
+          continue;
+        }
+        const vtkIdType t = core.EdgeTriangles[h];
+        extraOffsets.push_back(static_cast<vtkIdType>(extraConn.size()));
+        if (sign(t) > 0)
+        {
+          extraConn.push_back(nf + e);
+          extraConn.push_back(t);
+        }
+        else
+        {
+          extraConn.push_back(t);
+          extraConn.push_back(nf + e);
+        }
+      }
+    }
+    for (vtkIdType x = 0; x < extra; ++x)
+    {
+      off[ne + x] = pos + extraOffsets[x];
+    }
+    std::copy(extraConn.begin(), extraConn.end(), conn + pos);
+    pos += static_cast<vtkIdType>(extraConn.size());
+    off[nlines] = pos;
+    vtkNew<vtkCellArray> lines;
+    lines->SetData(offsets, connectivity);
+    output->SetLines(lines);
+    this->UpdateProgress(0.75);
+
+    // Point data from the triangles.
+    std::string skipped;
+    if (MapTriangleData(
+          input->GetCellData(), output->GetPointData(), core, noCopies, noOffsets, noCorners,
+          skipped) > 0)
+    {
+      vtkWarningMacro("cell arrays " << skipped
+                                     << " have fewer tuples than cells and were not mapped");
+    }
+    this->UpdateProgress(0.9);
+
+    // 1-forms (E tuples in field data) become cell data of the lines.
+    vtkFieldData* fd = input->GetFieldData();
+    vtkCellData* outCD = output->GetCellData();
+    for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = fd->GetAbstractArray(a);
+      if (array && array->GetName() && array->GetNumberOfTuples() == ne &&
+        std::string(array->GetName()) != vtkDECComplex::EdgesArrayName())
+      {
+        outCD->AddArray(EdgeArrayToLines(array, nlines));
+      }
+    }
+    const std::vector<double>* lengths = &core.EdgeDualLengths(dualType);
+    vtkNew<vtkDoubleArray> dualLength;
+    dualLength->SetName("DualLength");
+    dualLength->SetNumberOfTuples(nlines);
+    dualLength->Fill(0.0);
+    std::copy(lengths->begin(), lengths->end(), dualLength->GetPointer(0));
+    vtkDECComplex::MarkForm(dualLength, 1, true);
+    outCD->AddArray(dualLength);
+    outCD->SetActiveScalars("DualLength");
+    utils::AddEdgesArray(output, complex);
+    this->UpdateProgress(1.0);
+    return 1;
+  }
+
+  // ---- one polygon per vertex -------------------------------------------------
+  // Vertex -> corners (3t + k) by counting sort; corners of v in triangle order.
+  std::vector<vtkIdType> cornerOffsets(nv + 1, 0);
+  for (const auto& tri : core.Triangles)
+  {
+    ++cornerOffsets[tri[0] + 1];
+    ++cornerOffsets[tri[1] + 1];
+    ++cornerOffsets[tri[2] + 1];
+  }
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    cornerOffsets[v + 1] += cornerOffsets[v];
+  }
+  std::vector<vtkIdType> corners(3 * nf);
+  {
+    std::vector<vtkIdType> cursor(cornerOffsets.begin(), cornerOffsets.end() - 1);
+    for (vtkIdType t = 0; t < nf; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        corners[cursor[core.Triangles[t][k]]++] = 3 * t + k;
+      }
+    }
+  }
+  // Vertices that are a corner of their own dual cell: on an edge with other
+  // than two triangles (boundary or non-manifold), or isolated.
+  std::vector<unsigned char> needsCopy(nv, 0);
+  std::vector<unsigned char> openEdge(ne, 0);
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    if (core.EdgeDegree(e) != 2)
+    {
+      openEdge[e] = 1;
+      needsCopy[core.Edges[e][0]] = needsCopy[core.Edges[e][1]] = 1;
+    }
+  }
+  std::vector<vtkIdType> copies;
+  std::vector<vtkIdType> copyId(nv, -1);
+  std::vector<vtkIdType> capacity(nv + 1, 0);
+  vtkIdType isolated = 0, firstIsolated = -1;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const vtkIdType count = cornerOffsets[v + 1] - cornerOffsets[v];
+    if (count == 0)
+    {
+      needsCopy[v] = 1;
+      if (isolated++ == 0)
+      {
+        firstIsolated = v;
+      }
+    }
+    if (needsCopy[v])
+    {
+      copyId[v] = nf + ne + static_cast<vtkIdType>(copies.size());
+      copies.push_back(v);
+    }
+    capacity[v + 1] = capacity[v] + (count == 0 ? 1 : 2 * count + (needsCopy[v] ? 2 : 0));
+  }
+  output->SetPoints(MakePoints(core, centers, copies));
+  this->UpdateProgress(0.2);
+
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfTuples(nv + 1);
+  connectivity->SetNumberOfTuples(capacity[nv]);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  std::vector<vtkIdType> sizes(nv, 0);
+  std::vector<unsigned char> incomplete(nv, 0);
+  for (vtkIdType block = 0; block < nv; block += VertexBlock)
+  {
+    if (block > 0)
+    {
+      this->UpdateProgress(0.2 + 0.5 * block / nv);
+      if (this->CheckAbort())
+      {
+        return 1;
+      }
+    }
+    vtkSMPTools::For(block, std::min(nv, block + VertexBlock), [&](vtkIdType begin, vtkIdType end) {
+      std::vector<vtkIdType> scratch;
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        vtkIdType* out = conn + capacity[v];
+        const vtkIdType count = cornerOffsets[v + 1] - cornerOffsets[v];
+        if (count == 0)
+        {
+          out[0] = copyId[v];
+          sizes[v] = 1;
+          continue;
+        }
+        bool complete = true;
+        sizes[v] = WalkFan(core, corners.data() + cornerOffsets[v], count, openEdge.data(),
+          copyId[v], scratch, out, complete);
+        incomplete[v] = complete ? 0 : 1;
+      }
+    });
+  }
+  // Compact the polygons (each moves left or stays).
+  vtkIdType pos = 0, nonManifold = 0, firstNonManifold = -1;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    off[v] = pos;
+    std::copy(conn + capacity[v], conn + capacity[v] + sizes[v], conn + pos);
+    pos += sizes[v];
+    if (incomplete[v] && nonManifold++ == 0)
+    {
+      firstNonManifold = v;
+    }
+  }
+  off[nv] = pos;
+  connectivity->SetNumberOfTuples(pos);
+  connectivity->Squeeze();
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  output->SetPolys(polys);
+  this->UpdateProgress(0.75);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
+  if (nonManifold > 0)
+  {
+    vtkWarningMacro(<< nonManifold << " vertices (first: " << firstNonManifold
+                    << ") are non-manifold (more than one fan of triangles, or on an edge of "
+                       "more than two triangles); their dual polygon covers one fan only");
+  }
+
+  // Point data (a 0-form) -> cell data (the dual 2-form): ids match one to one.
+  vtkPointData* inPD = input->GetPointData();
+  vtkCellData* outCD = output->GetCellData();
+  outCD->ShallowCopy(inPD);
+  outCD->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  for (int a = outCD->GetNumberOfArrays() - 1; a >= 0; --a)
+  {
+    vtkAbstractArray* array = outCD->GetAbstractArray(a);
+    if (array && array->GetNumberOfTuples() != nv)
+    {
+      vtkWarningMacro("point array '" << (array->GetName() ? array->GetName() : "")
+                                      << "' has " << array->GetNumberOfTuples()
+                                      << " tuples for " << nv << " points; not mapped");
+      outCD->RemoveArray(a);
+    }
+  }
+  // Triangle data -> point data of the dual vertices.
+  std::string skipped;
+  if (MapTriangleData(
+        input->GetCellData(), output->GetPointData(), core, copies, cornerOffsets, corners,
+        skipped) > 0)
+  {
+    vtkWarningMacro("cell arrays " << skipped
+                                   << " have fewer tuples than cells and were not mapped");
+  }
+  this->UpdateProgress(0.9);
+
+  const std::vector<double>* areas = &core.VertexDualAreas(dualType);
+  vtkNew<vtkDoubleArray> dualArea;
+  dualArea->SetName("DualArea");
+  dualArea->SetNumberOfTuples(nv);
+  std::copy(areas->begin(), areas->end(), dualArea->GetPointer(0));
+  vtkDECComplex::MarkForm(dualArea, 2, true);
+  outCD->AddArray(dualArea);
+  if (!outCD->GetScalars())
+  {
+    outCD->SetActiveScalars("DualArea");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkDECDualMesh::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DualType: " << vtkDECComplex::GetDualTypeName(this->DualType) << " ("
+     << this->DualType << ")\n";
+  os << indent << "OutputDualEdges: " << (this->OutputDualEdges ? "On" : "Off") << "\n";
+}

@@ -200,12 +200,6 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
   return complex;
 }
 
-vtkSmartPointer<vtkDECComplex> AcquireComplex(
-  vtkPolyData* input, bool needMetric, std::string& error)
-{
-  return AcquireComplex(nullptr, input, needMetric, error);
-}
-
 std::string DescribeMeshWarnings(vtkDECComplex* complex)
 {
   std::ostringstream msg;

@@ -72,10 +72,6 @@ InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input);
 vtkSmartPointer<vtkDECComplex> AcquireComplex(
   vtkAlgorithm* self, vtkPolyData* input, bool needMetric, std::string& error);
 
-/// Same, without reporting warnings (transitional).
-vtkSmartPointer<vtkDECComplex> AcquireComplex(
-  vtkPolyData* input, bool needMetric, std::string& error);
-
 /// Warnings worth telling a user about this mesh ("" when clean).
 std::string DescribeMeshWarnings(vtkDECComplex* complex);
 

@@ -1,1 +1,85 @@
-# placeholder, filled below
+# SPDX-License-Identifier: BSD-3-Clause
+# Test registration. Every Testing/Python/test_*.py is one CTest test "py.<stem>"
+# run with the system interpreter's pytest; every Testing/ParaView/test_*.py is one
+# test "pv.<stem>" run with pvpython. New files are picked up at the next build
+# (CONFIGURE_DEPENDS). Any non-zero exit fails, including pytest's 5 ("no tests
+# collected"), so a file that no longer collects is noticed.
+
+if (NOT Python3_EXECUTABLE)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+endif ()
+
+get_filename_component(vtkdec_default_meshes "${CMAKE_SOURCE_DIR}/../shared/data/meshes" ABSOLUTE)
+set(VTKDEC_SHARED_MESHES "${vtkdec_default_meshes}"
+  CACHE PATH "Folder of third-party meshes for the tests (tests skip when absent)")
+
+find_program(VTKDEC_XVFB_RUN xvfb-run)
+find_program(VTKDEC_PVPYTHON pvpython)
+mark_as_advanced(VTKDEC_XVFB_RUN VTKDEC_PVPYTHON)
+
+# Tests that render need an X display; xvfb-run -a gives each test its own.
+# Each test starts its search for a free display at its own number so that
+# tests started at the same moment by ctest -j do not race for one display;
+# 24-bit depth because xvfb-run's default (8 bit) has no usable GL visual.
+set(vtkdec_display_number 200)
+function (vtkdec_display_wrapper out)
+  if (VTKDEC_XVFB_RUN)
+    math(EXPR next "${vtkdec_display_number} + 7")
+    set(vtkdec_display_number "${next}" PARENT_SCOPE)
+    set("${out}" "${VTKDEC_XVFB_RUN}" -a -n "${vtkdec_display_number}"
+      -s "-screen 0 1280x1024x24" PARENT_SCOPE)
+  else ()
+    set("${out}" "" PARENT_SCOPE)
+  endif ()
+endfunction ()
+
+set(vtkdec_test_environment
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+  "VTKDEC_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  "VTKDEC_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "VTKDEC_SHARED_MESHES=${VTKDEC_SHARED_MESHES}"
+  "VTKDEC_PLUGIN=${CMAKE_BINARY_DIR}/lib/paraview-plugins/DECPlugin/DECPlugin.so"
+  "PV_PLUGIN_PATH=${CMAKE_BINARY_DIR}/lib/paraview-plugins/DECPlugin"
+  # Keep Python from writing __pycache__ into the source tree.
+  "PYTHONDONTWRITEBYTECODE=1")
+
+# --- pytest ------------------------------------------------------------------
+file(GLOB vtkdec_python_tests CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
+list(SORT vtkdec_python_tests)
+foreach (test_file IN LISTS vtkdec_python_tests)
+  get_filename_component(stem "${test_file}" NAME_WE)
+  vtkdec_display_wrapper(wrapper)
+  add_test(
+    NAME "py.${stem}"
+    COMMAND ${wrapper} "${Python3_EXECUTABLE}" -m pytest -q
+            -p no:cacheprovider "${test_file}"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  set_tests_properties("py.${stem}" PROPERTIES
+    ENVIRONMENT "${vtkdec_test_environment}"
+    LABELS "python")
+endforeach ()
+
+# --- pvpython / ParaView -----------------------------------------------------
+file(GLOB vtkdec_paraview_tests CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_*.py")
+list(SORT vtkdec_paraview_tests)
+if (vtkdec_paraview_tests AND NOT VTKDEC_PVPYTHON)
+  message(WARNING "vtkDEC: pvpython not found, the ParaView tests are not registered")
+elseif (vtkdec_paraview_tests)
+  foreach (test_file IN LISTS vtkdec_paraview_tests)
+    get_filename_component(stem "${test_file}" NAME_WE)
+    vtkdec_display_wrapper(wrapper)
+    add_test(
+      NAME "pv.${stem}"
+      COMMAND ${wrapper} "${VTKDEC_PVPYTHON}" --dr "${test_file}"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/ParaView")
+    set_tests_properties("pv.${stem}" PROPERTIES
+      ENVIRONMENT "${vtkdec_test_environment}"
+      LABELS "paraview")
+    if (stem MATCHES "^test_gui")
+      # The GUI test starts a whole paraview client; keep it alone on the machine.
+      set_tests_properties("pv.${stem}" PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+    endif ()
+  endforeach ()
+endif ()

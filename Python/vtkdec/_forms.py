@@ -1,0 +1,295 @@
+"""numpy/scipy access to the DEC operators and to forms stored on a vtkPolyData.
+
+Everything numeric here is computed by the C++ class ``vtkDECComplex``; this
+module only converts its COO triplets to ``scipy.sparse`` matrices and moves
+arrays between numpy and the polydata following the storage contract.
+
+Conventions (the same as ``vtkDECComplex.h`` and the README):
+
+* V = number of input points (isolated points included, they get zero rows),
+  E = number of edges, F = number of triangles.
+* Edges are every undirected edge once as (i, j) with i < j, oriented i -> j,
+  sorted lexicographically; the table is the 2-component field-data array
+  ``"DECEdges"``.
+* ``d0`` (E x V): row e = (i, j) has -1 at column i and +1 at column j.
+  ``d1`` (F x E): triangle (a, b, c) is [a,b] + [b,c] + [c,a], sign +1 where the
+  canonical i < j orientation agrees with the triangle's. ``d1 @ d0 == 0``.
+* Hodge stars are diagonal: ``star0`` (V x V) dual areas, ``star1`` (E x E)
+  dual/primal length ratio ((cot a + cot b) / 2 for the circumcentric dual),
+  ``star2`` (F x F) 1 / triangle area.
+* ``laplacian`` (V x V) is the weak Laplacian with the analyst's sign,
+  ``-d0.T @ star1 @ d0`` (negative semi-definite); the pointwise operator is
+  ``M^-1 L`` with a lumped mass ``M`` (``mass`` = ``star0`` of the dual type,
+  or ``mixed_mass``, Meyer et al. 2003). For u = z on the unit sphere,
+  ``M^-1 L u`` tends to -2 z.
+* Form storage: primal 0-forms are point data, primal 1-forms field data with
+  E tuples in DECEdges order, primal 2-forms cell data of the triangles. A dual
+  k-form is stored on the primal element it is dual to: dual 0-form on
+  triangles (cell data), dual 1-form on edges (field data), dual 2-form on
+  vertices (point data). Arrays carry the information keys
+  ``vtkDECComplex.FORM_DEGREE()`` and ``vtkDECComplex.FORM_IS_DUAL()``.
+* Triangle t is cell ``offset + t`` of the polydata, where ``offset`` is the
+  number of verts plus lines (they come first in vtkPolyData cell order).
+"""
+
+from collections import namedtuple
+
+import numpy as np
+import scipy.sparse
+
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+from .DECFilters import vtkDECComplex
+
+__all__ = ["Operators", "operators", "get_form", "set_form", "form_info"]
+
+#: The operators of a mesh, each a ``scipy.sparse.csr_matrix``.
+Operators = namedtuple(
+    "Operators",
+    ["d0", "d1", "star0", "star1", "star2", "laplacian", "mass", "mixed_mass"])
+
+_DUAL_TYPES = {
+    "barycentric": vtkDECComplex.Barycentric,
+    "circumcentric": vtkDECComplex.Circumcentric,
+    "incentric": vtkDECComplex.Incentric,
+}
+
+_OPERATOR_CODES = [
+    ("d0", vtkDECComplex.D0),
+    ("d1", vtkDECComplex.D1),
+    ("star0", vtkDECComplex.Star0),
+    ("star1", vtkDECComplex.Star1),
+    ("star2", vtkDECComplex.Star2),
+    ("laplacian", vtkDECComplex.Laplacian),
+    ("mass", vtkDECComplex.Mass),
+    ("mixed_mass", vtkDECComplex.MixedMass),
+]
+_TOPOLOGICAL = (vtkDECComplex.D0, vtkDECComplex.D1)
+
+
+def _polydata(obj):
+    """The vtkPolyData behind ``obj`` (accepts dataset_adapter wrappers)."""
+    obj = getattr(obj, "VTKObject", obj)
+    if not isinstance(obj, vtkPolyData):
+        raise TypeError("expected a vtkPolyData, got %s" % type(obj).__name__)
+    return obj
+
+
+def _dual_type(dual_type):
+    """Map "barycentric"/"circumcentric"/"incentric" or 0/1/2 to the enum value."""
+    if isinstance(dual_type, str):
+        key = dual_type.strip().lower()
+        if key not in _DUAL_TYPES:
+            raise ValueError("unknown dual_type %r: use one of %s or 0, 1, 2"
+                             % (dual_type, ", ".join(sorted(_DUAL_TYPES))))
+        return _DUAL_TYPES[key]
+    try:
+        value = int(dual_type)
+    except (TypeError, ValueError):
+        raise ValueError("unknown dual_type %r" % (dual_type,)) from None
+    if value not in _DUAL_TYPES.values() or value != dual_type:
+        raise ValueError("unknown dual_type %r: use 0 (barycentric), "
+                         "1 (circumcentric) or 2 (incentric)" % (dual_type,))
+    return value
+
+
+def _build_complex(polydata):
+    """A new vtkDECComplex for ``polydata``; ValueError with the reason if invalid."""
+    complex_ = vtkDECComplex()
+    if not complex_.Build(polydata):
+        raise ValueError("cannot build the DEC complex of this mesh: %s"
+                         % complex_.GetErrorMessage())
+    return complex_
+
+
+def _shared_complex(polydata):
+    """The pipeline-shared complex (cached in C++); ValueError if invalid."""
+    complex_ = vtkDECComplex.GetSharedComplex(polydata)
+    if complex_ is None:
+        _build_complex(polydata)  # raises with the reason
+        raise ValueError("cannot build the DEC complex of this mesh")
+    return complex_
+
+
+def operators(polydata, dual_type="circumcentric"):
+    """All DEC operators of a triangle mesh as ``scipy.sparse.csr_matrix``.
+
+    Parameters
+    ----------
+    polydata : vtkPolyData
+        A mesh whose polys are all triangles (verts and lines are ignored).
+    dual_type : str or int
+        ``"barycentric"`` (0), ``"circumcentric"`` (1, default) or
+        ``"incentric"`` (2): the dual used by the stars, the Laplacian and
+        ``mass``. ``d0``, ``d1`` and ``mixed_mass`` do not depend on it.
+
+    Returns
+    -------
+    Operators
+        namedtuple ``(d0, d1, star0, star1, star2, laplacian, mass,
+        mixed_mass)`` with shapes (E, V), (F, E), (V, V), (E, E), (F, F),
+        (V, V), (V, V), (V, V). See the module docstring for the conventions.
+
+    Raises
+    ------
+    ValueError
+        When the complex cannot be built (a poly that is not a triangle,
+        strips, an out-of-range point id, NaN/Inf points) or the mesh has a
+        zero-area triangle (no metric, so no Hodge star); the message names
+        the problem.
+    """
+    pd = _polydata(polydata)
+    dual = _dual_type(dual_type)
+    complex_ = _build_complex(pd)
+    if not complex_.IsMetricValid():
+        t = complex_.GetFirstDegenerateTriangle()
+        raise ValueError(
+            "triangle %d (cell %d) has zero area (%d such triangles): the Hodge "
+            "stars need a metric" % (t, t + complex_.GetTriangleCellOffset(),
+                                     complex_.GetNumberOfDegenerateTriangles()))
+    matrices = {}
+    for name, code in _OPERATOR_CODES:
+        rows, cols, vals = vtkIdTypeArray(), vtkIdTypeArray(), vtkDoubleArray()
+        if not complex_.GetOperator(code, dual, rows, cols, vals):
+            raise ValueError("vtkDECComplex.GetOperator failed for %s" % name)
+        shape = (complex_.GetOperatorRows(code), complex_.GetOperatorColumns(code))
+        if vals.GetNumberOfTuples() == 0:
+            matrices[name] = scipy.sparse.csr_matrix(shape, dtype=np.float64)
+            continue
+        matrices[name] = scipy.sparse.csr_matrix(
+            (numpy_support.vtk_to_numpy(vals).copy(),
+             (numpy_support.vtk_to_numpy(rows).copy(),
+              numpy_support.vtk_to_numpy(cols).copy())),
+            shape=shape)
+    return Operators(**matrices)
+
+
+def form_info(array):
+    """``(degree, is_dual)`` of a form array from its information keys.
+
+    ``degree`` is 0, 1 or 2 and ``is_dual`` a bool; either is ``None`` when
+    the array does not carry the key (an array no DEC filter marked).
+    """
+    array = getattr(array, "VTKObject", array)
+    if array is None:
+        raise ValueError("form_info needs an array, got None")
+    info = array.GetInformation()
+    degree = None
+    is_dual = None
+    if info.Has(vtkDECComplex.FORM_DEGREE()):
+        degree = info.Get(vtkDECComplex.FORM_DEGREE())
+    if info.Has(vtkDECComplex.FORM_IS_DUAL()):
+        is_dual = bool(info.Get(vtkDECComplex.FORM_IS_DUAL()))
+    return degree, is_dual
+
+
+def _triangle_range(pd):
+    offset = pd.GetNumberOfVerts() + pd.GetNumberOfLines()
+    return offset, offset + pd.GetNumberOfPolys()
+
+
+def get_form(polydata, name, association=None):
+    """The values of the form array ``name`` as a numpy array (a copy).
+
+    The array is looked up in point data, then field data, then cell data, or
+    only in ``association`` (``"point"``, ``"field"`` or ``"cell"``) when
+    given. For cell data only the triangle rows are returned (cells
+    ``offset .. offset + F`` where ``offset`` = verts + lines), so row t is
+    triangle t, matching the rows of ``d1`` and ``star2``. One-component
+    arrays come back 1-D, others with shape (n, components). Use
+    :func:`form_info` on the VTK array for its degree and duality.
+
+    Raises ``KeyError`` when no such array exists, ``ValueError`` when it is
+    not numeric.
+    """
+    pd = _polydata(polydata)
+    places = {
+        "point": pd.GetPointData(),
+        "field": pd.GetFieldData(),
+        "cell": pd.GetCellData(),
+    }
+    if association is None:
+        order = ["point", "field", "cell"]
+    elif association in places:
+        order = [association]
+    else:
+        raise ValueError("association must be 'point', 'field' or 'cell', got %r"
+                         % (association,))
+    for where in order:
+        abstract = places[where].GetAbstractArray(name)
+        if abstract is None:
+            continue
+        if not abstract.IsNumeric():
+            raise ValueError("array %r in %s data is not numeric" % (name, where))
+        values = numpy_support.vtk_to_numpy(abstract)
+        if where == "cell":
+            first, last = _triangle_range(pd)
+            values = values[first:last]
+        return np.array(values, copy=True)
+    raise KeyError("no array %r in %s data" % (name, "/".join(order)))
+
+
+def set_form(polydata, name, values, degree, dual=False):
+    """Store ``values`` as the k-form ``name`` on ``polydata`` and return the array.
+
+    Placement follows the contract: primal 0-form -> point data (V rows),
+    primal 1-form -> field data (E rows, DECEdges order), primal 2-form ->
+    cell data (F rows, one per triangle); a dual k-form goes where the primal
+    (2 - k)-form goes (dual 0 -> cell, dual 1 -> field, dual 2 -> point). Cell
+    arrays get 0 on the verts and lines before the triangles. The array is a
+    ``vtkDoubleArray`` marked with ``vtkDECComplex.MarkForm`` (FORM_DEGREE,
+    FORM_IS_DUAL); an existing array of the same name there is replaced. For
+    1-forms the ``"DECEdges"`` table is added to the field data if missing.
+    Point and cell forms become the active scalars (vectors for 3 components).
+
+    ``values`` has shape (n,) or (n, components).
+
+    Raises ``ValueError`` for a degree outside 0..2, a wrong number of rows or
+    non-finite values, or a mesh whose complex cannot be built.
+    """
+    pd = _polydata(polydata)
+    if degree not in (0, 1, 2):
+        raise ValueError("degree must be 0, 1 or 2, got %r" % (degree,))
+    dual = bool(dual)
+    element = (2 - degree) if dual else degree  # 0 vertex, 1 edge, 2 triangle
+    complex_ = _shared_complex(pd)
+    data = np.asarray(values, dtype=np.float64)
+    if data.ndim not in (1, 2):
+        raise ValueError("values must be 1-D or 2-D, got shape %s" % (data.shape,))
+    if not np.all(np.isfinite(data)):
+        raise ValueError("values of %r contain NaN or Inf" % name)
+    expected = [complex_.GetNumberOfVertices(), complex_.GetNumberOfEdges(),
+                complex_.GetNumberOfTriangles()][element]
+    what = ["vertices (point data)", "edges (field data, DECEdges order)",
+            "triangles (cell data)"][element]
+    if data.shape[0] != expected:
+        raise ValueError("a %s %d-form lives on %s and needs %d rows, got %d"
+                         % ("dual" if dual else "primal", degree, what,
+                            expected, data.shape[0]))
+    if element == 2:
+        first, _ = _triangle_range(pd)
+        full = np.zeros((pd.GetNumberOfCells(),) + data.shape[1:])
+        full[first:first + expected] = data
+        data = full
+    array = numpy_support.numpy_to_vtk(np.ascontiguousarray(data), deep=1,
+                                       array_type=numpy_support.get_vtk_array_type(np.float64))
+    array.SetName(name)
+    vtkDECComplex.MarkForm(array, degree, dual)
+    ncomp = array.GetNumberOfComponents()
+    if element == 1:
+        fd = pd.GetFieldData()
+        fd.RemoveArray(name)
+        fd.AddArray(array)
+        if fd.GetAbstractArray(vtkDECComplex.EdgesArrayName()) is None:
+            fd.AddArray(complex_.NewEdgesArray())
+    else:
+        attributes = pd.GetPointData() if element == 0 else pd.GetCellData()
+        attributes.RemoveArray(name)
+        attributes.AddArray(array)
+        if ncomp == 3:
+            attributes.SetActiveVectors(name)
+        else:
+            attributes.SetActiveScalars(name)
+    return array
