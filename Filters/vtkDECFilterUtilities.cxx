@@ -283,15 +283,16 @@ void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)
   }
 }
 
-vtkDECComplexPrivate::SparseMatrix Diagonal(const Eigen::VectorXd& d)
+const std::vector<double>& LumpedMass(vtkDECComplexPrivate& core, int massType)
 {
-  vtkDECComplexPrivate::SparseMatrix m(d.size(), d.size());
-  m.reserve(Eigen::VectorXi::Constant(d.size(), 1));
-  for (Eigen::Index i = 0; i < d.size(); ++i)
+  switch (massType)
   {
-    m.insert(i, i) = d[i];
+    case 0:
+      return core.VertexDualAreas(vtkDECComplex::Barycentric);
+    case 1:
+      return core.VertexDualAreas(vtkDECComplex::Circumcentric);
+    default:
+      return core.VertexMixedAreas();
   }
-  m.makeCompressed();
-  return m;
 }
 }

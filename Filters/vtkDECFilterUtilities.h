@@ -87,8 +87,11 @@ vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element w
 /// Add the DECEdges table to the output's field data unless it is there already.
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);
 
-/// A sparse diagonal matrix.
-vtkDECComplexPrivate::SparseMatrix Diagonal(const Eigen::VectorXd& d);
+/**
+ * The lumped mass (dual cell areas) of a Mass option shared by the Laplacian and
+ * heat filters: 0 barycentric, 1 circumcentric (signed Voronoi), 2 mixed (Meyer).
+ */
+const std::vector<double>& LumpedMass(vtkDECComplexPrivate& core, int massType);
 }
 
 #endif

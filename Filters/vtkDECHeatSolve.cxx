@@ -171,10 +171,7 @@ int vtkDECHeatSolve::RequestData(
 
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
-  const std::vector<double>& massValues = this->Mass == MASS_MIXED
-    ? core.VertexMixedAreas()
-    : core.VertexDualAreas(
-        this->Mass == MASS_BARYCENTRIC ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
+  const std::vector<double>& massValues = utils::LumpedMass(core, this->Mass);
   const Eigen::VectorXd mass = Eigen::Map<const Eigen::VectorXd>(massValues.data(), nv);
 
   // Free vertices are the unknowns: referenced, and not held by Dirichlet.

@@ -71,10 +71,7 @@ int vtkDECLaplacian::RequestData(
 
   if (!this->Weak)
   {
-    const std::vector<double>& mass = this->Mass == MASS_MIXED
-      ? core.VertexMixedAreas()
-      : core.VertexDualAreas(
-          this->Mass == MASS_BARYCENTRIC ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
+    const std::vector<double>& mass = utils::LumpedMass(core, this->Mass);
     vtkIdType nonPositive = 0, firstNonPositive = -1;
     for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)
     {
