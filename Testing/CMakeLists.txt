@@ -83,3 +83,10 @@ elseif (vtkdec_paraview_tests)
     endif ()
   endforeach ()
 endif ()
+
+# --- C++ ---------------------------------------------------------------------
+# A C++ consumer of DEC::Filters, as a user would link it.
+add_executable(TestDECComplexCxx Cxx/TestDECComplexCxx.cxx)
+target_link_libraries(TestDECComplexCxx PRIVATE DEC::Filters)
+add_test(NAME cxx.TestDECComplexCxx COMMAND TestDECComplexCxx)
+set_tests_properties(cxx.TestDECComplexCxx PROPERTIES LABELS "cxx")
