@@ -803,6 +803,10 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
 
 vtkDECComplex* vtkDECComplex::GetSharedComplex(vtkPolyData* mesh)
 {
+  if (!mesh || !mesh->GetPoints() || !mesh->GetPolys())
+  {
+    return nullptr; // not cacheable: nothing would keep the complex alive
+  }
   std::string error;
   vtkSmartPointer<vtkDECComplex> complex = vtkDECComplex::Acquire(mesh, error);
   // The cache keeps a reference, so the raw pointer stays valid while cached.

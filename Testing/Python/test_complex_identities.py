@@ -3,19 +3,35 @@
 References are computed here from coordinates with numpy (areas, cotangents,
 edge tables); nothing is copied from the code under test.
 """
+import os
+
 import numpy as np
 import pytest
 import scipy.sparse as sp
 
 import vtkdec
 from vtkdec import meshes
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
+DATA = os.path.join(os.environ.get("VTKDEC_SOURCE_DIR") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", ".."), "Data")
+
+
+def read_data(name):
+    """A mesh the project ships in Data/ (written by Data/generate_data.py)."""
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(DATA, name))
+    reader.Update()
+    return reader.GetOutput()
+
+
+# Closed genus 0, genus 1, with boundary (curved and flat), obtuse-heavy.
 MESHES = {
-    "sphere": lambda: meshes.icosphere(3),
-    "torus": lambda: meshes.torus(),
-    "hemisphere": lambda: meshes.hemisphere(3),
-    "disk": lambda: meshes.disk(),
-    "obtuse_grid": lambda: meshes.obtuse_grid(),
+    "sphere_ico3.vtp": lambda: read_data("sphere_ico3.vtp"),
+    "torus.vtp": lambda: read_data("torus.vtp"),
+    "hemisphere.vtp": lambda: read_data("hemisphere.vtp"),
+    "disk.vtp": lambda: read_data("disk.vtp"),
+    "obtuse_grid.vtp": lambda: read_data("obtuse_grid.vtp"),
 }
 DUAL_TYPES = ["barycentric", "circumcentric", "incentric"]
 
@@ -51,6 +67,7 @@ def cotan_stiffness(points, triangles):
 @pytest.fixture(params=sorted(MESHES))
 def mesh(request):
     pd = MESHES[request.param]()
+    assert pd.GetNumberOfPolys() > 0, request.param
     points, triangles = meshes.to_arrays(pd)
     return request.param, pd, points, triangles
 
