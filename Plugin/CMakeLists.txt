@@ -1,4 +1,15 @@
+# SPDX-License-Identifier: BSD-3-Clause
 paraview_add_plugin(DECPlugin
   VERSION "0.1"
   MODULES DEC::Filters
   SERVER_MANAGER_XML DECFilters.xml)
+
+# ParaView 5.11's paraview_client_documentation() lists an undefined variable
+# (_paraview_client_doc_xmls_list) as the DEPENDS of its documentation command,
+# so the generated help is not rebuilt when DECFilters.xml changes. Add the
+# dependency to that (same-directory) custom command.
+set(_vtkdec_plugin_doc "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/DECPlugin_doc.xslt")
+if (TARGET DECPlugin_doc)
+  add_custom_command(OUTPUT "${_vtkdec_plugin_doc}" APPEND
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/DECFilters.xml")
+endif ()
