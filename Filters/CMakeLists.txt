@@ -6,7 +6,11 @@ set(classes
   vtkDECHodgeStar
   vtkDECLaplacian
   vtkDECHeatSolve
-  vtkDECAngleDefect)
+  vtkDECAngleDefect
+  vtkDECOFFReader
+  vtkDECPrepareMesh
+  vtkDECTopology
+  vtkDECEdgeMesh)
 
 # Eigen stays in these private headers: wrapped headers never see templates.
 set(private_headers

@@ -1,8 +1,18 @@
 # SPDX-License-Identifier: BSD-3-Clause
+# One XML file per group of proxies (a file may hold several).
+set(vtkdec_plugin_xmls
+  DECFilters.xml
+  DECReaders.xml
+  DECPrepareMesh.xml
+  DECTopology.xml)
+
+list(TRANSFORM vtkdec_plugin_xmls PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/"
+  OUTPUT_VARIABLE vtkdec_plugin_xml_paths)
+
 paraview_add_plugin(DECPlugin
   VERSION "0.1"
   MODULES DEC::Filters
-  SERVER_MANAGER_XML DECFilters.xml)
+  SERVER_MANAGER_XML ${vtkdec_plugin_xmls})
 
 # ParaView 5.11's paraview_client_documentation() lists an undefined variable
 # (_paraview_client_doc_xmls_list) as the DEPENDS of its documentation command,
@@ -11,5 +21,5 @@ paraview_add_plugin(DECPlugin
 set(_vtkdec_plugin_doc "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/DECPlugin_doc.xslt")
 if (TARGET DECPlugin_doc)
   add_custom_command(OUTPUT "${_vtkdec_plugin_doc}" APPEND
-    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/DECFilters.xml")
+    DEPENDS ${vtkdec_plugin_xml_paths})
 endif ()

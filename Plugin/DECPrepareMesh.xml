@@ -1,0 +1,3 @@
+<ServerManagerConfiguration>
+  <!-- Being written (issue 3). -->
+</ServerManagerConfiguration>
