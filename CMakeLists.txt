@@ -13,6 +13,17 @@ option(VTKDEC_WRAP_PYTHON "Wrap the module for Python (package vtkdec)" ON)
 option(VTKDEC_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(BUILD_TESTING "Register the test suite with CTest" ON)
+option(VTKDEC_ENABLE_SANITIZERS
+  "Build with AddressSanitizer and UndefinedBehaviorSanitizer (see scripts/run-sanitizers.sh)" OFF)
+option(VTKDEC_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+if (VTKDEC_ENABLE_SANITIZERS)
+  # Everything we compile gets the sanitizers; VTK/ParaView themselves do not,
+  # so the runtime is preloaded when Python loads the module.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 
 # Debian 12 ships VTK only inside ParaView 5.11; building against ParaView's VTK
 # gives one set of binaries that both plain Python and pvpython can load.

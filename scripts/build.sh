@@ -2,6 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Configure (Ninja, Release, tests on) and build vtkDEC into build/ (or $VTKDEC_BUILD_DIR).
 # An existing build directory is reused: cmake only re-runs the configure step when needed.
+# Extra configure options can be given in VTKDEC_CMAKE_ARGS (used on the first configure).
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -16,6 +17,7 @@ if [[ ! -f "$build_dir/build.ninja" ]]; then
   cmake -S "$repo" -B "$build_dir" -G Ninja \
     -DCMAKE_BUILD_TYPE=Release \
     -DBUILD_TESTING=ON \
-    -DPython3_EXECUTABLE=/usr/bin/python3
+    -DPython3_EXECUTABLE=/usr/bin/python3 \
+    ${VTKDEC_CMAKE_ARGS:-}
 fi
 ninja -C "$build_dir" -j"$jobs"
