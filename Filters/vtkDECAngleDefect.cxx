@@ -34,27 +34,16 @@ void AddFieldValue(vtkPolyData* output, const char* name, ValueT value)
 int vtkDECAngleDefect::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
-  {
-    vtkErrorMacro("input and output must be vtkPolyData");
-    return 0;
-  }
-  output->ShallowCopy(input);
-  const utils::InputStatus status = utils::CheckInput(this, input);
-  if (status != utils::InputStatus::Proceed)
-  {
-    return status == utils::InputStatus::Empty ? 1 : 0;
-  }
-  std::string error;
   // Angles exist for zero-area triangles too (0, 0, pi): no metric needed.
-  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/false, error);
-  if (!complex)
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/false, /*readForm=*/false, execution);
+  if (start != utils::Start::Proceed)
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    return start == utils::Start::Finished ? 1 : 0;
   }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
   const auto& angles = core.CornerAngles();

@@ -272,27 +272,19 @@ vtkSmartPointer<vtkAbstractArray> EdgeArrayToLines(vtkAbstractArray* source, vtk
 int vtkDECDualMesh::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
-  {
-    vtkErrorMacro("input and output must be vtkPolyData");
-    return 0;
-  }
-  const utils::InputStatus status = utils::CheckInput(this, input);
-  if (status != utils::InputStatus::Proceed)
-  {
-    return status == utils::InputStatus::Empty ? 1 : 0;
-  }
   const int dualType = this->DualType;
-  std::string error;
-  auto complex =
-    utils::AcquireComplex(this, input, /*needMetric=*/dualType == vtkDECComplex::Circumcentric, error);
-  if (!complex)
+  // Circumcenters need a metric; barycenters and incenters exist on any triangle.
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(this, inputVector, outputVector,
+    /*needMetric=*/dualType == vtkDECComplex::Circumcentric, /*readForm=*/false, execution,
+    /*copyInput=*/false);
+  if (start != utils::Start::Proceed)
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    return start == utils::Start::Finished ? 1 : 0;
   }
+  vtkPolyData* input = execution.Input;
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
   Core& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
   const vtkIdType ne = core.NumberOfEdges();

@@ -22,29 +22,17 @@ vtkDECExteriorDerivative::vtkDECExteriorDerivative()
 int vtkDECExteriorDerivative::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
-  {
-    vtkErrorMacro("input and output must be vtkPolyData");
-    return 0;
-  }
-  output->ShallowCopy(input);
-  const utils::InputStatus status = utils::CheckInput(this, input);
-  if (status != utils::InputStatus::Proceed)
-  {
-    return status == utils::InputStatus::Empty ? 1 : 0;
-  }
-  std::string error;
   // d is topological: no metric needed, zero-area triangles are fine.
-  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/false, error);
-  utils::InputForm form;
-  if (!complex ||
-    !utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/false, /*readForm=*/true, execution);
+  if (start != utils::Start::Proceed)
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    return start == utils::Start::Finished ? 1 : 0;
   }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  const utils::InputForm& form = execution.Form;
   this->UpdateProgress(0.3);
   auto& core = complex->GetPrivate();
   Eigen::MatrixXd result;

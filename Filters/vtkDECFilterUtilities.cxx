@@ -2,6 +2,7 @@
 #include "vtkDECFilterUtilities.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDECComplex.h"
 #include "vtkDataObject.h"
@@ -9,9 +10,12 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -200,6 +204,50 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
   return complex;
 }
 
+Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, bool needMetric, bool readForm, Execution& execution,
+  bool copyInput)
+{
+  execution.Input = vtkPolyData::GetData(inputVector[0], 0);
+  execution.Output = vtkPolyData::GetData(outputVector, 0);
+  if (!execution.Input || !execution.Output)
+  {
+    vtkErrorWithObjectMacro(self, "input and output must be vtkPolyData");
+    return Start::Failed;
+  }
+  if (copyInput)
+  {
+    execution.Output->ShallowCopy(execution.Input);
+  }
+  const InputStatus status = CheckInput(self, execution.Input);
+  if (status != InputStatus::Proceed)
+  {
+    return status == InputStatus::Empty ? Start::Finished : Start::Failed;
+  }
+  std::string error;
+  execution.Complex = AcquireComplex(self, execution.Input, needMetric, error);
+  if (!execution.Complex ||
+    (readForm &&
+      !ReadSelectedForm(self->GetInputArrayInformation(0), execution.Input, execution.Complex,
+        execution.Form, error)))
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    return Start::Failed;
+  }
+  return Start::Proceed;
+}
+
+bool RequireElement(vtkAlgorithm* self, const InputForm& form, Element where, const char* operation)
+{
+  if (form.Where != where)
+  {
+    vtkErrorWithObjectMacro(self, << operation << ": select an array on " << ElementName(where)
+                                  << ", not one on " << ElementName(form.Where));
+    return false;
+  }
+  return true;
+}
+
 std::string DescribeMeshWarnings(vtkDECComplex* complex)
 {
   std::ostringstream msg;
@@ -294,5 +342,126 @@ const std::vector<double>& LumpedMass(vtkDECComplexPrivate& core, int massType)
     default:
       return core.VertexMixedAreas();
   }
+}
+
+vtkSmartPointer<vtkCellArray> DualEdgeLines(vtkAlgorithm* self, const vtkDECComplexPrivate& core,
+  vtkIdType centerOffset, vtkIdType midpointOffset, std::vector<vtkIdType>& extraEdges)
+{
+  const vtkIdType ne = core.NumberOfEdges();
+  vtkIdType extra = 0;
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    extra += std::max<vtkIdType>(0, core.EdgeDegree(e) - 2);
+  }
+  const vtkIdType nlines = ne + extra;
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfTuples(nlines + 1);
+  connectivity->SetNumberOfTuples(3 * ne - core.NumberOfBoundaryEdges + 2 * extra);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  vtkIdType pos = 0;
+  extraEdges.clear();
+  extraEdges.reserve(extra);
+  std::vector<vtkIdType> extraConn;
+  extraConn.reserve(2 * extra);
+  // Sign of e in triangle t: +1 where it runs i -> j.
+  auto sign = [&core](vtkIdType e, vtkIdType t) {
+    const auto& te = core.TriangleEdges[t];
+    const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
+    return core.TriangleEdgeSigns[t][k];
+  };
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    if (self && e % 131072 == 0 && e > 0 && self->CheckAbort())
+    {
+      return nullptr;
+    }
+    const vtkIdType h0 = core.EdgeTriangleOffsets[e];
+    const vtkIdType degree = core.EdgeDegree(e);
+    const vtkIdType mid = midpointOffset + e;
+    off[e] = pos;
+    if (degree == 1)
+    {
+      const vtkIdType t = core.EdgeTriangles[h0];
+      const bool forward = sign(e, t) > 0;
+      conn[pos++] = forward ? mid : centerOffset + t;
+      conn[pos++] = forward ? centerOffset + t : mid;
+      continue;
+    }
+    vtkIdType minus = -1, plus = -1;
+    for (vtkIdType h = h0; h < h0 + degree; ++h)
+    {
+      const vtkIdType t = core.EdgeTriangles[h];
+      if (sign(e, t) < 0 && minus < 0)
+      {
+        minus = h;
+      }
+      else if (sign(e, t) > 0 && plus < 0)
+      {
+        plus = h;
+      }
+    }
+    if (minus < 0 || plus < 0)
+    {
+      minus = h0;
+      plus = h0 + 1;
+    }
+    conn[pos++] = centerOffset + core.EdgeTriangles[minus];
+    conn[pos++] = mid;
+    conn[pos++] = centerOffset + core.EdgeTriangles[plus];
+    for (vtkIdType h = h0; h < h0 + degree; ++h)
+    {
+      if (h == minus || h == plus)
+      {
+        continue;
+      }
+      const vtkIdType t = core.EdgeTriangles[h];
+      const bool forward = sign(e, t) > 0;
+      extraEdges.push_back(e);
+      extraConn.push_back(forward ? mid : centerOffset + t);
+      extraConn.push_back(forward ? centerOffset + t : mid);
+    }
+  }
+  for (vtkIdType x = 0; x < extra; ++x)
+  {
+    off[ne + x] = pos + 2 * x;
+  }
+  std::copy(extraConn.begin(), extraConn.end(), conn + pos);
+  off[nlines] = pos + static_cast<vtkIdType>(extraConn.size());
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  lines->SetData(offsets, connectivity);
+  return lines;
+}
+
+vtkSmartPointer<vtkAbstractArray> EdgeArrayToCells(vtkAbstractArray* source, vtkIdType ncells,
+  int repeat, const std::vector<vtkIdType>* extraEdges)
+{
+  const vtkIdType ne = source->GetNumberOfTuples();
+  auto array = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
+  array->SetName(source->GetName());
+  array->SetNumberOfComponents(source->GetNumberOfComponents());
+  array->CopyComponentNames(source);
+  array->SetNumberOfTuples(ncells);
+  if (auto* data = vtkDataArray::SafeDownCast(array))
+  {
+    data->Fill(0.0); // for the cells no tuple is copied to
+  }
+  vtkIdType cell = 0;
+  for (int r = 0; r < repeat && cell + ne <= ncells; ++r, cell += ne)
+  {
+    array->InsertTuples(cell, ne, 0, source);
+  }
+  if (extraEdges)
+  {
+    for (std::size_t x = 0; x < extraEdges->size() && cell < ncells; ++x, ++cell)
+    {
+      array->SetTuple(cell, (*extraEdges)[x], source);
+    }
+  }
+  if (source->HasInformation())
+  {
+    array->CopyInformation(source->GetInformation(), /*deep=*/1);
+  }
+  return array;
 }
 }

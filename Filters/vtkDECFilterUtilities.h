@@ -15,10 +15,13 @@
 
 #include <string>
 
+class vtkAbstractArray;
 class vtkAlgorithm;
+class vtkCellArray;
 class vtkDataArray;
 class vtkDoubleArray;
 class vtkInformation;
+class vtkInformationVector;
 class vtkPolyData;
 class vtkDECComplex;
 
@@ -72,6 +75,36 @@ InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input);
 vtkSmartPointer<vtkDECComplex> AcquireComplex(
   vtkAlgorithm* self, vtkPolyData* input, bool needMetric, std::string& error);
 
+/// What the common start of a DEC filter's RequestData found.
+struct Execution
+{
+  vtkPolyData* Input = nullptr;
+  vtkPolyData* Output = nullptr;
+  vtkSmartPointer<vtkDECComplex> Complex;
+  InputForm Form; // the selected input array, when one was read
+};
+
+/// How a filter goes on after BeginExecution.
+enum class Start
+{
+  Proceed,  // compute
+  Finished, // nothing to compute (no triangles, warned): return 1
+  Failed,   // an error was reported: return 0
+};
+
+/**
+ * The common start of every DEC filter's RequestData: typed input and output
+ * (the output a shallow copy of the input when `copyInput`), CheckInput,
+ * AcquireComplex and, when `readForm`, the array selected with
+ * SetInputArrayToProcess(0, ...). Errors and warnings go out through `self`.
+ */
+Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, bool needMetric, bool readForm, Execution& execution,
+  bool copyInput = true);
+
+/// Error (through `self`) unless the form lives on `where`; `operation` names the filter's job.
+bool RequireElement(vtkAlgorithm* self, const InputForm& form, Element where, const char* operation);
+
 /// Warnings worth telling a user about this mesh ("" when clean).
 std::string DescribeMeshWarnings(vtkDECComplex* complex);
 
@@ -92,6 +125,33 @@ void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);
  * heat filters: 0 barycentric, 1 circumcentric (signed Voronoi), 2 mixed (Meyer).
  */
 const std::vector<double>& LumpedMass(vtkDECComplexPrivate& core, int massType);
+
+/**
+ * The dual edges as polyline cells, the convention of vtkDECDualMesh's
+ * OutputDualEdges: line e (e < E, DECEdges order) is center(t1) -> midpoint(e)
+ * -> center(t2), from the first triangle of e in which e = (i, j) runs j -> i to
+ * the first in which it runs i -> j (the first two when they all agree), and
+ * one half at a boundary edge (midpoint -> center where e runs i -> j in its
+ * triangle, center -> midpoint otherwise); on a consistently oriented mesh line
+ * e is e turned by +90 degrees about the normal. Each further triangle of a
+ * non-manifold edge adds, after the E polylines, a 2-point line between the
+ * midpoint and that triangle's center (oriented the same way as a boundary
+ * half); `extraEdges` receives the edge of each such line. Point ids: the
+ * center of triangle t is centerOffset + t, the midpoint of edge e is
+ * midpointOffset + e. Linear; checks `self`'s abort flag (nullptr: aborted).
+ */
+vtkSmartPointer<vtkCellArray> DualEdgeLines(vtkAlgorithm* self, const vtkDECComplexPrivate& core,
+  vtkIdType centerOffset, vtkIdType midpointOffset, std::vector<vtkIdType>& extraEdges);
+
+/**
+ * A cell-data copy of a field array with E tuples (a 1-form in DECEdges order):
+ * `ncells` tuples, cells r E .. (r + 1) E - 1 hold tuples 0 .. E - 1 for each r <
+ * repeat, and each later cell x (counted from repeat E) holds tuple
+ * (*extraEdges)[x], or 0 when extraEdges is null. Name, component names and
+ * information keys (the form marks) are kept.
+ */
+vtkSmartPointer<vtkAbstractArray> EdgeArrayToCells(vtkAbstractArray* source, vtkIdType ncells,
+  int repeat, const std::vector<vtkIdType>* extraEdges);
 }
 
 #endif

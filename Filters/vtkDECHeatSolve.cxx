@@ -134,40 +134,27 @@ int vtkDECHeatSolve::RequestInformation(
 int vtkDECHeatSolve::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
+  if (start != utils::Start::Proceed)
   {
-    vtkErrorMacro("input and output must be vtkPolyData");
-    return 0;
+    return start == utils::Start::Finished ? 1 : 0;
   }
-  output->ShallowCopy(input);
-  const utils::InputStatus status = utils::CheckInput(this, input);
-  if (status != utils::InputStatus::Proceed)
-  {
-    return status == utils::InputStatus::Empty ? 1 : 0;
-  }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  const utils::InputForm& form = execution.Form;
   if (!(this->DiffusionCoefficient > 0.0) || !std::isfinite(this->Time))
   {
     vtkErrorMacro("DiffusionCoefficient must be positive and Time finite (got "
       << this->DiffusionCoefficient << ", " << this->Time << ")");
     return 0;
   }
+  if (!utils::RequireElement(this, form, utils::Element::Vertex, "heat flow acts on 0-forms"))
+  {
+    return 0;
+  }
   std::string error;
-  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/true, error);
-  utils::InputForm form;
-  if (!complex ||
-    !utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  if (form.Where != utils::Element::Vertex)
-  {
-    vtkErrorMacro("heat flow acts on 0-forms: select a point-data array, not one on "
-      << utils::ElementName(form.Where));
-    return 0;
-  }
 
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
@@ -218,7 +205,7 @@ int vtkDECHeatSolve::RequestData(
                           steps, std::max(0.0, std::round(requested / dt))))
                       : 0;
     vtkInternals& last = *this->Internals;
-    if (last.LastComplex == complex.Get() && last.LastArray == form.Array &&
+    if (last.LastComplex == complex && last.LastArray == form.Array &&
       last.LastKey == key && last.LastSteps >= 0 && last.LastSteps <= steps)
     {
       u = last.LastState;

@@ -23,28 +23,16 @@ vtkDECHodgeStar::vtkDECHodgeStar()
 int vtkDECHodgeStar::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
+  if (start != utils::Start::Proceed)
   {
-    vtkErrorMacro("input and output must be vtkPolyData");
-    return 0;
+    return start == utils::Start::Finished ? 1 : 0;
   }
-  output->ShallowCopy(input);
-  const utils::InputStatus status = utils::CheckInput(this, input);
-  if (status != utils::InputStatus::Proceed)
-  {
-    return status == utils::InputStatus::Empty ? 1 : 0;
-  }
-  std::string error;
-  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/true, error);
-  utils::InputForm form;
-  if (!complex ||
-    !utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  const utils::InputForm& form = execution.Form;
   vtkInformation* info = form.Array->GetInformation();
   if (info->Has(vtkDECComplex::FORM_IS_DUAL()) &&
     (info->Get(vtkDECComplex::FORM_IS_DUAL()) != 0) != this->Inverse)

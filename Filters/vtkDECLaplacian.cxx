@@ -23,37 +23,18 @@ vtkDECLaplacian::vtkDECLaplacian()
 int vtkDECLaplacian::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
+  if (start != utils::Start::Proceed)
   {
-    vtkErrorMacro("input and output must be vtkPolyData");
-    return 0;
+    return start == utils::Start::Finished ? 1 : 0;
   }
-  output->ShallowCopy(input);
-  const utils::InputStatus status = utils::CheckInput(this, input);
-  if (status != utils::InputStatus::Proceed)
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  const utils::InputForm& form = execution.Form;
+  if (!utils::RequireElement(this, form, utils::Element::Vertex, "the Laplacian acts on 0-forms"))
   {
-    return status == utils::InputStatus::Empty ? 1 : 0;
-  }
-
-  std::string error;
-  auto complex = utils::AcquireComplex(this, input, /*needMetric=*/true, error);
-  if (!complex)
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  utils::InputForm form;
-  if (!utils::ReadSelectedForm(this->GetInputArrayInformation(0), input, complex, form, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  if (form.Where != utils::Element::Vertex)
-  {
-    vtkErrorMacro("the Laplacian acts on 0-forms: select a point-data array, not one on "
-      << utils::ElementName(form.Where));
     return 0;
   }
   this->UpdateProgress(0.2);

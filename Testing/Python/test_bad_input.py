@@ -104,7 +104,7 @@ def test_laplacian_and_heat_refuse_cell_arrays(name):
     pd = meshes.icosphere(1)
     vtkdec.set_form(pd, "c", np.ones(pd.GetNumberOfPolys()), degree=2)
     _, errors, _ = dectest.run_filter(make(name, pd, array="c", association=1))
-    assert errors and "point-data" in errors[0]
+    assert errors and "point data" in errors[0] and "0-forms" in errors[0]
 
 
 @pytest.mark.parametrize("name", ARRAY_FILTERS)
