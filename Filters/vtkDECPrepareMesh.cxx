@@ -1,4 +1,1247 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECPrepareMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDECComplex.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
 vtkStandardNewMacro(vtkDECPrepareMesh);
+
+namespace
+{
+// ---- small vector helpers ---------------------------------------------------
+inline void Sub(const double* a, const double* b, double* d)
+{
+  d[0] = a[0] - b[0];
+  d[1] = a[1] - b[1];
+  d[2] = a[2] - b[2];
+}
+inline void Cross(const double* u, const double* w, double* n)
+{
+  n[0] = u[1] * w[2] - u[2] * w[1];
+  n[1] = u[2] * w[0] - u[0] * w[2];
+  n[2] = u[0] * w[1] - u[1] * w[0];
+}
+inline double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline double Norm(const double* a)
+{
+  return std::sqrt(Dot(a, a));
+}
+inline double Distance2(const double* a, const double* b)
+{
+  double d[3];
+  Sub(a, b, d);
+  return Dot(d, d);
+}
+/// Normal (b - a) x (c - a) of triangle (a, b, c), not normalised.
+inline void TriangleNormal(const double* a, const double* b, const double* c, double* n)
+{
+  double u[3], w[3];
+  Sub(b, a, u);
+  Sub(c, a, w);
+  Cross(u, w, n);
+}
+
+/**
+ * The faces being prepared, in compressed rows: face f has corners
+ * Offsets[f] .. Offsets[f + 1] - 1. Ids holds the current point ids (after
+ * merging), Corners the input point ids the corners had in the input (for
+ * the corner texture coordinates), Source the input cell id.
+ */
+struct Faces
+{
+  std::vector<vtkIdType> Offsets{ 0 };
+  std::vector<vtkIdType> Ids;
+  std::vector<vtkIdType> Corners;
+  std::vector<vtkIdType> Source;
+  std::vector<unsigned char> IsStrip;
+  std::vector<unsigned char> Flipped;
+
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->Source.size()); }
+  vtkIdType Count(vtkIdType f) const { return this->Offsets[f + 1] - this->Offsets[f]; }
+  bool IsTriangle(vtkIdType f) const { return !this->IsStrip[f] && this->Count(f) == 3; }
+
+  void Add(vtkIdType n, const vtkIdType* ids, vtkIdType source, bool strip = false)
+  {
+    this->Ids.insert(this->Ids.end(), ids, ids + n);
+    this->Corners.insert(this->Corners.end(), ids, ids + n);
+    this->Offsets.push_back(static_cast<vtkIdType>(this->Ids.size()));
+    this->Source.push_back(source);
+    this->IsStrip.push_back(strip ? 1 : 0);
+    this->Flipped.push_back(0);
+  }
+  void AddTriangle(vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType source)
+  {
+    const vtkIdType t[3] = { a, b, c };
+    this->Add(3, t, source);
+  }
+
+  /// Keep the faces with keep[f] != 0, in order.
+  void Compact(const std::vector<unsigned char>& keep)
+  {
+    vtkIdType nf = 0, nc = 0;
+    for (vtkIdType f = 0; f < this->Size(); ++f)
+    {
+      if (!keep[f])
+      {
+        continue;
+      }
+      const vtkIdType begin = this->Offsets[f], end = this->Offsets[f + 1];
+      for (vtkIdType k = begin; k < end; ++k, ++nc)
+      {
+        this->Ids[nc] = this->Ids[k];
+        this->Corners[nc] = this->Corners[k];
+      }
+      this->Source[nf] = this->Source[f];
+      this->IsStrip[nf] = this->IsStrip[f];
+      this->Flipped[nf] = this->Flipped[f];
+      this->Offsets[nf + 1] = nc;
+      ++nf;
+    }
+    this->Offsets.resize(nf + 1);
+    this->Ids.resize(nc);
+    this->Corners.resize(nc);
+    this->Source.resize(nf);
+    this->IsStrip.resize(nf);
+    this->Flipped.resize(nf);
+  }
+};
+
+/// Splits quads and polygons into triangles (step 1).
+class Triangulator
+{
+public:
+  explicit Triangulator(const std::vector<double>& points)
+    : P(points)
+  {
+  }
+
+  vtkIdType Fallbacks = 0;
+
+  void Quad(const vtkIdType* q, vtkIdType source, Faces& faces) const
+  {
+    const double *p0 = this->X(q[0]), *p1 = this->X(q[1]), *p2 = this->X(q[2]),
+                 *p3 = this->X(q[3]);
+    double a1[3], a2[3], b1[3], b2[3];
+    TriangleNormal(p0, p1, p2, a1);
+    TriangleNormal(p0, p2, p3, a2);
+    TriangleNormal(p0, p1, p3, b1);
+    TriangleNormal(p1, p2, p3, b2);
+    // A split is "folded" when its two triangles face opposite ways: the
+    // diagonal lies outside a non-convex quad.
+    const bool validA = Dot(a1, a2) > 0.0, validB = Dot(b1, b2) > 0.0;
+    bool useA = Distance2(p0, p2) <= Distance2(p1, p3);
+    if (validA != validB)
+    {
+      useA = validA;
+    }
+    if (useA)
+    {
+      faces.AddTriangle(q[0], q[1], q[2], source);
+      faces.AddTriangle(q[0], q[2], q[3], source);
+    }
+    else
+    {
+      faces.AddTriangle(q[0], q[1], q[3], source);
+      faces.AddTriangle(q[1], q[2], q[3], source);
+    }
+  }
+
+  /**
+   * Ear clipping in the polygon's best-fit plane (the plane normal to its
+   * area vector), always clipping the ear of best shape. An ear is a convex
+   * corner whose triangle contains no other remaining corner, not even on
+   * its edges (so a corner on a straight side is never left in a zero-area
+   * triangle). Clipping a corner only changes whether its two neighbours are
+   * ears, so the whole polygon costs O(n^2). Falls back to a fan from the
+   * first corner when no ear is left (a flat polygon, one folded or
+   * self-intersecting so that no corner is an ear, or one that repeats a
+   * point).
+   * (vtkPolygon::EarCutTriangulation of VTK 9.2 is not used: it fails on
+   * some convex, planar pentagons of double-torus-3-holes.off.)
+   */
+  void Polygon(vtkIdType n, const vtkIdType* ids, vtkIdType source, Faces& faces)
+  {
+    double normal[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType i = 1; i + 1 < n; ++i)
+    {
+      double tn[3];
+      TriangleNormal(this->X(ids[0]), this->X(ids[i]), this->X(ids[i + 1]), tn);
+      normal[0] += tn[0];
+      normal[1] += tn[1];
+      normal[2] += tn[2];
+    }
+    const double length = Norm(normal);
+    bool ok = length > 0.0;
+    if (ok)
+    {
+      // 2D coordinates in the plane, counter-clockwise seen from the normal.
+      double w[3] = { normal[0] / length, normal[1] / length, normal[2] / length };
+      double u[3];
+      const double helper[3] = { std::abs(w[0]) < 0.9 ? 1.0 : 0.0, std::abs(w[0]) < 0.9 ? 0.0 : 1.0,
+        0.0 };
+      Cross(helper, w, u);
+      const double ul = Norm(u);
+      u[0] /= ul;
+      u[1] /= ul;
+      u[2] /= ul;
+      double v[3];
+      Cross(w, u, v);
+      this->Q.resize(2 * n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        double d[3];
+        Sub(this->X(ids[i]), this->X(ids[0]), d);
+        this->Q[2 * i] = Dot(d, u);
+        this->Q[2 * i + 1] = Dot(d, v);
+      }
+      this->Next.resize(n);
+      this->Prev.resize(n);
+      this->Quality.assign(n, -1.0);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        this->Next[i] = (i + 1) % n;
+        this->Prev[i] = (i + n - 1) % n;
+      }
+      this->Out.clear();
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        this->Quality[i] = this->EarQuality(i);
+      }
+      vtkIdType remaining = n;
+      bool rescanned = false;
+      while (remaining > 3)
+      {
+        vtkIdType best = -1;
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          if (this->Quality[i] > 0.0 && (best < 0 || this->Quality[i] > this->Quality[best]))
+          {
+            best = i;
+          }
+        }
+        if (best < 0 && !rescanned)
+        {
+          // Removing a corner can also unblock ears that are not its
+          // neighbours; look at every remaining corner again once.
+          rescanned = true;
+          for (vtkIdType i = 0; i < n; ++i)
+          {
+            if (this->Quality[i] != -2.0)
+            {
+              this->Quality[i] = this->EarQuality(i);
+            }
+          }
+          continue;
+        }
+        if (best < 0)
+        {
+          ok = false;
+          break;
+        }
+        rescanned = false;
+        const vtkIdType a = this->Prev[best], c = this->Next[best];
+        this->Out.push_back({ a, best, c });
+        this->Next[a] = c;
+        this->Prev[c] = a;
+        this->Quality[best] = -2.0; // removed
+        --remaining;
+        this->Quality[a] = this->EarQuality(a);
+        this->Quality[c] = this->EarQuality(c);
+      }
+      if (ok)
+      {
+        vtkIdType i = 0;
+        while (this->Quality[i] == -2.0)
+        {
+          ++i;
+        }
+        this->Out.push_back({ this->Prev[i], i, this->Next[i] });
+      }
+    }
+    if (!ok)
+    {
+      ++this->Fallbacks;
+      for (vtkIdType i = 1; i + 1 < n; ++i)
+      {
+        faces.AddTriangle(ids[0], ids[i], ids[i + 1], source);
+      }
+      return;
+    }
+    for (const auto& t : this->Out)
+    {
+      faces.AddTriangle(ids[t[0]], ids[t[1]], ids[t[2]], source);
+    }
+  }
+
+private:
+  const double* X(vtkIdType i) const { return this->P.data() + 3 * i; }
+
+  /// Twice the signed area of the 2D triangle (a, b, c).
+  double Orient(vtkIdType a, vtkIdType b, vtkIdType c) const
+  {
+    const double* q = this->Q.data();
+    return (q[2 * b] - q[2 * a]) * (q[2 * c + 1] - q[2 * a + 1]) -
+      (q[2 * b + 1] - q[2 * a + 1]) * (q[2 * c] - q[2 * a]);
+  }
+
+  /**
+   * Shape of the ear at corner i, 4 sqrt(3) A / (sum of squared edges), in
+   * (0, 1] (1: equilateral), or 0 when i is not an ear.
+   */
+  double EarQuality(vtkIdType i) const
+  {
+    const vtkIdType a = this->Prev[i], c = this->Next[i];
+    const double* q = this->Q.data();
+    auto d2 = [q](vtkIdType x, vtkIdType y) {
+      const double dx = q[2 * x] - q[2 * y], dy = q[2 * x + 1] - q[2 * y + 1];
+      return dx * dx + dy * dy;
+    };
+    const double twiceArea = this->Orient(a, i, c);
+    const double sum = d2(a, i) + d2(i, c) + d2(c, a);
+    const double longest2 = std::max({ d2(a, i), d2(i, c), d2(c, a) });
+    if (!(twiceArea > 1e-12 * longest2))
+    {
+      return 0.0; // reflex or flat corner
+    }
+    for (vtkIdType j = this->Next[c]; j != a; j = this->Next[j])
+    {
+      if (this->Orient(a, i, j) >= 0.0 && this->Orient(i, c, j) >= 0.0 &&
+        this->Orient(c, a, j) >= 0.0)
+      {
+        return 0.0; // another corner inside or on the ear
+      }
+    }
+    return 2.0 * std::sqrt(3.0) * twiceArea / sum;
+  }
+
+  const std::vector<double>& P;
+  std::vector<double> Q;
+  std::vector<vtkIdType> Next, Prev;
+  std::vector<double> Quality;
+  std::vector<std::array<vtkIdType, 3>> Out;
+};
+
+/// rep[i]: the input point i is merged into (rep[i] <= i), exact positions.
+void MergeExact(const std::vector<double>& P, vtkIdType n, std::vector<vtkIdType>& rep)
+{
+  std::vector<vtkIdType> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&P](vtkIdType a, vtkIdType b) {
+    const double *x = P.data() + 3 * a, *y = P.data() + 3 * b;
+    if (x[0] != y[0])
+      return x[0] < y[0];
+    if (x[1] != y[1])
+      return x[1] < y[1];
+    if (x[2] != y[2])
+      return x[2] < y[2];
+    return a < b;
+  });
+  for (vtkIdType k = 0; k < n;)
+  {
+    const double* x = P.data() + 3 * order[k];
+    vtkIdType m = k + 1;
+    while (m < n)
+    {
+      const double* y = P.data() + 3 * order[m];
+      if (x[0] != y[0] || x[1] != y[1] || x[2] != y[2])
+      {
+        break;
+      }
+      ++m;
+    }
+    for (vtkIdType j = k; j < m; ++j)
+    {
+      rep[order[j]] = order[k]; // the smallest id of the group
+    }
+    k = m;
+  }
+}
+
+struct BinKey
+{
+  std::int64_t I, J, K;
+  bool operator==(const BinKey& o) const { return I == o.I && J == o.J && K == o.K; }
+  bool operator<(const BinKey& o) const
+  {
+    return I != o.I ? I < o.I : (J != o.J ? J < o.J : K < o.K);
+  }
+};
+struct BinKeyHash
+{
+  std::size_t operator()(const BinKey& k) const
+  {
+    std::uint64_t h = static_cast<std::uint64_t>(k.I) * 0x9E3779B97F4A7C15ULL;
+    h ^= static_cast<std::uint64_t>(k.J) * 0xC2B2AE3D27D4EB4FULL + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(k.K) * 0x165667B19E3779F9ULL + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+/**
+ * rep[i] with a distance tolerance: points in id order; each point not yet
+ * merged becomes the representative of every unmerged point within `tol` of
+ * it. Points are binned on a grid of cells no smaller than the tolerance and
+ * about the mean point spacing of a surface (so a bin holds a few points);
+ * a neighbouring bin is searched only when the point is within the tolerance
+ * of the face they share.
+ */
+void MergeWithTolerance(const std::vector<double>& P, vtkIdType n, const double bounds[6],
+  double tol, double diagonal, std::vector<vtkIdType>& rep)
+{
+  // The bin size also keeps bin indices far from int64 overflow.
+  const double h = std::max({ tol, diagonal * std::ldexp(1.0, -50),
+    diagonal / std::sqrt(static_cast<double>(n)) });
+  // Rounding of the bin coordinates is far below this slack.
+  const double reach = tol + 1e-9 * h + 1e-12 * diagonal;
+  std::vector<BinKey> keys(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* x = P.data() + 3 * i;
+    keys[i] = { static_cast<std::int64_t>(std::floor((x[0] - bounds[0]) / h)),
+      static_cast<std::int64_t>(std::floor((x[1] - bounds[2]) / h)),
+      static_cast<std::int64_t>(std::floor((x[2] - bounds[4]) / h)) };
+  }
+  std::vector<vtkIdType> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&keys](vtkIdType a, vtkIdType b) {
+    return keys[a] == keys[b] ? a < b : keys[a] < keys[b];
+  });
+  std::unordered_map<BinKey, std::pair<vtkIdType, vtkIdType>, BinKeyHash> bins;
+  bins.reserve(static_cast<std::size_t>(n));
+  for (vtkIdType k = 0; k < n;)
+  {
+    vtkIdType m = k + 1;
+    while (m < n && keys[order[m]] == keys[order[k]])
+    {
+      ++m;
+    }
+    bins.emplace(keys[order[k]], std::make_pair(k, m));
+    k = m;
+  }
+  const double tol2 = tol * tol;
+  std::fill(rep.begin(), rep.end(), -1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (rep[i] >= 0)
+    {
+      continue;
+    }
+    rep[i] = i;
+    const double* x = P.data() + 3 * i;
+    const BinKey& key = keys[i];
+    const std::int64_t k3[3] = { key.I, key.J, key.K };
+    int lo[3], hi[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      const double offset = (x[c] - bounds[2 * c]) - static_cast<double>(k3[c]) * h;
+      lo[c] = offset <= reach ? -1 : 0;
+      hi[c] = h - offset <= reach ? 1 : 0;
+    }
+    for (int di = lo[0]; di <= hi[0]; ++di)
+    {
+      for (int dj = lo[1]; dj <= hi[1]; ++dj)
+      {
+        for (int dk = lo[2]; dk <= hi[2]; ++dk)
+        {
+          auto found = bins.find({ key.I + di, key.J + dj, key.K + dk });
+          if (found == bins.end())
+          {
+            continue;
+          }
+          for (vtkIdType k = found->second.first; k < found->second.second; ++k)
+          {
+            const vtkIdType j = order[k];
+            if (rep[j] < 0 && Distance2(x, P.data() + 3 * j) <= tol2)
+            {
+              rep[j] = i;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+/**
+ * Step 3: remove triangles that repeat a point or have zero area relative to
+ * their longest edge (2 A <= 1e-12 l_max^2, the test of
+ * vtkDECComplexPrivate::NumberOfDegenerateTriangles, same arithmetic), and
+ * polygons of fewer than three corners. Returns the number removed.
+ */
+vtkIdType RemoveDegenerate(Faces& faces, const std::vector<double>& P)
+{
+  vtkIdType removed = 0;
+  std::vector<unsigned char> keep(faces.Size(), 1);
+  for (vtkIdType f = 0; f < faces.Size(); ++f)
+  {
+    if (faces.IsStrip[f])
+    {
+      continue;
+    }
+    const vtkIdType n = faces.Count(f);
+    if (n > 3)
+    {
+      continue; // polygons kept with TriangulatePolygons off are not tested
+    }
+    bool bad = n < 3;
+    if (!bad)
+    {
+      const vtkIdType* t = faces.Ids.data() + faces.Offsets[f];
+      bad = t[0] == t[1] || t[1] == t[2] || t[2] == t[0];
+      if (!bad)
+      {
+        const double *a = P.data() + 3 * t[0], *b = P.data() + 3 * t[1],
+                     *c = P.data() + 3 * t[2];
+        double normal[3];
+        TriangleNormal(a, b, c, normal);
+        const double longest =
+          std::sqrt(std::max({ Distance2(a, b), Distance2(b, c), Distance2(c, a) }));
+        bad = !(Norm(normal) > 1e-12 * longest * longest);
+      }
+    }
+    if (bad)
+    {
+      keep[f] = 0;
+      ++removed;
+    }
+  }
+  if (removed > 0)
+  {
+    faces.Compact(keep);
+  }
+  return removed;
+}
+
+/**
+ * Step 4: remove triangles on the same point set as an earlier triangle. The
+ * triangles are bucketed by their smallest point id (a counting sort), then
+ * sorted within each bucket. Returns the number removed.
+ */
+vtkIdType RemoveDuplicates(Faces& faces, vtkIdType numPoints)
+{
+  vtkIdType removed = 0;
+  struct Key
+  {
+    vtkIdType B, C, F;
+  };
+  std::vector<vtkIdType> bucket(numPoints + 1, 0);
+  for (vtkIdType f = 0; f < faces.Size(); ++f)
+  {
+    if (faces.IsTriangle(f))
+    {
+      const vtkIdType* t = faces.Ids.data() + faces.Offsets[f];
+      ++bucket[std::min({ t[0], t[1], t[2] }) + 1];
+    }
+  }
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+  std::vector<Key> keys(bucket[numPoints]);
+  {
+    std::vector<vtkIdType> fill(bucket.begin(), bucket.end() - 1);
+    for (vtkIdType f = 0; f < faces.Size(); ++f)
+    {
+      if (faces.IsTriangle(f))
+      {
+        const vtkIdType* t = faces.Ids.data() + faces.Offsets[f];
+        std::array<vtkIdType, 3> v{ { t[0], t[1], t[2] } };
+        std::sort(v.begin(), v.end());
+        keys[fill[v[0]]++] = { v[1], v[2], f };
+      }
+    }
+  }
+  std::vector<unsigned char> keep(faces.Size(), 1);
+  for (vtkIdType a = 0; a < numPoints; ++a)
+  {
+    auto begin = keys.begin() + bucket[a], end = keys.begin() + bucket[a + 1];
+    if (end - begin < 2)
+    {
+      continue;
+    }
+    std::sort(begin, end, [](const Key& x, const Key& y) {
+      return x.B != y.B ? x.B < y.B : (x.C != y.C ? x.C < y.C : x.F < y.F);
+    });
+    for (auto k = begin + 1; k < end; ++k)
+    {
+      if (k->B == (k - 1)->B && k->C == (k - 1)->C)
+      {
+        keep[k->F] = 0;
+        ++removed;
+      }
+    }
+  }
+  if (removed > 0)
+  {
+    faces.Compact(keep);
+  }
+  return removed;
+}
+
+/**
+ * Step 5: flip faces so that the two faces of every manifold edge traverse it
+ * in opposite directions, breadth first from the lowest face of each
+ * component; components with a conflict are left as they were.
+ */
+void Orient(Faces& faces, vtkIdType numPoints, vtkIdType& flipped, vtkIdType& nonOrientable)
+{
+  const vtkIdType nf = faces.Size();
+  // Half-edges bucketed by their smaller point id (a counting sort), then
+  // sorted within each bucket by the larger id and the face.
+  struct HalfEdge
+  {
+    vtkIdType Hi, F;
+    bool Forward; // traversed from the smaller id to the larger
+  };
+  auto isOrientable = [&faces](vtkIdType f) {
+    return !faces.IsStrip[f] && faces.Count(f) >= 3;
+  };
+  std::vector<vtkIdType> bucket(numPoints + 1, 0);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    if (!isOrientable(f))
+    {
+      continue;
+    }
+    const vtkIdType n = faces.Count(f);
+    const vtkIdType* ids = faces.Ids.data() + faces.Offsets[f];
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const vtkIdType u = ids[k], v = ids[(k + 1) % n];
+      if (u != v)
+      {
+        ++bucket[std::min(u, v) + 1];
+      }
+    }
+  }
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+  std::vector<HalfEdge> halfEdges(bucket[numPoints]);
+  {
+    std::vector<vtkIdType> fill(bucket.begin(), bucket.end() - 1);
+    for (vtkIdType f = 0; f < nf; ++f)
+    {
+      if (!isOrientable(f))
+      {
+        continue;
+      }
+      const vtkIdType n = faces.Count(f);
+      const vtkIdType* ids = faces.Ids.data() + faces.Offsets[f];
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const vtkIdType u = ids[k], v = ids[(k + 1) % n];
+        if (u != v)
+        {
+          halfEdges[fill[std::min(u, v)]++] = { std::max(u, v), f, u < v };
+        }
+      }
+    }
+  }
+  // Face adjacency through manifold edges (exactly two faces), in compressed
+  // rows; Same is true when both faces traverse the edge the same way.
+  std::vector<vtkIdType> degree(nf + 1, 0);
+  std::vector<std::size_t> manifold;
+  for (vtkIdType lo = 0; lo < numPoints; ++lo)
+  {
+    const std::size_t first = bucket[lo], last = bucket[lo + 1];
+    std::sort(halfEdges.begin() + first, halfEdges.begin() + last,
+      [](const HalfEdge& a, const HalfEdge& b) { return a.Hi != b.Hi ? a.Hi < b.Hi : a.F < b.F; });
+    for (std::size_t k = first; k < last;)
+    {
+      std::size_t m = k + 1;
+      while (m < last && halfEdges[m].Hi == halfEdges[k].Hi)
+      {
+        ++m;
+      }
+      if (m - k == 2 && halfEdges[k].F != halfEdges[k + 1].F)
+      {
+        manifold.push_back(k);
+        ++degree[halfEdges[k].F + 1];
+        ++degree[halfEdges[k + 1].F + 1];
+      }
+      k = m;
+    }
+  }
+  std::partial_sum(degree.begin(), degree.end(), degree.begin());
+  std::vector<vtkIdType> neighbors(degree[nf]);
+  std::vector<unsigned char> same(degree[nf]);
+  {
+    std::vector<vtkIdType> fill(degree.begin(), degree.end() - 1);
+    for (std::size_t k : manifold)
+    {
+      const HalfEdge &a = halfEdges[k], &b = halfEdges[k + 1];
+      const unsigned char s = a.Forward == b.Forward ? 1 : 0;
+      neighbors[fill[a.F]] = b.F;
+      same[fill[a.F]++] = s;
+      neighbors[fill[b.F]] = a.F;
+      same[fill[b.F]++] = s;
+    }
+  }
+  halfEdges.clear();
+  halfEdges.shrink_to_fit();
+
+  // Breadth first from the lowest face of each component.
+  std::vector<signed char> flip(nf, -1);
+  std::vector<vtkIdType> queue;
+  queue.reserve(nf);
+  for (vtkIdType seed = 0; seed < nf; ++seed)
+  {
+    if (flip[seed] >= 0 || !isOrientable(seed))
+    {
+      continue;
+    }
+    const std::size_t first = queue.size();
+    queue.push_back(seed);
+    flip[seed] = 0;
+    bool conflict = false;
+    for (std::size_t q = first; q < queue.size(); ++q)
+    {
+      const vtkIdType f = queue[q];
+      for (vtkIdType k = degree[f]; k < degree[f + 1]; ++k)
+      {
+        const vtkIdType g = neighbors[k];
+        const signed char want = static_cast<signed char>(flip[f] ^ same[k]);
+        if (flip[g] < 0)
+        {
+          flip[g] = want;
+          queue.push_back(g);
+        }
+        else if (flip[g] != want)
+        {
+          conflict = true;
+        }
+      }
+    }
+    if (conflict)
+    {
+      ++nonOrientable;
+      for (std::size_t q = first; q < queue.size(); ++q)
+      {
+        flip[queue[q]] = 0; // left as it was
+      }
+    }
+  }
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    if (flip[f] > 0)
+    {
+      ++flipped;
+      faces.Flipped[f] = 1;
+      const vtkIdType begin = faces.Offsets[f] + 1, end = faces.Offsets[f + 1];
+      std::reverse(faces.Ids.begin() + begin, faces.Ids.begin() + end);
+      std::reverse(faces.Corners.begin() + begin, faces.Corners.begin() + end);
+    }
+  }
+}
+
+vtkIdTypeArray* AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
+{
+  vtkNew<vtkIdTypeArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  fd->AddArray(a);
+  return a;
+}
+
+/// Cell arrays whose sign follows the face orientation.
+bool DependsOnOrientation(vtkDataArray* array, vtkCellData* cd)
+{
+  if (!array)
+  {
+    return false;
+  }
+  if (array == cd->GetNormals())
+  {
+    return true;
+  }
+  vtkInformation* info = array->HasInformation() ? array->GetInformation() : nullptr;
+  return info && info->Has(vtkDECComplex::FORM_DEGREE()) &&
+    info->Get(vtkDECComplex::FORM_DEGREE()) == 2 &&
+    !(info->Has(vtkDECComplex::FORM_IS_DUAL()) && info->Get(vtkDECComplex::FORM_IS_DUAL()));
+}
+} // namespace
+
+int vtkDECPrepareMesh::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("input and output must be vtkPolyData");
+    return 0;
+  }
+  output->Initialize();
+
+  const vtkIdType numInPoints = input->GetNumberOfPoints();
+  const vtkIdType numVerts = input->GetNumberOfVerts();
+  const vtkIdType numLines = input->GetNumberOfLines();
+  const vtkIdType numPolys = input->GetNumberOfPolys();
+  const vtkIdType numStrips = input->GetNumberOfStrips();
+  vtkFieldData* outFD = output->GetFieldData();
+
+  vtkIdType triangulated = 0, merged = 0, unused = 0, degenerate = 0, duplicates = 0,
+            flipped = 0, nonOrientable = 0;
+  const vtkIdType vertsAndLines = numVerts + numLines;
+  auto writeCounts = [&](vtkIdType fallbacks) {
+    AddCount(outFD, "NumberOfTriangulatedPolygons", triangulated);
+    AddCount(outFD, "NumberOfFanTriangulationFallbacks", fallbacks);
+    AddCount(outFD, "NumberOfMergedPoints", merged);
+    AddCount(outFD, "NumberOfRemovedUnusedPoints", unused);
+    AddCount(outFD, "NumberOfRemovedDegenerateTriangles", degenerate);
+    AddCount(outFD, "NumberOfRemovedDuplicateTriangles", duplicates);
+    AddCount(outFD, "NumberOfFlippedTriangles", flipped);
+    AddCount(outFD, "NumberOfNonOrientableComponents", nonOrientable);
+    AddCount(outFD, "NumberOfRemovedVertsAndLines", vertsAndLines);
+  };
+
+  if (numPolys + numStrips == 0)
+  {
+    vtkWarningMacro("input has no polygons or triangle strips ("
+      << numInPoints << " points, " << vertsAndLines << " verts and lines); the output is empty");
+    writeCounts(0);
+    return 1;
+  }
+
+  // ---- points as doubles, checked ------------------------------------------
+  vtkPoints* inPoints = input->GetPoints();
+  std::vector<double> P(3 * static_cast<std::size_t>(numInPoints));
+  {
+    vtkIdType bad = 0, firstBad = -1;
+    for (vtkIdType i = 0; i < numInPoints; ++i)
+    {
+      double* x = P.data() + 3 * i;
+      inPoints->GetPoint(i, x);
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        if (bad++ == 0)
+        {
+          firstBad = i;
+        }
+      }
+    }
+    if (bad > 0)
+    {
+      const double* x = P.data() + 3 * firstBad;
+      vtkErrorMacro("point " << firstBad << " has a NaN or infinite coordinate (" << x[0] << ", "
+                             << x[1] << ", " << x[2] << "); " << bad
+                             << " such points in all: fix or remove them first");
+      return 0;
+    }
+  }
+  this->UpdateProgress(0.05);
+
+  // ---- step 1: faces, triangulated or not ----------------------------------
+  Faces faces;
+  faces.Ids.reserve(3 * static_cast<std::size_t>(numPolys));
+  faces.Corners.reserve(3 * static_cast<std::size_t>(numPolys));
+  faces.Source.reserve(2 * static_cast<std::size_t>(numPolys + numStrips));
+  faces.Offsets.reserve(2 * static_cast<std::size_t>(numPolys + numStrips) + 1);
+  Triangulator triangulator(P);
+  {
+    vtkIdType source = numVerts + numLines;
+    vtkIdType outOfRange = -1;
+    auto checkIds = [&](vtkIdType n, const vtkIdType* ids) {
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= numInPoints)
+        {
+          outOfRange = source;
+          return false;
+        }
+      }
+      return true;
+    };
+    auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+    for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell(), ++source)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      polys->GetCurrentCell(n, ids);
+      if (!checkIds(n, ids))
+      {
+        break;
+      }
+      if (!this->TriangulatePolygons || n <= 3)
+      {
+        faces.Add(n, ids, source);
+      }
+      else
+      {
+        ++triangulated;
+        if (n == 4)
+        {
+          triangulator.Quad(ids, source, faces);
+        }
+        else
+        {
+          triangulator.Polygon(n, ids, source, faces);
+        }
+      }
+      if ((source & 0xffff) == 0 && this->CheckAbort())
+      {
+        return 1;
+      }
+    }
+    auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+    for (strips->GoToFirstCell(); outOfRange < 0 && !strips->IsDoneWithTraversal();
+         strips->GoToNextCell(), ++source)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      strips->GetCurrentCell(n, ids);
+      if (!checkIds(n, ids))
+      {
+        break;
+      }
+      if (!this->TriangulatePolygons)
+      {
+        faces.Add(n, ids, source, /*strip=*/true);
+      }
+      else if (n < 3)
+      {
+        faces.Add(n, ids, source); // removed as degenerate by step 3
+      }
+      else
+      {
+        ++triangulated;
+        for (vtkIdType i = 0; i + 2 < n; ++i)
+        {
+          if (i % 2 == 0)
+          {
+            faces.AddTriangle(ids[i], ids[i + 1], ids[i + 2], source);
+          }
+          else
+          {
+            faces.AddTriangle(ids[i + 1], ids[i], ids[i + 2], source);
+          }
+        }
+      }
+    }
+    if (outOfRange >= 0)
+    {
+      vtkErrorMacro("cell " << outOfRange << " uses a point id out of range (the mesh has "
+                            << numInPoints << " points)");
+      return 0;
+    }
+  }
+  this->UpdateProgress(0.25);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
+  // ---- step 2: merge points -------------------------------------------------
+  std::vector<vtkIdType> rep(numInPoints);
+  std::iota(rep.begin(), rep.end(), 0);
+  if (this->MergePoints && numInPoints > 1)
+  {
+    double bounds[6];
+    inPoints->GetBounds(bounds);
+    const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    const double tol = this->Tolerance * diagonal;
+    if (tol > 0.0)
+    {
+      MergeWithTolerance(P, numInPoints, bounds, tol, diagonal, rep);
+    }
+    else
+    {
+      MergeExact(P, numInPoints, rep);
+    }
+    for (vtkIdType i = 0; i < numInPoints; ++i)
+    {
+      merged += rep[i] != i ? 1 : 0;
+    }
+    if (merged > 0)
+    {
+      for (auto& id : faces.Ids)
+      {
+        id = rep[id];
+      }
+    }
+  }
+  this->UpdateProgress(0.4);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
+  // ---- steps 3 to 5 ---------------------------------------------------------
+  if (this->RemoveDegenerateTriangles)
+  {
+    degenerate = RemoveDegenerate(faces, P);
+  }
+  this->UpdateProgress(0.5);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
+  if (this->RemoveDuplicateTriangles)
+  {
+    duplicates = RemoveDuplicates(faces, numInPoints);
+  }
+  this->UpdateProgress(0.6);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
+  if (this->OrientConsistently)
+  {
+    Orient(faces, numInPoints, flipped, nonOrientable);
+  }
+  this->UpdateProgress(0.75);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
+  // ---- step 6: unused points; the point maps --------------------------------
+  std::vector<unsigned char> used(numInPoints, 0);
+  for (vtkIdType id : faces.Ids)
+  {
+    used[id] = 1;
+  }
+  std::vector<vtkIdType> newId(numInPoints, -1);
+  vtkIdType numOutPoints = 0;
+  for (vtkIdType i = 0; i < numInPoints; ++i)
+  {
+    if (rep[i] != i)
+    {
+      continue;
+    }
+    if (this->RemoveUnusedPoints && !used[i])
+    {
+      ++unused;
+      continue;
+    }
+    newId[i] = numOutPoints++;
+  }
+
+  // ---- output ---------------------------------------------------------------
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataType(inPoints ? inPoints->GetDataType() : VTK_FLOAT);
+  outPoints->SetNumberOfPoints(numOutPoints);
+  vtkNew<vtkIdList> srcPoints, dstPoints;
+  srcPoints->SetNumberOfIds(numOutPoints);
+  dstPoints->SetNumberOfIds(numOutPoints);
+  vtkNew<vtkIdTypeArray> inputPointIds;
+  inputPointIds->SetName("DECInputPointId");
+  inputPointIds->SetNumberOfTuples(numOutPoints);
+  for (vtkIdType i = 0; i < numInPoints; ++i)
+  {
+    const vtkIdType j = newId[i];
+    if (j >= 0)
+    {
+      outPoints->GetData()->SetTuple(j, i, inPoints->GetData());
+      srcPoints->SetId(j, i);
+      dstPoints->SetId(j, j);
+      inputPointIds->SetValue(j, i);
+    }
+  }
+  output->SetPoints(outPoints);
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyAllocate(inPD, numOutPoints);
+  outPD->CopyData(inPD, srcPoints, dstPoints);
+  outPD->AddArray(inputPointIds);
+  this->UpdateProgress(0.85);
+
+  // Cells: polys first, then strips (only with TriangulatePolygons off).
+  const vtkIdType nf = faces.Size();
+  std::vector<vtkIdType> cellOrder;
+  cellOrder.reserve(nf);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (vtkIdType f = 0; f < nf; ++f)
+    {
+      if (faces.IsStrip[f] == pass)
+      {
+        cellOrder.push_back(f);
+      }
+    }
+  }
+  vtkIdType numOutPolys = 0, nonTriangles = 0;
+  vtkNew<vtkIdTypeArray> polyOffsets, polyConn, stripOffsets, stripConn;
+  polyOffsets->InsertNextValue(0);
+  stripOffsets->InsertNextValue(0);
+  polyConn->Allocate(static_cast<vtkIdType>(faces.Ids.size()));
+  for (vtkIdType f : cellOrder)
+  {
+    vtkIdTypeArray* conn = faces.IsStrip[f] ? stripConn : polyConn;
+    vtkIdTypeArray* offsets = faces.IsStrip[f] ? stripOffsets : polyOffsets;
+    for (vtkIdType k = faces.Offsets[f]; k < faces.Offsets[f + 1]; ++k)
+    {
+      conn->InsertNextValue(newId[faces.Ids[k]]);
+    }
+    offsets->InsertNextValue(conn->GetNumberOfValues());
+    numOutPolys += faces.IsStrip[f] ? 0 : 1;
+    nonTriangles += faces.IsTriangle(f) ? 0 : 1;
+  }
+  vtkNew<vtkCellArray> outPolys, outStrips;
+  outPolys->SetData(polyOffsets, polyConn);
+  output->SetPolys(outPolys);
+  if (stripOffsets->GetNumberOfValues() > 1)
+  {
+    outStrips->SetData(stripOffsets, stripConn);
+    output->SetStrips(outStrips);
+  }
+
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  vtkNew<vtkIdList> srcCells, dstCells;
+  srcCells->SetNumberOfIds(nf);
+  dstCells->SetNumberOfIds(nf);
+  vtkNew<vtkIdTypeArray> inputCellIds;
+  inputCellIds->SetName("DECInputCellId");
+  inputCellIds->SetNumberOfTuples(nf);
+  for (vtkIdType c = 0; c < nf; ++c)
+  {
+    srcCells->SetId(c, faces.Source[cellOrder[c]]);
+    dstCells->SetId(c, c);
+    inputCellIds->SetValue(c, faces.Source[cellOrder[c]]);
+  }
+  outCD->CopyAllocate(inCD, nf);
+  outCD->CopyData(inCD, srcCells, dstCells);
+  for (int a = 0; a < outCD->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = outCD->GetArray(a);
+    if (!DependsOnOrientation(array, outCD))
+    {
+      continue;
+    }
+    for (vtkIdType c = 0; c < nf; ++c)
+    {
+      if (faces.Flipped[cellOrder[c]])
+      {
+        for (int comp = 0; comp < array->GetNumberOfComponents(); ++comp)
+        {
+          array->SetComponent(c, comp, -array->GetComponent(c, comp));
+        }
+      }
+    }
+  }
+  outCD->AddArray(inputCellIds);
+  if (vtkDataArray* tcoords = inPD->GetTCoords())
+  {
+    vtkNew<vtkDoubleArray> corners;
+    corners->SetName("CornerTextureCoordinates");
+    corners->SetNumberOfComponents(6);
+    corners->SetNumberOfTuples(nf);
+    const int nc = std::min(tcoords->GetNumberOfComponents(), 2);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (vtkIdType c = 0; c < nf; ++c)
+    {
+      const vtkIdType f = cellOrder[c];
+      const bool triangle = faces.IsTriangle(f);
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int comp = 0; comp < 2; ++comp)
+        {
+          corners->SetComponent(c, 2 * k + comp,
+            triangle && comp < nc ? tcoords->GetComponent(faces.Corners[faces.Offsets[f] + k], comp)
+                                  : (triangle ? 0.0 : nan));
+        }
+      }
+    }
+    outCD->AddArray(corners);
+  }
+  this->UpdateProgress(0.95);
+
+  // Field data: the input's, less the edge table and 1-forms, plus the counts.
+  vtkFieldData* inFD = input->GetFieldData();
+  for (int a = 0; a < inFD->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = inFD->GetAbstractArray(a);
+    const char* name = array->GetName();
+    if (name && std::string(name) == vtkDECComplex::EdgesArrayName())
+    {
+      continue;
+    }
+    if (array->HasInformation() && array->GetInformation()->Has(vtkDECComplex::FORM_DEGREE()))
+    {
+      continue;
+    }
+    outFD->AddArray(array);
+  }
+  vtkNew<vtkIdTypeArray> outputPointIds;
+  outputPointIds->SetName("DECOutputPointIds");
+  outputPointIds->SetNumberOfTuples(numInPoints);
+  for (vtkIdType i = 0; i < numInPoints; ++i)
+  {
+    outputPointIds->SetValue(i, newId[rep[i]]);
+  }
+  outFD->AddArray(outputPointIds);
+  writeCounts(triangulator.Fallbacks);
+
+  // ---- one summary warning --------------------------------------------------
+  std::ostringstream msg;
+  const char* sep = "";
+  auto item = [&](vtkIdType count, const char* text) {
+    if (count > 0)
+    {
+      msg << sep << text << " " << count;
+      sep = "; ";
+    }
+  };
+  item(triangulated, "triangulated polygons and strips:");
+  item(triangulator.Fallbacks, "polygons fanned after ear clipping failed:");
+  item(merged, "merged points:");
+  item(degenerate, "removed degenerate triangles:");
+  item(duplicates, "removed duplicate triangles:");
+  item(flipped, "flipped triangles:");
+  item(unused, "removed unused points:");
+  item(vertsAndLines, "dropped verts and lines:");
+  item(nonOrientable, "non-orientable components (left as they were):");
+  item(nonTriangles, "faces that are not triangles (TriangulatePolygons is off):");
+  if (*sep)
+  {
+    vtkWarningMacro("prepared the mesh (" << numInPoints << " points, " << numPolys + numStrips
+                                          << " polygons and strips in; " << numOutPoints
+                                          << " points, " << numOutPolys << " faces out): "
+                                          << msg.str());
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECPrepareMesh::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TriangulatePolygons: " << this->TriangulatePolygons << "\n";
+  os << indent << "MergePoints: " << this->MergePoints << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "RemoveDegenerateTriangles: " << this->RemoveDegenerateTriangles << "\n";
+  os << indent << "RemoveDuplicateTriangles: " << this->RemoveDuplicateTriangles << "\n";
+  os << indent << "OrientConsistently: " << this->OrientConsistently << "\n";
+  os << indent << "RemoveUnusedPoints: " << this->RemoveUnusedPoints << "\n";
+}
