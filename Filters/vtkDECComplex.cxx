@@ -285,6 +285,9 @@ void vtkDECComplexPrivate::Reset()
   this->DegenerateCount = -1;
   this->FirstDegenerate = -1;
   this->BoundaryLoops = -1;
+  this->ComponentsCache.clear();
+  this->ComponentCount = -1;
+  this->DegenerateFlagsCache.clear();
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
@@ -318,6 +321,41 @@ vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
     this->BoundaryLoops = loops;
   }
   return this->BoundaryLoops;
+}
+
+const std::vector<vtkIdType>& vtkDECComplexPrivate::VertexComponents()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->ComponentCount < 0)
+  {
+    DisjointSets sets(this->NumberOfVertices);
+    for (const auto& edge : this->Edges)
+    {
+      sets.Union(edge[0], edge[1]);
+    }
+    // Roots are the smallest vertex of each set (Union keeps the minimum), so
+    // numbering roots in vertex order numbers components by smallest vertex.
+    auto& component = this->ComponentsCache;
+    component.assign(this->NumberOfVertices, -1);
+    vtkIdType count = 0;
+    for (vtkIdType v = 0; v < this->NumberOfVertices; ++v)
+    {
+      if (this->VertexIsReferenced[v])
+      {
+        const vtkIdType root = sets.Find(v);
+        component[v] = root == v ? count++ : component[root];
+      }
+    }
+    this->ComponentCount = count;
+  }
+  return this->ComponentsCache;
+}
+
+vtkIdType vtkDECComplexPrivate::NumberOfComponents()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  this->VertexComponents();
+  return this->ComponentCount;
 }
 
 const std::vector<double>& vtkDECComplexPrivate::EdgeLengths()
@@ -355,55 +393,52 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleAreas()
   return areas;
 }
 
+namespace
+{
+/// Fill values[3t + k] = f(u . w, |u x w|) for every corner k of every triangle t,
+/// where u and w are the two edges leaving the corner.
+template <typename Function>
+void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& values, Function f)
+{
+  values.resize(3 * core.Triangles.size());
+  vtkSMPTools::For(0, core.NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const auto& tri = core.Triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        double u[3], w[3], n[3];
+        Sub(core.Point(tri[(k + 1) % 3]), core.Point(tri[k]), u);
+        Sub(core.Point(tri[(k + 2) % 3]), core.Point(tri[k]), w);
+        Cross(u, w, n);
+        values[3 * t + k] = f(Dot(u, w), Norm(n));
+      }
+    }
+  });
+}
+}
+
 const std::vector<double>& vtkDECComplexPrivate::CornerAngles()
 {
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
-  auto& angles = this->CornerAnglesCache;
-  if (angles.size() != 3 * this->Triangles.size())
+  if (this->CornerAnglesCache.size() != 3 * this->Triangles.size())
   {
-    angles.resize(3 * this->Triangles.size());
-    vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType t = begin; t < end; ++t)
-      {
-        const auto& tri = this->Triangles[t];
-        for (int k = 0; k < 3; ++k)
-        {
-          double u[3], w[3], n[3];
-          Sub(this->Point(tri[(k + 1) % 3]), this->Point(tri[k]), u);
-          Sub(this->Point(tri[(k + 2) % 3]), this->Point(tri[k]), w);
-          Cross(u, w, n);
-          // atan2 is accurate for needles and for angles near pi.
-          angles[3 * t + k] = std::atan2(Norm(n), Dot(u, w));
-        }
-      }
-    });
+    // atan2 is accurate for needles and for angles near pi.
+    FillCornerValues(*this, this->CornerAnglesCache,
+      [](double cosine, double sine) { return std::atan2(sine, cosine); });
   }
-  return angles;
+  return this->CornerAnglesCache;
 }
 
 const std::vector<double>& vtkDECComplexPrivate::CornerCotangents()
 {
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
-  auto& cots = this->CornerCotangentsCache;
-  if (cots.size() != 3 * this->Triangles.size())
+  if (this->CornerCotangentsCache.size() != 3 * this->Triangles.size())
   {
-    cots.resize(3 * this->Triangles.size());
-    vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType t = begin; t < end; ++t)
-      {
-        const auto& tri = this->Triangles[t];
-        for (int k = 0; k < 3; ++k)
-        {
-          double u[3], w[3], n[3];
-          Sub(this->Point(tri[(k + 1) % 3]), this->Point(tri[k]), u);
-          Sub(this->Point(tri[(k + 2) % 3]), this->Point(tri[k]), w);
-          Cross(u, w, n);
-          cots[3 * t + k] = Dot(u, w) / Norm(n);
-        }
-      }
-    });
+    FillCornerValues(*this, this->CornerCotangentsCache,
+      [](double cosine, double sine) { return cosine / sine; });
   }
-  return cots;
+  return this->CornerCotangentsCache;
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfDegenerateTriangles()
@@ -436,6 +471,28 @@ vtkIdType vtkDECComplexPrivate::FirstDegenerateTriangle()
 {
   this->NumberOfDegenerateTriangles();
   return this->FirstDegenerate;
+}
+
+const std::vector<unsigned char>& vtkDECComplexPrivate::TriangleIsDegenerate()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  auto& flags = this->DegenerateFlagsCache;
+  if (flags.size() != this->Triangles.size())
+  {
+    const auto& areas = this->TriangleAreas();
+    const auto& lengths = this->EdgeLengths();
+    flags.resize(this->Triangles.size());
+    vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const auto& te = this->TriangleEdges[t];
+        const double longest = std::max({ lengths[te[0]], lengths[te[1]], lengths[te[2]] });
+        // The test of NumberOfDegenerateTriangles(), triangle by triangle.
+        flags[t] = !(2.0 * areas[t] > 1e-12 * longest * longest) ? 1 : 0;
+      }
+    });
+  }
+  return flags;
 }
 
 const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType)

@@ -64,6 +64,15 @@ public:
   /// Number of boundary loops (components of the boundary-edge graph).
   vtkIdType NumberOfBoundaryLoops();
 
+  /**
+   * Connected component of each vertex, connected through edges (so a bow-tie
+   * vertex joins its pieces), numbered 0, 1, ... in the order of their smallest
+   * vertex id; -1 for isolated points. Union-find, near-linear.
+   */
+  const std::vector<vtkIdType>& VertexComponents();
+  /// Number of connected components (isolated points are not components).
+  vtkIdType NumberOfComponents();
+
   // ---- geometry (lazy) ------------------------------------------------
   const std::vector<double>& EdgeLengths();
   const std::vector<double>& TriangleAreas();
@@ -74,6 +83,8 @@ public:
   /// Triangles whose area is zero relative to their longest edge.
   vtkIdType NumberOfDegenerateTriangles();
   vtkIdType FirstDegenerateTriangle();
+  /// Per triangle: 1 where NumberOfDegenerateTriangles() counts it (zero area).
+  const std::vector<unsigned char>& TriangleIsDegenerate();
 
   /// 3F coordinates of the dual vertex of each triangle.
   const std::vector<double>& TriangleDualPoints(int dualType);
@@ -105,6 +116,9 @@ private:
   vtkIdType DegenerateCount = -1;
   vtkIdType FirstDegenerate = -1;
   vtkIdType BoundaryLoops = -1;
+  std::vector<vtkIdType> ComponentsCache;
+  vtkIdType ComponentCount = -1;
+  std::vector<unsigned char> DegenerateFlagsCache;
 };
 
 #endif

@@ -246,26 +246,6 @@ vtkIdType WalkFan(const Core& core, const vtkIdType* vertexCorners, vtkIdType co
   complete = visited == count;
   return n;
 }
-
-/// Copy a field array with E tuples to a cell array of `lines` tuples (0 after E).
-vtkSmartPointer<vtkAbstractArray> EdgeArrayToLines(vtkAbstractArray* source, vtkIdType lines)
-{
-  auto array = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
-  array->SetName(source->GetName());
-  array->SetNumberOfComponents(source->GetNumberOfComponents());
-  array->CopyComponentNames(source);
-  array->SetNumberOfTuples(lines);
-  if (auto* data = vtkDataArray::SafeDownCast(array))
-  {
-    data->Fill(0.0);
-  }
-  array->InsertTuples(0, source->GetNumberOfTuples(), 0, source);
-  if (source->HasInformation())
-  {
-    array->CopyInformation(source->GetInformation(), /*deep=*/1);
-  }
-  return array;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -303,107 +283,16 @@ int vtkDECDualMesh::RequestData(
     // ---- one polyline per edge ---------------------------------------------
     const std::vector<vtkIdType> noCopies, noOffsets, noCorners;
     output->SetPoints(MakePoints(core, centers, noCopies));
-    vtkIdType extra = 0;
-    for (vtkIdType e = 0; e < ne; ++e)
+    // Line e = dual edge of e, then one segment per further triangle of a
+    // non-manifold edge (the convention shared with vtkDECEdgeMesh).
+    std::vector<vtkIdType> extraEdges;
+    vtkSmartPointer<vtkCellArray> lines =
+      utils::DualEdgeLines(this, core, /*centerOffset=*/0, /*midpointOffset=*/nf, extraEdges);
+    if (!lines)
     {
-      extra += std::max<vtkIdType>(0, core.EdgeDegree(e) - 2);
+      return 1; // aborted
     }
-    const vtkIdType nlines = ne + extra;
-    vtkNew<vtkIdTypeArray> offsets, connectivity;
-    offsets->SetNumberOfTuples(nlines + 1);
-    connectivity->SetNumberOfTuples(3 * ne - core.NumberOfBoundaryEdges + 2 * extra);
-    vtkIdType* off = offsets->GetPointer(0);
-    vtkIdType* conn = connectivity->GetPointer(0);
-    vtkIdType pos = 0;
-    std::vector<vtkIdType> extraOffsets; // positions of the appended 2-point lines
-    extraOffsets.reserve(extra);
-    std::vector<vtkIdType> extraConn;
-    extraConn.reserve(2 * extra);
-    for (vtkIdType e = 0; e < ne; ++e)
-    {
-      if (e % (16 * VertexBlock) == 0 && e > 0)
-      {
-        this->UpdateProgress(0.1 + 0.6 * e / ne);
-        if (this->CheckAbort())
-        {
-          return 1;
-        }
-      }
-      const vtkIdType h0 = core.EdgeTriangleOffsets[e];
-      const vtkIdType degree = core.EdgeDegree(e);
-      // Sign of e in each incident triangle: +1 where it runs i -> j.
-      auto sign = [&](vtkIdType t) {
-        const auto& te = core.TriangleEdges[t];
-        const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
-        return core.TriangleEdgeSigns[t][k];
-      };
-      off[e] = pos;
-      if (degree == 1)
-      {
-        const vtkIdType t = core.EdgeTriangles[h0];
-        if (sign(t) > 0)
-        {
-          conn[pos++] = nf + e;
-          conn[pos++] = t;
-        }
-        else
-        {
-          conn[pos++] = t;
-          conn[pos++] = nf + e;
-        }
-        continue;
-      }
-      // From the first triangle where e runs j -> i to the first where it runs i -> j.
-      vtkIdType minus = -1, plus = -1;
-      for (vtkIdType h = h0; h < h0 + degree; ++h)
-      {
-        const vtkIdType t = core.EdgeTriangles[h];
-        if (sign(t) < 0 && minus < 0)
-        {
-          minus = h;
-        }
-        else if (sign(t) > 0 && plus < 0)
-        {
-          plus = h;
-        }
-      }
-      if (minus < 0 || plus < 0)
-      {
-        minus = h0;
-        plus = h0 + 1;
-      }
-      conn[pos++] = core.EdgeTriangles[minus];
-      conn[pos++] = nf + e;
-      conn[pos++] = core.EdgeTriangles[plus];
-      for (vtkIdType h = h0; h < h0 + degree; ++h)
-      {
-        if (h == minus || h == plus)
-        {
-          continue;
-        }
-        const vtkIdType t = core.EdgeTriangles[h];
-        extraOffsets.push_back(static_cast<vtkIdType>(extraConn.size()));
-        if (sign(t) > 0)
-        {
-          extraConn.push_back(nf + e);
-          extraConn.push_back(t);
-        }
-        else
-        {
-          extraConn.push_back(t);
-          extraConn.push_back(nf + e);
-        }
-      }
-    }
-    for (vtkIdType x = 0; x < extra; ++x)
-    {
-      off[ne + x] = pos + extraOffsets[x];
-    }
-    std::copy(extraConn.begin(), extraConn.end(), conn + pos);
-    pos += static_cast<vtkIdType>(extraConn.size());
-    off[nlines] = pos;
-    vtkNew<vtkCellArray> lines;
-    lines->SetData(offsets, connectivity);
+    const vtkIdType nlines = lines->GetNumberOfCells();
     output->SetLines(lines);
     this->UpdateProgress(0.75);
 
@@ -427,7 +316,7 @@ int vtkDECDualMesh::RequestData(
       if (array && array->GetName() && array->GetNumberOfTuples() == ne &&
         std::string(array->GetName()) != vtkDECComplex::EdgesArrayName())
       {
-        outCD->AddArray(EdgeArrayToLines(array, nlines));
+        outCD->AddArray(utils::EdgeArrayToCells(array, nlines, 1, nullptr));
       }
     }
     const std::vector<double>* lengths = &core.EdgeDualLengths(dualType);

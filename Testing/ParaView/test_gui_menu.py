@@ -48,6 +48,9 @@ TIMEOUT = 300
 # it is the active source for the screenshot).
 FILTERS = [
     ("DECAngleDefect", "DEC Angle Defect"),
+    ("DECTopology", "DEC Topology"),
+    ("DECEdgeMesh", "DEC Edge Mesh"),
+    ("DECPrepareMesh", "DEC Prepare Mesh"),
     ("DECDualMesh", "DEC Dual Mesh"),
     ("DECExteriorDerivative", "DEC Exterior Derivative"),
     ("DECHodgeStar", "DEC Hodge Star"),
@@ -261,6 +264,9 @@ def main():
             problems.append("%s: input is %r, not Triangulate1" % (where, info.get("input")))
         expected = {
             "DECAngleDefect": ("point_arrays", "AngleDefect"),
+            "DECTopology": ("field_arrays", "Summary"),
+            "DECEdgeMesh": ("cell_arrays", "EdgeKind"),
+            "DECPrepareMesh": ("point_arrays", "DECInputPointId"),
             "DECDualMesh": ("cell_arrays", "DualArea"),
             "DECExteriorDerivative": ("field_arrays", "ExteriorDerivative"),
             "DECHodgeStar": ("point_arrays", "HodgeStar"),
