@@ -84,3 +84,7 @@ if (BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
 endif ()
+
+if (VTKDEC_BUILD_FUZZERS)
+  add_subdirectory(Testing/Fuzz)
+endif ()

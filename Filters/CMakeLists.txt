@@ -16,7 +16,8 @@ set(classes
 set(private_headers
   vtkDECComplexPrivate.h
   vtkDECFilterUtilities.h
-  vtkDECLinearSolver.h)
+  vtkDECLinearSolver.h
+  vtkDECParitySets.h)
 set(private_sources
   vtkDECFilterUtilities.cxx
   vtkDECLinearSolver.cxx)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECComplex.h"
 #include "vtkDECComplexPrivate.h"
+#include "vtkDECParitySets.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -73,36 +74,6 @@ struct HalfEdge
   }
 };
 
-/// Union-find over vertices, for boundary loops.
-struct DisjointSets
-{
-  std::vector<vtkIdType> Parent;
-  explicit DisjointSets(vtkIdType n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  vtkIdType Find(vtkIdType x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  bool Union(vtkIdType a, vtkIdType b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a == b)
-    {
-      return false;
-    }
-    this->Parent[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-};
 }
 
 //------------------------------------------------------------------------------
@@ -120,7 +91,7 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
   if (mesh->GetNumberOfStrips() > 0)
   {
     error = "the mesh has " + std::to_string(mesh->GetNumberOfStrips()) +
-      " triangle strips; DEC filters need triangles: apply Triangulate (vtkTriangleFilter) first";
+      " triangle strips; DEC filters need triangles: apply DECPrepareMesh or Triangulate first";
     return false;
   }
   vtkPoints* points = mesh->GetPoints();
@@ -159,7 +130,7 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
       {
         error = "cell " + std::to_string(this->CellOffset + t) + " (polygon " + std::to_string(t) +
           ") has " + std::to_string(npts) +
-          " points; DEC filters need triangles: apply Triangulate (vtkTriangleFilter) first";
+          " points; DEC filters need triangles: apply DECPrepareMesh or Triangulate first";
         return false;
       }
       for (int k = 0; k < 3; ++k)
@@ -175,7 +146,7 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
       {
         error = "triangle " + std::to_string(t) + " (cell " + std::to_string(this->CellOffset + t) +
           ") repeats a point id (" + std::to_string(ids[0]) + ", " + std::to_string(ids[1]) + ", " +
-          std::to_string(ids[2]) + "); remove collapsed triangles (Clean) first";
+          std::to_string(ids[2]) + "); remove collapsed triangles with DECPrepareMesh first";
         return false;
       }
       this->Triangles[t] = { ids[0], ids[1], ids[2] };
@@ -288,6 +259,7 @@ void vtkDECComplexPrivate::Reset()
   this->ComponentsCache.clear();
   this->ComponentCount = -1;
   this->DegenerateFlagsCache.clear();
+  this->DefectsCache.reset();
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
@@ -297,7 +269,7 @@ vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
   {
     // Components of the graph of boundary edges (a loop through a bow-tie
     // vertex counts once, as in SOURCES.md of the shared test meshes).
-    DisjointSets sets(this->NumberOfVertices);
+    vtkDECParitySets sets(this->NumberOfVertices);
     vtkIdType loops = 0;
     std::vector<unsigned char> onBoundary(this->NumberOfVertices, 0);
     for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
@@ -312,7 +284,7 @@ vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
             ++loops;
           }
         }
-        if (sets.Union(this->Edges[e][0], this->Edges[e][1]))
+        if (sets.Union(this->Edges[e][0], this->Edges[e][1], 0) == 1)
         {
           --loops;
         }
@@ -328,22 +300,26 @@ const std::vector<vtkIdType>& vtkDECComplexPrivate::VertexComponents()
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
   if (this->ComponentCount < 0)
   {
-    DisjointSets sets(this->NumberOfVertices);
+    vtkDECParitySets sets(this->NumberOfVertices);
     for (const auto& edge : this->Edges)
     {
-      sets.Union(edge[0], edge[1]);
+      sets.Union(edge[0], edge[1], 0);
     }
-    // Roots are the smallest vertex of each set (Union keeps the minimum), so
-    // numbering roots in vertex order numbers components by smallest vertex.
+    // Number components in the order of their smallest vertex.
     auto& component = this->ComponentsCache;
     component.assign(this->NumberOfVertices, -1);
+    std::vector<vtkIdType> label(this->NumberOfVertices, -1);
     vtkIdType count = 0;
     for (vtkIdType v = 0; v < this->NumberOfVertices; ++v)
     {
       if (this->VertexIsReferenced[v])
       {
-        const vtkIdType root = sets.Find(v);
-        component[v] = root == v ? count++ : component[root];
+        vtkIdType& rootLabel = label[sets.Find(v)];
+        if (rootLabel < 0)
+        {
+          rootLabel = count++;
+        }
+        component[v] = rootLabel;
       }
     }
     this->ComponentCount = count;
@@ -356,6 +332,122 @@ vtkIdType vtkDECComplexPrivate::NumberOfComponents()
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
   this->VertexComponents();
   return this->ComponentCount;
+}
+
+const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->DefectsCache)
+  {
+    return *this->DefectsCache;
+  }
+  auto defects = std::unique_ptr<Defects>(new Defects);
+  const vtkIdType nv = this->NumberOfVertices;
+  const vtkIdType nf = this->NumberOfTriangles();
+  auto cornerOf = [&](vtkIdType t, vtkIdType v) {
+    const auto& tri = this->Triangles[t];
+    return 3 * t + (tri[0] == v ? 0 : (tri[1] == v ? 1 : 2));
+  };
+  auto signOf = [&](vtkIdType t, vtkIdType e) {
+    const auto& te = this->TriangleEdges[t];
+    return this->TriangleEdgeSigns[t][te[0] == e ? 0 : (te[1] == e ? 1 : 2)];
+  };
+  // Fans: the corners of v in triangles sharing an edge at v are one fan; a
+  // vertex with more corners than joins + 1 has several fans (a bow tie).
+  // Flips: parity(t1) xor parity(t2) = (s1 == s2) across an edge with two
+  // triangles; a contradiction makes the component non-orientable.
+  vtkDECParitySets fans(3 * nf), flips(nf);
+  std::vector<vtkIdType> corners(nv, 0), joins(nv, 0);
+  for (const auto& tri : this->Triangles)
+  {
+    ++corners[tri[0]];
+    ++corners[tri[1]];
+    ++corners[tri[2]];
+  }
+  defects->EdgeHasOrientationConflict.assign(this->NumberOfEdges(), 0);
+  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  {
+    const vtkIdType h0 = this->EdgeTriangleOffsets[e];
+    const vtkIdType degree = this->EdgeDegree(e);
+    int forward = 0, backward = 0;
+    for (vtkIdType h = h0; h < h0 + degree; ++h)
+    {
+      (signOf(this->EdgeTriangles[h], e) > 0 ? forward : backward)++;
+    }
+    if (forward > 1 || backward > 1)
+    {
+      defects->EdgeHasOrientationConflict[e] = 1;
+      if (defects->OrientationConflicts++ == 0)
+      {
+        defects->FirstOrientationConflict = e;
+      }
+    }
+    const vtkIdType first = this->EdgeTriangles[h0];
+    for (vtkIdType h = h0 + 1; h < h0 + degree; ++h)
+    {
+      const vtkIdType t = this->EdgeTriangles[h];
+      for (vtkIdType v : this->Edges[e])
+      {
+        if (fans.Union(cornerOf(first, v), cornerOf(t, v), 0) == 1)
+        {
+          ++joins[v];
+        }
+      }
+    }
+    if (degree == 2)
+    {
+      const vtkIdType t = this->EdgeTriangles[h0 + 1];
+      flips.Union(first, t, signOf(first, e) == signOf(t, e) ? 1 : 0);
+    }
+  }
+  defects->VertexIsNonManifold.assign(nv, 0);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (corners[v] - joins[v] > 1)
+    {
+      defects->VertexIsNonManifold[v] = 1;
+      if (defects->NonManifoldVertices++ == 0)
+      {
+        defects->FirstNonManifoldVertex = v;
+      }
+    }
+  }
+  const std::vector<vtkIdType>& component = this->VertexComponents();
+  defects->ComponentIsOrientable.assign(this->NumberOfComponents(), 1);
+  for (vtkIdType t = 0; t < nf; ++t)
+  {
+    unsigned char& orientable = defects->ComponentIsOrientable[component[this->Triangles[t][0]]];
+    if (orientable && flips.IsOdd(t))
+    {
+      orientable = 0;
+      if (defects->NonOrientableComponents++ == 0)
+      {
+        defects->FirstNonOrientableTriangle = t;
+      }
+    }
+  }
+  // Duplicates: the same vertex set, whatever the order (sort, then compare runs).
+  std::vector<std::pair<std::array<vtkIdType, 3>, vtkIdType>> keys(nf);
+  for (vtkIdType t = 0; t < nf; ++t)
+  {
+    auto key = this->Triangles[t];
+    std::sort(key.begin(), key.end());
+    keys[t] = { key, t };
+  }
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+  for (std::size_t k = 1; k < keys.size(); ++k)
+  {
+    if (keys[k].first == keys[k - 1].first)
+    {
+      ++defects->DuplicateTriangles;
+      if (defects->FirstDuplicateTriangle < 0 || keys[k].second < defects->FirstDuplicateTriangle)
+      {
+        defects->FirstDuplicateTriangle = keys[k].second;
+      }
+    }
+  }
+  this->DefectsCache = std::move(defects);
+  return *this->DefectsCache;
 }
 
 const std::vector<double>& vtkDECComplexPrivate::EdgeLengths()

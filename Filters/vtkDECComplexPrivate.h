@@ -73,6 +73,23 @@ public:
   /// Number of connected components (isolated points are not components).
   vtkIdType NumberOfComponents();
 
+  /// What makes a mesh less than a clean oriented 2-manifold (one lazy pass).
+  struct Defects
+  {
+    vtkIdType NonManifoldVertices = 0; ///< bow ties: more than one fan of triangles
+    vtkIdType FirstNonManifoldVertex = -1;
+    vtkIdType OrientationConflicts = 0; ///< edges two triangles cross the same way
+    vtkIdType FirstOrientationConflict = -1;
+    vtkIdType NonOrientableComponents = 0; ///< no choice of orientation is consistent
+    vtkIdType FirstNonOrientableTriangle = -1;
+    vtkIdType DuplicateTriangles = 0; ///< same vertex set as another triangle
+    vtkIdType FirstDuplicateTriangle = -1;
+    std::vector<unsigned char> VertexIsNonManifold;
+    std::vector<unsigned char> EdgeHasOrientationConflict;
+    std::vector<unsigned char> ComponentIsOrientable; ///< by VertexComponents() id
+  };
+  const Defects& MeshDefects();
+
   // ---- geometry (lazy) ------------------------------------------------
   const std::vector<double>& EdgeLengths();
   const std::vector<double>& TriangleAreas();
@@ -113,6 +130,7 @@ private:
     CornerCotangentsCache, MixedAreasCache;
   std::array<std::vector<double>, 3> DualPointsCache, DualLengthsCache, DualAreasCache;
   std::unique_ptr<SparseMatrix> D0Cache, D1Cache;
+  std::unique_ptr<Defects> DefectsCache;
   vtkIdType DegenerateCount = -1;
   vtkIdType FirstDegenerate = -1;
   vtkIdType BoundaryLoops = -1;

@@ -35,6 +35,16 @@ int vtkDECExteriorDerivative::RequestData(
   const utils::InputForm& form = execution.Form;
   this->UpdateProgress(0.3);
   auto& core = complex->GetPrivate();
+  if (this->Dual && core.MeshDefects().OrientationConflicts > 0)
+  {
+    // Dual cells take their orientation from the triangles around them.
+    const vtkIdType e = core.MeshDefects().FirstOrientationConflict;
+    vtkErrorMacro("the dual derivative needs consistently oriented triangles; edge "
+      << e << " = (" << core.Edges[e][0] << ", " << core.Edges[e][1]
+      << ") is crossed twice the same way. Orient the mesh with DECPrepareMesh "
+         "(OrientConsistently) first");
+    return 0;
+  }
   Eigen::MatrixXd result;
   utils::Element where;
   int degree;

@@ -146,8 +146,8 @@ InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input)
   {
     vtkErrorWithObjectMacro(self, "the mesh has " << input->GetNumberOfStrips()
                                                   << " triangle strips; DEC filters need "
-                                                     "triangles: apply Triangulate "
-                                                     "(vtkTriangleFilter) first");
+                                                     "triangles: apply DECPrepareMesh or "
+                                                     "Triangulate first");
     return InputStatus::Invalid;
   }
   if (input->GetNumberOfPolys() == 0)
@@ -192,8 +192,8 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
     error = "triangle " + std::to_string(t) + " (cell " +
       std::to_string(t + complex->GetTriangleCellOffset()) + ") has zero area (" +
       std::to_string(complex->GetNumberOfDegenerateTriangles()) +
-      " such triangles): the Hodge star needs a metric; remove them first (Clean with a "
-      "tolerance, or Decimate)";
+      " such triangles): the Hodge star needs a metric; remove them first with "
+      "DECPrepareMesh (RemoveDegenerateTriangles)";
     return nullptr;
   }
   const std::string warnings = DescribeMeshWarnings(complex);
@@ -250,6 +250,8 @@ bool RequireElement(vtkAlgorithm* self, const InputForm& form, Element where, co
 
 std::string DescribeMeshWarnings(vtkDECComplex* complex)
 {
+  auto& core = complex->GetPrivate();
+  const vtkDECComplexPrivate::Defects& defects = core.MeshDefects();
   std::ostringstream msg;
   if (complex->GetNumberOfIsolatedVertices() > 0)
   {
@@ -258,11 +260,40 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex)
   }
   if (complex->GetNumberOfNonManifoldEdges() > 0)
   {
-    const auto& edge = complex->GetPrivate().Edges[complex->GetFirstNonManifoldEdge()];
+    const auto& edge = core.Edges[complex->GetFirstNonManifoldEdge()];
     msg << complex->GetNumberOfNonManifoldEdges()
         << " edges have more than two triangles (first: edge " << complex->GetFirstNonManifoldEdge()
         << " = (" << edge[0] << ", " << edge[1]
         << ")); operators there sum over all incident triangles. ";
+  }
+  if (defects.NonManifoldVertices > 0)
+  {
+    msg << defects.NonManifoldVertices << " vertices are non-manifold (first: vertex "
+        << defects.FirstNonManifoldVertex
+        << ", more than one fan of triangles). ";
+  }
+  if (defects.DuplicateTriangles > 0)
+  {
+    msg << defects.DuplicateTriangles << " triangles repeat the vertices of another (first: "
+        << "triangle " << defects.FirstDuplicateTriangle
+        << "); each copy counts, so areas and weights there are doubled. ";
+  }
+  if (defects.NonOrientableComponents > 0)
+  {
+    msg << defects.NonOrientableComponents << " components are not orientable (first triangle: "
+        << defects.FirstNonOrientableTriangle << "). ";
+  }
+  else if (defects.OrientationConflicts > 0)
+  {
+    const auto& edge = core.Edges[defects.FirstOrientationConflict];
+    msg << "the triangles are not consistently oriented (" << defects.OrientationConflicts
+        << " edges crossed twice the same way, first: edge " << defects.FirstOrientationConflict
+        << " = (" << edge[0] << ", " << edge[1] << ")); 2-forms follow each triangle's own "
+        << "orientation. ";
+  }
+  if (msg.tellp() > 0)
+  {
+    msg << "DECPrepareMesh repairs duplicates, orientation and unused points.";
   }
   return msg.str();
 }

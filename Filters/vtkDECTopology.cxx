@@ -4,6 +4,7 @@
 #include "vtkCellData.h"
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECParitySets.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -37,88 +38,6 @@ namespace
 namespace utils = vtkDECFilterUtilities;
 using Core = vtkDECComplexPrivate;
 
-/**
- * Union-find whose elements carry a parity bit relative to their root.
- * Union(a, b, p) records parity(a) xor parity(b) = p; a set that receives a
- * contradicting relation is marked odd. Union by size with path compression:
- * near-linear.
- */
-class ParitySets
-{
-public:
-  explicit ParitySets(vtkIdType n)
-    : Parent(n)
-    , Size(n, 1)
-    , Parity(n, 0)
-    , Odd(n, 0)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-
-  /// Root of x; `parity` is x's parity relative to it.
-  vtkIdType Find(vtkIdType x, int& parity)
-  {
-    vtkIdType root = x;
-    int p = 0;
-    while (this->Parent[root] != root)
-    {
-      p ^= this->Parity[root];
-      root = this->Parent[root];
-    }
-    // Point the whole path at the root, each node with its parity to it.
-    vtkIdType y = x;
-    int py = p;
-    while (y != root)
-    {
-      const vtkIdType next = this->Parent[y];
-      const int pnext = py ^ this->Parity[y];
-      this->Parent[y] = root;
-      this->Parity[y] = static_cast<unsigned char>(py);
-      y = next;
-      py = pnext;
-    }
-    parity = p;
-    return root;
-  }
-
-  vtkIdType Find(vtkIdType x)
-  {
-    int parity;
-    return this->Find(x, parity);
-  }
-
-  /// 1: two sets were merged; 0: already together, consistent; -1: contradiction.
-  int Union(vtkIdType a, vtkIdType b, int p)
-  {
-    int pa, pb;
-    vtkIdType ra = this->Find(a, pa);
-    vtkIdType rb = this->Find(b, pb);
-    if (ra == rb)
-    {
-      if ((pa ^ pb) == p)
-      {
-        return 0;
-      }
-      this->Odd[ra] = 1;
-      return -1;
-    }
-    if (this->Size[ra] < this->Size[rb])
-    {
-      std::swap(ra, rb);
-    }
-    this->Parent[rb] = ra;
-    this->Parity[rb] = static_cast<unsigned char>(pa ^ pb ^ p);
-    this->Size[ra] += this->Size[rb];
-    this->Odd[ra] = static_cast<unsigned char>(this->Odd[ra] | this->Odd[rb]);
-    return 1;
-  }
-
-  bool IsOdd(vtkIdType x) { return this->Odd[this->Find(x)] != 0; }
-
-private:
-  std::vector<vtkIdType> Parent, Size;
-  std::vector<unsigned char> Parity, Odd;
-};
 
 /**
  * Cotangents (and cotan weights, which are dimensionless) within this of 0
@@ -277,7 +196,7 @@ vtkIdType CycleDimension(const Core& core, vtkIdType budget)
     }
   };
   std::vector<vtkIdType> incident;
-  ParitySets patches(0);
+  vtkDECParitySets patches(0);
   while (true)
   {
     // (1) A triangle alone on an edge has weight 0 in every cycle.
@@ -293,7 +212,7 @@ vtkIdType CycleDimension(const Core& core, vtkIdType budget)
     }
     // (2) Across an edge with two triangles the weights are equal up to sign:
     // s1 c1 + s2 c2 = 0, i.e. c2 = -s1 s2 c1 (parity 1 where s1 == s2).
-    patches = ParitySets(nf);
+    patches = vtkDECParitySets(nf);
     for (vtkIdType e = 0; e < ne; ++e)
     {
       if (degree[e] == 2)
@@ -458,7 +377,7 @@ int vtkDECTopology::RequestData(
     }
   }
   {
-    ParitySets loops(nv);
+    vtkDECParitySets loops(nv);
     for (vtkIdType e = 0; e < ne; ++e)
     {
       const vtkIdType c = component[core.Edges[e][0]];
@@ -481,60 +400,27 @@ int vtkDECTopology::RequestData(
   }
 
   // ---- valence and fans ------------------------------------------------------
-  std::vector<vtkIdType> valence(nv, 0), corners(nv, 0), joins(nv, 0);
+  std::vector<vtkIdType> valence(nv, 0);
   for (const auto& edge : core.Edges)
   {
     ++valence[edge[0]];
     ++valence[edge[1]];
   }
-  for (const auto& tri : core.Triangles)
-  {
-    ++corners[tri[0]];
-    ++corners[tri[1]];
-    ++corners[tri[2]];
-  }
+  const vtkDECComplexPrivate::Defects& defects = core.MeshDefects();
   std::vector<unsigned char> onNonManifoldEdge(nv, 0);
+  for (vtkIdType e = 0; e < ne; ++e)
   {
-    // Corners 3t + k; the corners of v in two triangles sharing an edge at v are in one fan.
-    ParitySets fans(3 * nf);
-    for (vtkIdType e = 0; e < ne; ++e)
+    if (core.EdgeDegree(e) > 2)
     {
-      const vtkIdType h0 = core.EdgeTriangleOffsets[e];
-      const vtkIdType degree = core.EdgeDegree(e);
-      if (degree > 2)
-      {
-        onNonManifoldEdge[core.Edges[e][0]] = onNonManifoldEdge[core.Edges[e][1]] = 1;
-      }
-      if (degree < 2)
-      {
-        continue;
-      }
-      auto cornerOf = [&](vtkIdType t, vtkIdType v) {
-        const auto& tri = core.Triangles[t];
-        return 3 * t + (tri[0] == v ? 0 : (tri[1] == v ? 1 : 2));
-      };
-      const vtkIdType first = core.EdgeTriangles[h0];
-      for (vtkIdType h = h0 + 1; h < h0 + degree; ++h)
-      {
-        const vtkIdType t = core.EdgeTriangles[h];
-        for (vtkIdType v : core.Edges[e])
-        {
-          if (fans.Union(cornerOf(first, v), cornerOf(t, v), 0) == 1)
-          {
-            ++joins[v];
-          }
-        }
-      }
+      onNonManifoldEdge[core.Edges[e][0]] = onNonManifoldEdge[core.Edges[e][1]] = 1;
     }
   }
-  vtkIdType bowTies = 0, firstBowTie = -1, nonManifoldVertices = 0;
+  const vtkIdType bowTies = defects.NonManifoldVertices;
+  const vtkIdType firstBowTie = defects.FirstNonManifoldVertex;
+  vtkIdType nonManifoldVertices = 0;
   for (vtkIdType v = 0; v < nv; ++v)
   {
-    if (corners[v] - joins[v] > 1 && bowTies++ == 0)
-    {
-      firstBowTie = v;
-    }
-    if (corners[v] - joins[v] > 1 || onNonManifoldEdge[v])
+    if (defects.VertexIsNonManifold[v] || onNonManifoldEdge[v])
     {
       ++nonManifoldVertices;
     }
@@ -545,37 +431,21 @@ int vtkDECTopology::RequestData(
     return 1;
   }
 
-  // ---- orientation -------------------------------------------------------------
-  std::vector<unsigned char> compOrientable(ncomp, 1);
-  std::vector<unsigned char> edgeConflict(ne, 0);
+  // ---- orientation (from the core's defect pass) -------------------------------
+  const std::vector<unsigned char>& compOrientable = defects.ComponentIsOrientable;
+  const std::vector<unsigned char>& edgeConflict = defects.EdgeHasOrientationConflict;
   vtkIdType conflicts = 0;
+  for (vtkIdType e = 0; e < ne; ++e)
   {
-    // Flip bits f: an edge with two triangles is crossed both ways after the
-    // flips when f1 xor f2 = (s1 == s2).
-    ParitySets flips(nf);
-    for (vtkIdType e = 0; e < ne; ++e)
+    // Counted per extra same-direction crossing, as SOURCES.md counts directed duplicates.
+    if (edgeConflict[e])
     {
-      const vtkIdType h0 = core.EdgeTriangleOffsets[e];
-      const vtkIdType degree = core.EdgeDegree(e);
       int forward = 0, backward = 0;
-      for (vtkIdType h = h0; h < h0 + degree; ++h)
+      for (vtkIdType h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)
       {
         (EdgeSign(core, core.EdgeTriangles[h], e) > 0 ? forward : backward)++;
       }
       conflicts += (forward > 1 ? 1 : 0) + (backward > 1 ? 1 : 0);
-      edgeConflict[e] = forward > 1 || backward > 1 ? 1 : 0;
-      if (degree == 2)
-      {
-        const vtkIdType t1 = core.EdgeTriangles[h0], t2 = core.EdgeTriangles[h0 + 1];
-        flips.Union(t1, t2, EdgeSign(core, t1, e) == EdgeSign(core, t2, e) ? 1 : 0);
-      }
-    }
-    for (vtkIdType t = 0; t < nf; ++t)
-    {
-      if (flips.IsOdd(t))
-      {
-        compOrientable[component[core.Triangles[t][0]]] = 0;
-      }
     }
   }
   const bool orientable =
@@ -768,7 +638,7 @@ int vtkDECTopology::RequestData(
     regularArray->SetValue(
       v, core.VertexIsReferenced[v] && valence[v] == (boundary ? 4 : 6) ? 1 : 0);
     boundaryArray->SetValue(v, boundary ? 1 : 0);
-    nonManifoldArray->SetValue(v, corners[v] - joins[v] > 1 || onNonManifoldEdge[v] ? 1 : 0);
+    nonManifoldArray->SetValue(v, defects.VertexIsNonManifold[v] || onNonManifoldEdge[v] ? 1 : 0);
     pointComponent->SetValue(v, static_cast<int>(component[v]));
   }
   vtkPointData* pd = output->GetPointData();

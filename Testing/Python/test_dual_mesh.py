@@ -384,7 +384,10 @@ def test_inconsistent_orientation_still_gives_whole_dual_cells():
     flipped = T.copy()
     flipped[::3] = flipped[::3, ::-1]
     out, messages, status = run(meshes.from_arrays(P, flipped), BARYCENTRIC)
-    assert status == 1 and not messages.warnings
+    # The mesh policy reports the inconsistent orientation; the cells are still whole.
+    assert status == 1
+    assert [w for w in messages.warnings if "not consistently oriented" in w] == messages.warnings
+    assert len(messages.warnings) == 1
     Q = points_of(out)
     F = len(T)
     vt = vertex_triangles(T, len(P))
@@ -510,8 +513,10 @@ def test_bow_tie_vertex_warns_and_keeps_one_fan():
     out, messages, status = run(meshes.from_arrays(P, T), BARYCENTRIC)
     assert status == 1
     assert out.GetNumberOfCells() == len(P)
-    assert len(messages.warnings) == 1
-    assert "1 vertices (first: 0)" in messages.warnings[0]
+    # The core's mesh warning names the bow tie; the filter says what it does with it.
+    specific = [w for w in messages.warnings if "1 vertices (first: 0)" in w]
+    assert len(specific) == 1 and "one fan only" in specific[0]
+    assert any("vertex 0" in w and "more than one fan" in w for w in messages.warnings)
     poly = cells(out.GetPolys())[0]
     assert len([i for i in poly if i < len(T)]) == 1
     Q = points_of(out)
