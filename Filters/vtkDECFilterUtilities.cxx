@@ -362,17 +362,23 @@ void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)
   }
 }
 
-const std::vector<double>& LumpedMass(vtkDECComplexPrivate& core, int massType)
+bool BuildLaplaceSystem(
+  vtkDECComplexPrivate& core, const LaplaceOptions& options, LaplaceSystem& system, std::string& error)
 {
-  switch (massType)
+  if (options.Formulation < 0 || options.Formulation > 1 || options.Mass < 0 || options.Mass > 2)
   {
-    case 0:
-      return core.VertexDualAreas(vtkDECComplex::Barycentric);
-    case 1:
-      return core.VertexDualAreas(vtkDECComplex::Circumcentric);
-    default:
-      return core.VertexMixedAreas();
+    error = "unknown Laplacian formulation or mass";
+    return false;
   }
+  const int starType =
+    options.Formulation == 0 ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;
+  system.Stiffness = core.Stiffness(core.Star1(starType));
+  const std::vector<double>& mass = options.Mass == 2
+    ? core.VertexMixedAreas()
+    : core.VertexDualAreas(
+        options.Mass == 0 ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
+  system.Mass = Eigen::Map<const Eigen::VectorXd>(mass.data(), static_cast<Eigen::Index>(mass.size()));
+  return true;
 }
 
 vtkSmartPointer<vtkCellArray> DualEdgeLines(vtkAlgorithm* self, const vtkDECComplexPrivate& core,

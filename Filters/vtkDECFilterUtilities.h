@@ -120,11 +120,27 @@ vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element w
 /// Add the DECEdges table to the output's field data unless it is there already.
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);
 
+/// Options of the Laplace-Beltrami operator (the filters' Formulation and Mass values).
+struct LaplaceOptions
+{
+  int Formulation = 0; ///< 0 cotan (circumcentric *1), 1 barycentric DEC (*1 from barycentric duals)
+  int Mass = 2;        ///< 0 barycentric, 1 circumcentric (signed Voronoi), 2 mixed (Meyer)
+};
+
 /**
- * The lumped mass (dual cell areas) of a Mass option shared by the Laplacian and
- * heat filters: 0 barycentric, 1 circumcentric (signed Voronoi), 2 mixed (Meyer).
+ * The pieces of Delta = -M^-1 K shared by the Laplacian, heat, Poisson and
+ * geodesic filters: the stiffness K = d0^T *1 d0 (V x V, symmetric, K 1 = 0) and
+ * the lumped mass M (V values; 0 at isolated points).
  */
-const std::vector<double>& LumpedMass(vtkDECComplexPrivate& core, int massType);
+struct LaplaceSystem
+{
+  vtkDECComplexPrivate::SparseMatrix Stiffness;
+  Eigen::VectorXd Mass;
+};
+
+/// Build K and M for these options; false with `error` when it cannot.
+bool BuildLaplaceSystem(
+  vtkDECComplexPrivate& core, const LaplaceOptions& options, LaplaceSystem& system, std::string& error);
 
 /**
  * The dual edges as polyline cells, the convention of vtkDECDualMesh's

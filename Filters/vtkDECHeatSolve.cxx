@@ -158,8 +158,15 @@ int vtkDECHeatSolve::RequestData(
 
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
-  const std::vector<double>& massValues = utils::LumpedMass(core, this->Mass);
-  const Eigen::VectorXd mass = Eigen::Map<const Eigen::VectorXd>(massValues.data(), nv);
+  utils::LaplaceOptions options;
+  options.Mass = this->Mass;
+  utils::LaplaceSystem system;
+  if (!utils::BuildLaplaceSystem(core, options, system, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const Eigen::VectorXd& mass = system.Mass;
 
   // Free vertices are the unknowns: referenced, and not held by Dirichlet.
   bool dirichlet = this->BoundaryCondition == DIRICHLET;
@@ -215,7 +222,7 @@ int vtkDECHeatSolve::RequestData(
   std::string solverName = "none (explicit)";
   if (steps > firstStep && numberOfFree > 0)
   {
-    const SparseMatrix stiffness = core.Stiffness(core.Star1(vtkDECComplex::Circumcentric));
+    const SparseMatrix& stiffness = system.Stiffness;
     // Boundary values enter the free rows through K u; they never change.
     Eigen::MatrixXd held = u;
     for (vtkIdType v = 0; v < nv; ++v)

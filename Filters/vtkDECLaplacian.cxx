@@ -40,19 +40,26 @@ int vtkDECLaplacian::RequestData(
   this->UpdateProgress(0.2);
 
   auto& core = complex->GetPrivate();
-  const int starType =
-    this->Formulation == COTAN ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;
-  const vtkDECComplexPrivate::SparseMatrix stiffness = core.Stiffness(core.Star1(starType));
+  utils::LaplaceOptions options;
+  options.Formulation = this->Formulation;
+  options.Mass = this->Mass;
+  utils::LaplaceSystem system;
+  std::string error;
+  if (!utils::BuildLaplaceSystem(core, options, system, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
   if (this->CheckAbort())
   {
     return 1;
   }
   this->UpdateProgress(0.6);
-  Eigen::MatrixXd result = -(stiffness * form.Values);
+  Eigen::MatrixXd result = -(system.Stiffness * form.Values);
 
   if (!this->Weak)
   {
-    const std::vector<double>& mass = utils::LumpedMass(core, this->Mass);
+    const Eigen::VectorXd& mass = system.Mass;
     vtkIdType nonPositive = 0, firstNonPositive = -1;
     for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)
     {

@@ -90,3 +90,21 @@ add_executable(TestDECComplexCxx Cxx/TestDECComplexCxx.cxx)
 target_link_libraries(TestDECComplexCxx PRIVATE DEC::Filters)
 add_test(NAME cxx.TestDECComplexCxx COMMAND TestDECComplexCxx)
 set_tests_properties(cxx.TestDECComplexCxx PROPERTIES LABELS "cxx")
+
+# --- fuzzing -------------------------------------------------------------------
+# Builds the libFuzzer targets with clang in build-fuzz/ (once) and runs each for
+# a bounded time on the seed corpus; a crash fails the test and leaves its input
+# in build-fuzz/crashes/. Longer runs by hand: see scripts/run-fuzzers.sh.
+find_program(VTKDEC_CLANGXX clang++)
+mark_as_advanced(VTKDEC_CLANGXX)
+set(VTKDEC_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzzer runs in the fuzz.bounded test")
+if (VTKDEC_CLANGXX)
+  add_test(NAME fuzz.bounded COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/run-fuzzers.sh"
+    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(fuzz.bounded PROPERTIES
+    ENVIRONMENT "VTKDEC_FUZZ_SECONDS=${VTKDEC_FUZZ_SECONDS};VTKDEC_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz"
+    TIMEOUT 1800
+    LABELS "fuzz")
+else ()
+  message(WARNING "vtkDEC: clang++ not found, the bounded fuzz test is not registered")
+endif ()

@@ -4,6 +4,7 @@
 // arrays (wrong lengths, NaN) through the core and every DEC filter. A filter
 // may refuse the input; it must never crash, hang or read out of bounds.
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDECAngleDefect.h"
 #include "vtkDECComplex.h"
 #include "vtkDECDualMesh.h"
