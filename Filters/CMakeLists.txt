@@ -10,7 +10,17 @@ set(classes
   vtkDECOFFReader
   vtkDECPrepareMesh
   vtkDECTopology
-  vtkDECEdgeMesh)
+  vtkDECEdgeMesh
+  vtkDECDeRham
+  vtkDECSharp
+  vtkDECFlat
+  vtkDECGradient
+  vtkDECDivergence
+  vtkDECCurl
+  vtkDECPoissonSolve
+  vtkDECHodgeDecomposition
+  vtkDECCurvature
+  vtkDECGeodesicDistance)
 
 # Eigen stays in these private headers: wrapped headers never see templates.
 set(private_headers

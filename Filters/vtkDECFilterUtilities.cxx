@@ -370,6 +370,11 @@ bool BuildLaplaceSystem(
     error = "unknown Laplacian formulation or mass";
     return false;
   }
+  if (options.IntrinsicDelaunay)
+  {
+    error = "the intrinsic Delaunay Laplacian is not built yet";
+    return false;
+  }
   const int starType =
     options.Formulation == 0 ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;
   system.Stiffness = core.Stiffness(core.Star1(starType));

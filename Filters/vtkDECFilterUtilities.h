@@ -125,6 +125,7 @@ struct LaplaceOptions
 {
   int Formulation = 0; ///< 0 cotan (circumcentric *1), 1 barycentric DEC (*1 from barycentric duals)
   int Mass = 2;        ///< 0 barycentric, 1 circumcentric (signed Voronoi), 2 mixed (Meyer)
+  bool IntrinsicDelaunay = false; ///< cotan weights of the intrinsic Delaunay triangulation
 };
 
 /**
@@ -136,6 +137,7 @@ struct LaplaceSystem
 {
   vtkDECComplexPrivate::SparseMatrix Stiffness;
   Eigen::VectorXd Mass;
+  vtkIdType Flips = 0; ///< edge flips done for IntrinsicDelaunay
 };
 
 /// Build K and M for these options; false with `error` when it cannot.

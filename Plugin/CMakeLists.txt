@@ -4,7 +4,12 @@ set(vtkdec_plugin_xmls
   DECFilters.xml
   DECReaders.xml
   DECPrepareMesh.xml
-  DECTopology.xml)
+  DECTopology.xml
+  DECForms.xml
+  DECVectorCalculus.xml
+  DECSolvers.xml
+  DECCurvature.xml
+  DECGeodesics.xml)
 
 list(TRANSFORM vtkdec_plugin_xmls PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/"
   OUTPUT_VARIABLE vtkdec_plugin_xml_paths)

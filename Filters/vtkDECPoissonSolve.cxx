@@ -1,0 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECPoissonSolve.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkDECPoissonSolve);

@@ -1,0 +1,3 @@
+<ServerManagerConfiguration>
+  <!-- Being written (issue 4). -->
+</ServerManagerConfiguration>
