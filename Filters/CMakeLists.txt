@@ -8,6 +8,7 @@ set(classes
   vtkDECHeatSolve
   vtkDECAngleDefect
   vtkDECOFFReader
+  vtkDECPLYReader
   vtkDECPrepareMesh
   vtkDECTopology
   vtkDECEdgeMesh

@@ -46,5 +46,39 @@
       </Hints>
     </SourceProxy>
 
+    <!-- ================================================================== -->
+    <SourceProxy name="DECPLYReader"
+                 class="vtkDECPLYReader"
+                 label="DEC PLY Reader">
+      <Documentation long_help="Read PLY meshes (.ply) including triangle strips (tristrips elements), which VTK's own PLY reader ignores."
+                     short_help="Read PLY meshes, strips included.">
+        Reads Stanford PLY files (ASCII or binary) like ParaView's PLY reader:
+        vertices with their colours, normals and texture coordinates, and
+        faces as polygons. In addition it reads "tristrips" elements
+        (property vertex_indices, -1 starting a new strip), which VTK 9.2's
+        reader silently drops, and appends their triangles to the polygons
+        with the strip's alternating orientation; the degenerate triangles
+        that strips use to turn are dropped. The field array
+        "DECNumberOfStripTriangles" counts them. Strip triangles get 0 in the
+        faces' cell arrays. An index out of range is an error naming the
+        strip. Polygons are not triangulated: use DEC Prepare Mesh before the
+        DEC filters when the file has quads or larger faces.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            animateable="0"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>
+          The PLY file to read (usually ending in .ply).
+        </Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="ply"
+                       file_description="PLY meshes with triangle strips (DEC)" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -27,6 +27,10 @@ run takes longer than ``--slow`` seconds is run once):
 * Heat solve: ``vtkDECHeatSolve``, 10 backward-Euler steps of u = z with the
   complex cached: a new filter (includes its one sparse Cholesky
   factorization), and the same filter re-executed (reuses the factor).
+* Mesh preparation and analysis: ``vtkDECAngleDefect``, ``vtkDECDualMesh``,
+  ``vtkDECPrepareMesh`` (on the clean icosphere, and on the same surface as an
+  unwelded soup of 3F points that it welds back), ``vtkDECTopology`` (cold:
+  includes building the complex) and ``vtkDECEdgeMesh`` with dual edges.
 
 The peak RSS rows are the process's maximum resident set size after the
 mesh was generated and at the end, and the growth between the two (what
@@ -52,6 +56,12 @@ STAGES = [
     ("lap_warm", "vtkDECLaplacian, warm cache"),
     ("heat", "vtkDECHeatSolve, 10 steps, new filter (factorizes)"),
     ("heat_warm", "vtkDECHeatSolve, 10 steps, re-run (cached factor)"),
+    ("angle_defect", "vtkDECAngleDefect (warm complex)"),
+    ("dual_mesh", "vtkDECDualMesh, circumcentric (warm complex)"),
+    ("prepare", "vtkDECPrepareMesh, clean mesh (all steps on)"),
+    ("prepare_soup", "vtkDECPrepareMesh, unwelded soup (3F points)"),
+    ("topology", "vtkDECTopology, cold complex"),
+    ("edge_mesh", "vtkDECEdgeMesh, with dual edges (warm complex)"),
 ]
 
 
@@ -83,6 +93,8 @@ def worker(level, repeat, slow):
     import vtkdec
     from vtkdec import meshes, vtkDECComplex, vtkDECLaplacian
 
+    from vtkmodules.vtkCommonCore import vtkObject
+    vtkObject.GlobalWarningDisplayOff()  # PrepareMesh reports what it welded
     result = {"level": level, "rss_start": _maxrss_mb()}
     holder = {}
 
@@ -177,6 +189,36 @@ def worker(level, repeat, slow):
     else:
         result["heat"] = None
         result["heat_warm"] = None
+
+    def filter_stage(key, name, configure=None, source=None, cold=False):
+        """Time one more filter on the mesh (or on `source`), if it exists."""
+        cls = getattr(vtkdec, name, None)
+        if cls is None:
+            result[key] = None
+            return
+        f = cls()
+        f.SetInputData(source if source is not None else pd)
+        if configure is not None:
+            configure(f)
+
+        def run():
+            f.Modified()
+            f.Update()
+
+        result[key], result[key + "_runs"] = _timed(
+            run, repeat, slow, setup=vtkDECComplex.ClearCache if cold else None)
+
+    filter_stage("angle_defect", "vtkDECAngleDefect")
+    filter_stage("dual_mesh", "vtkDECDualMesh")
+    filter_stage("prepare", "vtkDECPrepareMesh")
+    # The same mesh as an unwelded soup: every corner its own point.
+    points, triangles = meshes.to_arrays(pd)
+    soup = meshes.from_arrays(points[triangles.ravel()],
+                              np.arange(3 * len(triangles)).reshape(-1, 3))
+    filter_stage("prepare_soup", "vtkDECPrepareMesh", source=soup)
+    soup = None
+    filter_stage("topology", "vtkDECTopology", cold=True)
+    filter_stage("edge_mesh", "vtkDECEdgeMesh", configure=lambda f: f.SetIncludeDualEdges(True))
     result["rss_end"] = _maxrss_mb()
     return result
 
