@@ -1,4 +1,301 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECCurvature.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 vtkStandardNewMacro(vtkDECCurvature);
+
+namespace utils = vtkDECFilterUtilities;
+
+namespace
+{
+template <typename ArrayT, typename ValueT>
+void AddFieldValue(vtkPolyData* output, const char* name, ValueT value)
+{
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(1);
+  array->SetValue(0, value);
+  output->GetFieldData()->RemoveArray(name);
+  output->GetFieldData()->AddArray(array);
+}
+
+/// The angle defect of vtkDECAngleDefect: 2 pi - sum(theta) - (pi/2) sum_e (2 - m_e).
+Eigen::VectorXd AngleDefect(vtkDECComplexPrivate& core)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  const auto& angles = core.CornerAngles();
+  Eigen::VectorXd defect = Eigen::VectorXd::Zero(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    defect[v] = core.VertexIsReferenced[v] ? 2.0 * vtkMath::Pi() : 0.0;
+  }
+  for (vtkIdType t = 0; t < core.NumberOfTriangles(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      defect[core.Triangles[t][k]] -= angles[3 * t + k];
+    }
+  }
+  for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
+  {
+    const double correction = 0.5 * vtkMath::Pi() * (2.0 - static_cast<double>(core.EdgeDegree(e)));
+    if (correction != 0.0)
+    {
+      defect[core.Edges[e][0]] -= correction;
+      defect[core.Edges[e][1]] -= correction;
+    }
+  }
+  return defect;
+}
+}
+
+int vtkDECCurvature::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/false, execution);
+  if (start != utils::Start::Proceed)
+  {
+    return start == utils::Start::Finished ? 1 : 0;
+  }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  auto& core = complex->GetPrivate();
+  const vtkIdType nv = core.NumberOfVertices;
+  const vtkIdType nt = core.NumberOfTriangles();
+
+  utils::LaplaceOptions options;
+  options.Formulation = 0; // cotan
+  options.Mass = this->Mass;
+  utils::LaplaceSystem system;
+  std::string error;
+  if (!utils::BuildLaplaceSystem(core, options, system, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  this->UpdateProgress(0.2);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
+  // Hn = -(1/2) Delta x = (1/2) M^-1 K x.
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> x(
+    core.Points.data(), nv, 3);
+  Eigen::MatrixXd meanNormal = 0.5 * (system.Stiffness * x);
+
+  // Area-weighted vertex normals from the triangles' vertex order.
+  Eigen::MatrixXd normals = Eigen::MatrixXd::Zero(nv, 3);
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    const auto& tri = core.Triangles[t];
+    const double* a = core.Point(tri[0]);
+    const double* b = core.Point(tri[1]);
+    const double* c = core.Point(tri[2]);
+    double u[3], w[3], n[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      u[i] = b[i] - a[i];
+      w[i] = c[i] - a[i];
+    }
+    vtkMath::Cross(u, w, n);
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        normals(tri[k], i) += n[i];
+      }
+    }
+  }
+  const Eigen::VectorXd defect = AngleDefect(core);
+  this->UpdateProgress(0.5);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
+  const Eigen::VectorXd& mass = system.Mass;
+  Eigen::VectorXd H = Eigen::VectorXd::Zero(nv), K = Eigen::VectorXd::Zero(nv);
+  Eigen::VectorXd k1 = Eigen::VectorXd::Zero(nv), k2 = Eigen::VectorXd::Zero(nv);
+  vtkIdType nonPositive = 0, firstNonPositive = -1;
+  vtkIdType clamped = 0, worstClamped = -1;
+  // Where H^2 and |K| are both below flat = 1e-10 / (mean edge length)^2 the
+  // vertex is flat up to rounding: H^2 - K is taken as 0 (its square root would
+  // magnify rounding noise to ~1e-8 / length) and no clamp is counted.
+  double flat = 0.0;
+  {
+    const auto& lengths = core.EdgeLengths();
+    double sum = 0.0;
+    for (double l : lengths)
+    {
+      sum += l;
+    }
+    const double mean = lengths.empty() ? 0.0 : sum / static_cast<double>(lengths.size());
+    flat = mean > 0.0 ? 1e-10 / (mean * mean) : 0.0;
+  }
+  double maxClamp = 0.0, maxInteriorClamp = 0.0;
+  const bool computeBoundary = this->BoundaryHandling == BOUNDARY_COMPUTE;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (!core.VertexIsReferenced[v])
+    {
+      meanNormal.row(v).setZero();
+      continue;
+    }
+    if (!(mass[v] > 0.0))
+    {
+      if (nonPositive++ == 0)
+      {
+        firstNonPositive = v;
+      }
+      meanNormal.row(v).setZero();
+      continue;
+    }
+    meanNormal.row(v) /= mass[v];
+    const double nn = normals.row(v).norm();
+    H[v] = nn > 0.0 ? meanNormal.row(v).dot(normals.row(v)) / nn : 0.0;
+    K[v] = defect[v] / mass[v];
+    const double discriminant = H[v] * H[v] - K[v];
+    const double scale = std::max(H[v] * H[v], std::abs(K[v]));
+    if (discriminant < 0.0 && scale > flat && (computeBoundary || !core.VertexIsBoundary[v]))
+    {
+      ++clamped;
+      const double relative = -discriminant / scale;
+      maxClamp = std::max(maxClamp, relative);
+      if (!core.VertexIsBoundary[v] && relative > maxInteriorClamp)
+      {
+        maxInteriorClamp = relative;
+        worstClamped = v;
+      }
+    }
+    const double root = scale > flat ? std::sqrt(std::max(discriminant, 0.0)) : 0.0;
+    k1[v] = H[v] + root;
+    k2[v] = H[v] - root;
+  }
+  if (nonPositive > 0)
+  {
+    vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive
+                    << ") have a non-positive dual area; their curvatures are set to 0. Use the "
+                       "Mixed mass on meshes with obtuse triangles.");
+  }
+  if (clamped > 0 && maxInteriorClamp > this->ClampWarningTolerance)
+  {
+    vtkWarningMacro(<< clamped << " vertices have H^2 < K; the largest relative difference (K - "
+                       "H^2) / max(H^2, |K|) at an interior vertex = "
+                    << maxInteriorClamp << " (vertex " << worstClamped
+                    << ") exceeds ClampWarningTolerance; principal curvatures there are set to H");
+  }
+  this->UpdateProgress(0.7);
+
+  // Boundary vertices.
+  vtkIdType nBoundary = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    nBoundary += core.VertexIsBoundary[v] ? 1 : 0;
+  }
+  if (nBoundary > 0 && !computeBoundary)
+  {
+    Eigen::MatrixXd scalars(nv, 4);
+    scalars << H, K, k1, k2;
+    Eigen::MatrixXd replaced = Eigen::MatrixXd::Zero(nv, 7);
+    if (this->BoundaryHandling == BOUNDARY_INTERIOR_AVERAGE)
+    {
+      Eigen::VectorXd count = Eigen::VectorXd::Zero(nv);
+      for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
+      {
+        for (int s = 0; s < 2; ++s)
+        {
+          const vtkIdType v = core.Edges[e][s], w = core.Edges[e][1 - s];
+          if (core.VertexIsBoundary[v] && !core.VertexIsBoundary[w])
+          {
+            replaced.row(v).head<4>() += scalars.row(w);
+            replaced.row(v).tail<3>() += meanNormal.row(w);
+            count[v] += 1.0;
+          }
+        }
+      }
+      for (vtkIdType v = 0; v < nv; ++v)
+      {
+        if (count[v] > 0.0)
+        {
+          replaced.row(v) /= count[v];
+        }
+      }
+    }
+    else if (this->BoundaryHandling == BOUNDARY_NAN)
+    {
+      replaced.setConstant(std::numeric_limits<double>::quiet_NaN());
+      vtkWarningMacro(<< nBoundary
+                      << " boundary vertices get NaN curvatures (BoundaryHandling NaN)");
+    }
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (core.VertexIsBoundary[v])
+      {
+        H[v] = replaced(v, 0);
+        K[v] = replaced(v, 1);
+        k1[v] = replaced(v, 2);
+        k2[v] = replaced(v, 3);
+        meanNormal.row(v) = replaced.row(v).tail<3>();
+      }
+    }
+  }
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.9);
+
+  auto store = [&](const Eigen::VectorXd& values, const char* name) {
+    Eigen::Map<const Eigen::MatrixXd> column(values.data(), nv, 1);
+    utils::StoreForm(output, complex, utils::Element::Vertex, column, name, 0, false);
+  };
+  store(K, "GaussianCurvature");
+  store(k1, "PrincipalCurvature1");
+  store(k2, "PrincipalCurvature2");
+  utils::StoreForm(
+    output, complex, utils::Element::Vertex, meanNormal, "MeanCurvatureNormal", 0, false);
+  store(H, "MeanCurvature"); // last: the active scalars
+
+  auto boundary = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  boundary->SetName("IsBoundary");
+  boundary->SetNumberOfValues(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    boundary->SetValue(v, core.VertexIsBoundary[v]);
+  }
+  output->GetPointData()->RemoveArray("IsBoundary");
+  output->GetPointData()->AddArray(boundary);
+
+  AddFieldValue<vtkIdTypeArray>(output, "NumberOfClampedVertices", clamped);
+  AddFieldValue<vtkDoubleArray>(output, "MaximumClampedAmount", maxClamp);
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECCurvature::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mass: " << this->Mass << "\n";
+  os << indent << "BoundaryHandling: " << this->BoundaryHandling << "\n";
+  os << indent << "ClampWarningTolerance: " << this->ClampWarningTolerance << "\n";
+}

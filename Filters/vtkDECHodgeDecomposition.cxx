@@ -1,4 +1,594 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECHodgeDecomposition.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDECLinearSolver.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkWeakPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <vector>
+
 vtkStandardNewMacro(vtkDECHodgeDecomposition);
+
+namespace utils = vtkDECFilterUtilities;
+using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
+using Triplet = vtkDECComplexPrivate::Triplet;
+
+/// The two factorizations kept between executions, with what identifies them.
+struct vtkDECHodgeDecomposition::vtkInternals
+{
+  vtkWeakPointer<vtkDECComplex> Complex;
+  vtkMTimeType ComplexTime = 0;
+  int DualType = -1;
+  vtkDECLinearSolver Exact;   // d0^T *1 d0 on the unpinned vertices
+  vtkDECLinearSolver Coexact; // d1 *1^-1 d1^T on the unpinned triangles
+  bool HasExact = false, HasCoexact = false;
+
+  bool Matches(vtkDECComplex* complex, int dualType) const
+  {
+    return this->Complex == complex && this->ComplexTime == complex->GetMTime() &&
+      this->DualType == dualType;
+  }
+};
+
+vtkDECHodgeDecomposition::vtkDECHodgeDecomposition()
+  : Internals(new vtkInternals)
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_NONE, "");
+}
+
+vtkDECHodgeDecomposition::~vtkDECHodgeDecomposition() = default;
+
+namespace
+{
+/// Union-find with path halving.
+struct DisjointSets
+{
+  std::vector<vtkIdType> Parent;
+  explicit DisjointSets(vtkIdType n)
+    : Parent(n)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
+  }
+  vtkIdType Find(vtkIdType x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+  bool Union(vtkIdType a, vtkIdType b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a == b)
+    {
+      return false;
+    }
+    this->Parent[a] = b;
+    return true;
+  }
+};
+
+/// Sign of edge e in the boundary of triangle t (+1 where it runs i -> j).
+double EdgeSign(const vtkDECComplexPrivate& core, vtkIdType t, vtkIdType e)
+{
+  const auto& te = core.TriangleEdges[t];
+  const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
+  return core.TriangleEdgeSigns[t][k];
+}
+
+/// The rows/columns of `matrix` with index >= 0 in `index`, as an n x n matrix.
+SparseMatrix Restrict(const SparseMatrix& matrix, const std::vector<int>& index, int n)
+{
+  std::vector<Triplet> triplets;
+  triplets.reserve(matrix.nonZeros());
+  for (int c = 0; c < matrix.outerSize(); ++c)
+  {
+    for (SparseMatrix::InnerIterator it(matrix, c); it; ++it)
+    {
+      const int i = index[it.row()], j = index[it.col()];
+      if (i >= 0 && j >= 0)
+      {
+        triplets.emplace_back(i, j, it.value());
+      }
+    }
+  }
+  SparseMatrix reduced(n, n);
+  reduced.setFromTriplets(triplets.begin(), triplets.end());
+  return reduced;
+}
+
+/// Solve the pinned system: x = 0 where index < 0, A_reduced x = rhs elsewhere.
+Eigen::MatrixXd SolvePinned(
+  const vtkDECLinearSolver& solver, const Eigen::MatrixXd& rhs, const std::vector<int>& index, int n)
+{
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(rhs.rows(), rhs.cols());
+  if (n == 0)
+  {
+    return x;
+  }
+  Eigen::MatrixXd reduced(n, rhs.cols());
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+  {
+    if (index[i] >= 0)
+    {
+      reduced.row(index[i]) = rhs.row(i);
+    }
+  }
+  const Eigen::MatrixXd solution = solver.Solve(reduced);
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+  {
+    if (index[i] >= 0)
+    {
+      x.row(i) = solution.row(index[i]);
+    }
+  }
+  return x;
+}
+
+void AddNorms(vtkFieldData* fd, const char* name, const Eigen::MatrixXd& form, const Eigen::VectorXd& star)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(static_cast<int>(form.cols()));
+  array->SetNumberOfTuples(1);
+  for (Eigen::Index c = 0; c < form.cols(); ++c)
+  {
+    const double squared = form.col(c).dot(star.cwiseProduct(form.col(c)));
+    array->SetTypedComponent(0, static_cast<int>(c), std::sqrt(std::max(0.0, squared)));
+  }
+  fd->RemoveArray(name);
+  fd->AddArray(array);
+}
+}
+
+int vtkDECHodgeDecomposition::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
+  if (start != utils::Start::Proceed)
+  {
+    return start == utils::Start::Finished ? 1 : 0;
+  }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  const utils::InputForm& form = execution.Form;
+  if (!utils::RequireElement(this, form, utils::Element::Edge,
+        "the Hodge decomposition acts on primal 1-forms (field data with E tuples)"))
+  {
+    return 0;
+  }
+  vtkInformation* formInfo = form.Array->HasInformation() ? form.Array->GetInformation() : nullptr;
+  if (formInfo && formInfo->Has(vtkDECComplex::FORM_IS_DUAL()) &&
+    formInfo->Get(vtkDECComplex::FORM_IS_DUAL()) != 0)
+  {
+    vtkErrorMacro("input array '" << form.Array->GetName()
+                                  << "' is a dual 1-form; the Hodge decomposition needs a primal "
+                                     "1-form (apply DEC Hodge Star with Inverse first)");
+    return 0;
+  }
+  auto& core = complex->GetPrivate();
+  const auto& defects = core.MeshDefects();
+  if (defects.OrientationConflicts > 0 || defects.NonOrientableComponents > 0 ||
+    core.NumberOfNonManifoldEdges > 0)
+  {
+    vtkErrorMacro("the Hodge decomposition needs a consistently oriented manifold mesh ("
+      << defects.OrientationConflicts << " orientation conflicts, "
+      << defects.NonOrientableComponents << " non-orientable components, "
+      << core.NumberOfNonManifoldEdges
+      << " non-manifold edges); clean and orient it with DEC Prepare Mesh");
+    return 0;
+  }
+  const vtkIdType nv = core.NumberOfVertices;
+  const vtkIdType ne = core.NumberOfEdges();
+  const vtkIdType nf = core.NumberOfTriangles();
+  const Eigen::MatrixXd& omega = form.Values;
+  const Eigen::Index ncomp = omega.cols();
+
+  // ---- a positive *1 ----------------------------------------------------
+  int dualType = this->DualType;
+  Eigen::VectorXd star1 = core.Star1(dualType);
+  {
+    const double largest = star1.cwiseAbs().maxCoeff();
+    vtkIdType bad = 0, first = -1;
+    for (vtkIdType e = 0; e < ne; ++e)
+    {
+      if (!(star1[e] > 1e-12 * largest))
+      {
+        if (bad++ == 0)
+        {
+          first = e;
+        }
+      }
+    }
+    if (bad > 0)
+    {
+      if (dualType == vtkDECComplex::Barycentric)
+      {
+        vtkErrorMacro("the barycentric Hodge star *1 is not positive on edge " << first);
+        return 0;
+      }
+      vtkWarningMacro(<< bad << " edges (first: " << first << ") have a non-positive "
+                      << vtkDECComplex::GetDualTypeName(dualType)
+                      << " Hodge star *1 (non-Delaunay edges); the decomposition uses the "
+                         "Barycentric *1, which is always positive");
+      dualType = vtkDECComplex::Barycentric;
+      star1 = core.Star1(dualType);
+    }
+  }
+  const Eigen::VectorXd inverseStar1 = star1.cwiseInverse();
+  this->UpdateProgress(0.1);
+
+  // ---- components, pins -------------------------------------------------
+  const std::vector<vtkIdType>& component = core.VertexComponents();
+  const vtkIdType ncomponents = core.NumberOfComponents();
+  std::vector<unsigned char> componentHasBoundary(ncomponents, 0);
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    if (core.EdgeDegree(e) == 1)
+    {
+      componentHasBoundary[component[core.Edges[e][0]]] = 1;
+    }
+  }
+  vtkIdType nclosed = 0;
+  for (vtkIdType c = 0; c < ncomponents; ++c)
+  {
+    nclosed += !componentHasBoundary[c];
+  }
+  // Exact system: all referenced vertices but the first of each component.
+  std::vector<int> vertexIndex(nv, -1);
+  int nvertexUnknowns = 0;
+  {
+    std::vector<unsigned char> pinned(ncomponents, 0);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (!core.VertexIsReferenced[v])
+      {
+        continue;
+      }
+      if (!pinned[component[v]])
+      {
+        pinned[component[v]] = 1;
+        continue;
+      }
+      vertexIndex[v] = nvertexUnknowns++;
+    }
+  }
+  // Co-exact system: all triangles but the first of each closed component.
+  std::vector<int> triangleIndex(nf, -1);
+  int ntriangleUnknowns = 0;
+  {
+    std::vector<unsigned char> pinned(ncomponents, 0);
+    for (vtkIdType t = 0; t < nf; ++t)
+    {
+      const vtkIdType c = component[core.Triangles[t][0]];
+      if (!componentHasBoundary[c] && !pinned[c])
+      {
+        pinned[c] = 1;
+        continue;
+      }
+      triangleIndex[t] = ntriangleUnknowns++;
+    }
+  }
+
+  // ---- factorizations (cached) --------------------------------------------
+  const SparseMatrix& d0 = core.D0();
+  const SparseMatrix& d1 = core.D1();
+  vtkInternals& cache = *this->Internals;
+  std::string error;
+  if (!cache.Matches(complex, dualType))
+  {
+    cache.Complex = nullptr;
+    cache.HasExact = cache.HasCoexact = false;
+    if (nvertexUnknowns > 0)
+    {
+      const SparseMatrix k = core.Stiffness(star1);
+      if (!cache.Exact.Factorize(Restrict(k, vertexIndex, nvertexUnknowns), error))
+      {
+        vtkErrorMacro("exact part: " << error);
+        return 0;
+      }
+      ++this->NumberOfFactorizations;
+      cache.HasExact = true;
+    }
+    this->UpdateProgress(0.3);
+    if (ntriangleUnknowns > 0)
+    {
+      // S = d1 *1^-1 d1^T, assembled edge by edge.
+      std::vector<Triplet> triplets;
+      triplets.reserve(4 * ne);
+      for (vtkIdType e = 0; e < ne; ++e)
+      {
+        const vtkIdType h0 = core.EdgeTriangleOffsets[e];
+        const vtkIdType degree = core.EdgeDegree(e);
+        for (vtkIdType a = h0; a < h0 + degree; ++a)
+        {
+          const vtkIdType ta = core.EdgeTriangles[a];
+          const double sa = EdgeSign(core, ta, e);
+          for (vtkIdType b = h0; b < h0 + degree; ++b)
+          {
+            const vtkIdType tb = core.EdgeTriangles[b];
+            const int i = triangleIndex[ta], j = triangleIndex[tb];
+            if (i >= 0 && j >= 0)
+            {
+              triplets.emplace_back(i, j, sa * EdgeSign(core, tb, e) * inverseStar1[e]);
+            }
+          }
+        }
+      }
+      SparseMatrix s(ntriangleUnknowns, ntriangleUnknowns);
+      s.setFromTriplets(triplets.begin(), triplets.end());
+      if (!cache.Coexact.Factorize(s, error))
+      {
+        vtkErrorMacro("co-exact part: " << error);
+        return 0;
+      }
+      ++this->NumberOfFactorizations;
+      cache.HasCoexact = true;
+    }
+    cache.Complex = complex;
+    cache.ComplexTime = complex->GetMTime();
+    cache.DualType = dualType;
+  }
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.6);
+
+  // ---- exact part ---------------------------------------------------------
+  const Eigen::MatrixXd starOmega = star1.asDiagonal() * omega;
+  Eigen::MatrixXd alpha =
+    SolvePinned(cache.Exact, d0.transpose() * starOmega, vertexIndex, nvertexUnknowns);
+  {
+    // Gauge: barycentric-area-weighted mean zero per component.
+    const std::vector<double>& area = core.VertexDualAreas(vtkDECComplex::Barycentric);
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(ncomponents, ncomp);
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(ncomponents);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (core.VertexIsReferenced[v])
+      {
+        sum.row(component[v]) += area[v] * alpha.row(v);
+        total[component[v]] += area[v];
+      }
+    }
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (core.VertexIsReferenced[v])
+      {
+        alpha.row(v) -= sum.row(component[v]) / total[component[v]];
+      }
+    }
+  }
+  const Eigen::MatrixXd exact = d0 * alpha;
+
+  // ---- co-exact part --------------------------------------------------------
+  Eigen::MatrixXd gamma = SolvePinned(cache.Coexact, d1 * omega, triangleIndex, ntriangleUnknowns);
+  const std::vector<double>& triangleArea = core.TriangleAreas();
+  {
+    // Gauge: sum_t gamma_t area_t = 0 per closed component.
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(ncomponents, ncomp);
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(ncomponents);
+    for (vtkIdType t = 0; t < nf; ++t)
+    {
+      const vtkIdType c = component[core.Triangles[t][0]];
+      sum.row(c) += triangleArea[t] * gamma.row(t);
+      total[c] += triangleArea[t];
+    }
+    for (vtkIdType t = 0; t < nf; ++t)
+    {
+      const vtkIdType c = component[core.Triangles[t][0]];
+      if (!componentHasBoundary[c])
+      {
+        gamma.row(t) -= sum.row(c) / total[c];
+      }
+    }
+  }
+  const Eigen::MatrixXd coexact = inverseStar1.asDiagonal() * (d1.transpose() * gamma);
+  Eigen::MatrixXd beta = gamma;
+  for (vtkIdType t = 0; t < nf; ++t)
+  {
+    beta.row(t) *= triangleArea[t]; // beta = *2^-1 gamma
+  }
+  const Eigen::MatrixXd harmonic = omega - exact - coexact;
+  if (!(alpha.allFinite() && gamma.allFinite() && harmonic.allFinite()))
+  {
+    vtkErrorMacro("the decomposition is not finite");
+    return 0;
+  }
+  this->UpdateProgress(0.8);
+
+  // ---- harmonic dimension and basis -----------------------------------------
+  // E - rank d0 - rank d1, rank d0 = V - components, rank d1 = F - closed components.
+  const vtkIdType harmonicSize =
+    ne - (core.NumberOfReferencedVertices - ncomponents) - (nf - nclosed);
+  std::vector<Eigen::VectorXd> basis;
+  if (this->ComputeHarmonicBasis && harmonicSize > 0)
+  {
+    // Spanning forest T of the primal graph (all edges).
+    DisjointSets primal(nv);
+    std::vector<unsigned char> inTree(ne, 0);
+    for (vtkIdType e = 0; e < ne; ++e)
+    {
+      inTree[e] = primal.Union(core.Edges[e][0], core.Edges[e][1]);
+    }
+    // The dual graph: triangles, plus one exterior node nf + c for the boundary
+    // of each component c with boundary; an interior edge joins its two
+    // triangles, a boundary edge its triangle and the exterior node. Spanning
+    // forest C of it on the edges not in T; every remaining edge closes one
+    // dual loop (a relative cycle: it may run from boundary to boundary).
+    const vtkIdType ndual = nf + ncomponents;
+    auto ends = [&](vtkIdType e) {
+      const vtkIdType h0 = core.EdgeTriangleOffsets[e];
+      const vtkIdType t1 = core.EdgeTriangles[h0];
+      const vtkIdType n2 = core.EdgeDegree(e) == 2 ? core.EdgeTriangles[h0 + 1]
+                                                    : nf + component[core.Edges[e][0]];
+      return std::make_pair(t1, n2);
+    };
+    // Crossing edge f from dual node a to the other end adds this to gamma(f):
+    // sign(a, f) out of a triangle, minus the sign in the triangle entered from outside.
+    auto crossing = [&](vtkIdType a, vtkIdType f) {
+      return a < nf ? EdgeSign(core, a, f)
+                    : -EdgeSign(core, core.EdgeTriangles[core.EdgeTriangleOffsets[f]], f);
+    };
+    DisjointSets dual(ndual);
+    std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> adjacency(ndual);
+    std::vector<vtkIdType> generators;
+    for (vtkIdType e = 0; e < ne; ++e)
+    {
+      if (inTree[e])
+      {
+        continue;
+      }
+      const auto n = ends(e);
+      if (dual.Union(n.first, n.second))
+      {
+        adjacency[n.first].emplace_back(n.second, e);
+        adjacency[n.second].emplace_back(n.first, e);
+      }
+      else
+      {
+        generators.push_back(e);
+      }
+    }
+    if (static_cast<vtkIdType>(generators.size()) != harmonicSize)
+    {
+      vtkErrorMacro("tree-cotree found " << generators.size()
+                                         << " generators but the harmonic space has dimension "
+                                         << harmonicSize);
+      return 0;
+    }
+    // Root the cotree forest (BFS): parent, edge to the parent, depth.
+    std::vector<vtkIdType> parent(ndual, -1), parentEdge(ndual, -1), depth(ndual, -1);
+    std::vector<vtkIdType> queue;
+    queue.reserve(ndual);
+    for (vtkIdType root = 0; root < ndual; ++root)
+    {
+      if (depth[root] >= 0)
+      {
+        continue;
+      }
+      depth[root] = 0;
+      queue.clear();
+      queue.push_back(root);
+      for (std::size_t q = 0; q < queue.size(); ++q)
+      {
+        const vtkIdType t = queue[q];
+        for (const auto& next : adjacency[t])
+        {
+          if (depth[next.first] < 0)
+          {
+            depth[next.first] = depth[t] + 1;
+            parent[next.first] = t;
+            parentEdge[next.first] = next.second;
+            queue.push_back(next.first);
+          }
+        }
+      }
+    }
+    // gamma_e: the dual loop n1 -(e)-> n2 -(cotree)-> n1, closed: d1 gamma_e = 0
+    // (every triangle on it is left once and entered once).
+    Eigen::MatrixXd cochains = Eigen::MatrixXd::Zero(ne, harmonicSize);
+    for (vtkIdType g = 0; g < harmonicSize; ++g)
+    {
+      const vtkIdType e = generators[g];
+      const auto n = ends(e);
+      auto column = cochains.col(g);
+      column[e] += crossing(n.first, e);
+      vtkIdType a = n.second, b = n.first; // a climbs from n2, b from n1 (walked backwards)
+      while (a != b)
+      {
+        if (depth[a] >= depth[b])
+        {
+          column[parentEdge[a]] += crossing(a, parentEdge[a]); // a -> parent(a)
+          a = parent[a];
+        }
+        else
+        {
+          column[parentEdge[b]] -= crossing(b, parentEdge[b]); // parent(b) -> b
+          b = parent[b];
+        }
+      }
+    }
+    // Remove the exact parts.
+    const Eigen::MatrixXd potentials = SolvePinned(
+      cache.Exact, d0.transpose() * (star1.asDiagonal() * cochains), vertexIndex, nvertexUnknowns);
+    const Eigen::MatrixXd projected = cochains - d0 * potentials;
+    for (vtkIdType g = 0; g < harmonicSize; ++g)
+    {
+      basis.emplace_back(projected.col(g));
+    }
+  }
+
+  // ---- output ---------------------------------------------------------------
+  utils::StoreForm(output, complex, utils::Element::Edge, exact, "Exact", 1, false);
+  utils::StoreForm(output, complex, utils::Element::Edge, coexact, "Coexact", 1, false);
+  utils::StoreForm(output, complex, utils::Element::Edge, harmonic, "Harmonic", 1, false);
+  utils::StoreForm(output, complex, utils::Element::Vertex, alpha, "ExactPotential", 0, false);
+  utils::StoreForm(output, complex, utils::Element::Triangle, beta, "CoexactPotential", 2, false);
+  vtkFieldData* fd = output->GetFieldData();
+  for (int g = 0;; ++g)
+  {
+    // Basis arrays of an earlier execution passed through with the input.
+    const std::string name = "HarmonicBasis" + std::to_string(g);
+    if (!fd->GetAbstractArray(name.c_str()))
+    {
+      break;
+    }
+    fd->RemoveArray(name.c_str());
+  }
+  for (std::size_t g = 0; g < basis.size(); ++g)
+  {
+    utils::StoreForm(
+      output, complex, utils::Element::Edge, basis[g], "HarmonicBasis" + std::to_string(g), 1, false);
+  }
+  AddNorms(fd, "ExactNorm", exact, star1);
+  AddNorms(fd, "CoexactNorm", coexact, star1);
+  AddNorms(fd, "HarmonicNorm", harmonic, star1);
+  auto size = vtkSmartPointer<vtkIntArray>::New();
+  size->SetName("HarmonicBasisSize");
+  size->InsertNextValue(static_cast<int>(harmonicSize));
+  fd->RemoveArray("HarmonicBasisSize");
+  fd->AddArray(size);
+  auto starName = vtkSmartPointer<vtkStringArray>::New();
+  starName->SetName("HodgeStarDualType");
+  starName->InsertNextValue(vtkDECComplex::GetDualTypeName(dualType));
+  fd->RemoveArray("HodgeStarDualType");
+  fd->AddArray(starName);
+  auto solver = vtkSmartPointer<vtkStringArray>::New();
+  solver->SetName("DECSolver");
+  solver->InsertNextValue(vtkDECLinearSolver::BackendName());
+  fd->RemoveArray("DECSolver");
+  fd->AddArray(solver);
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECHodgeDecomposition::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DualType: " << this->DualType << "\n";
+  os << indent << "ComputeHarmonicBasis: " << this->ComputeHarmonicBasis << "\n";
+  os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
+  os << indent << "Solver: " << vtkDECLinearSolver::BackendName() << "\n";
+}
