@@ -28,10 +28,12 @@ set(private_headers
   vtkDECComplexPrivate.h
   vtkDECFilterUtilities.h
   vtkDECLinearSolver.h
-  vtkDECParitySets.h)
+  vtkDECParitySets.h
+  vtkDECVectorFieldsPrivate.h)
 set(private_sources
   vtkDECFilterUtilities.cxx
-  vtkDECLinearSolver.cxx)
+  vtkDECLinearSolver.cxx
+  vtkDECVectorFieldsPrivate.cxx)
 
 vtk_module_add_module(DEC::Filters
   CLASSES ${classes}

@@ -1,4 +1,78 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECDivergence.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDECVectorFieldsPrivate.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
 vtkStandardNewMacro(vtkDECDivergence);
+
+namespace utils = vtkDECFilterUtilities;
+namespace vf = vtkDECVectorFields;
+
+vtkDECDivergence::vtkDECDivergence()
+{
+  // Default input: the active point vectors.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+}
+
+int vtkDECDivergence::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
+  if (start != utils::Start::Proceed)
+  {
+    return start == utils::Start::Finished ? 1 : 0;
+  }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  auto& core = complex->GetPrivate();
+  this->UpdateProgress(0.2);
+  Eigen::VectorXd oneForm;
+  if (!vf::FlatOfSelected(
+        this, core, execution.Form, /*rotate=*/false, "the divergence acts on vector fields", oneForm))
+  {
+    return 0;
+  }
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.5);
+  const int starType =
+    this->Formulation == COTAN ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;
+  Eigen::VectorXd result = vf::WeakDivergence(core, oneForm, starType);
+  if (!this->Weak)
+  {
+    vtkIdType first = -1;
+    const vtkIdType bad = vf::DivideByMass(core, this->Mass, result, first);
+    if (bad > 0)
+    {
+      vtkWarningMacro(<< bad << " vertices (first: " << first
+                      << ") have a non-positive circumcentric dual area; their divergence is set "
+                         "to 0. Use the Mixed mass on meshes with obtuse triangles.");
+    }
+  }
+  utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,
+    this->Weak ? 2 : 0, this->Weak);
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECDivergence::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mass: " << this->Mass << "\n";
+  os << indent << "Formulation: " << this->Formulation << "\n";
+  os << indent << "Weak: " << this->Weak << "\n";
+  os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
+}

@@ -1,4 +1,71 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECGradient.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDECVectorFieldsPrivate.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
 vtkStandardNewMacro(vtkDECGradient);
+
+namespace utils = vtkDECFilterUtilities;
+namespace vf = vtkDECVectorFields;
+
+vtkDECGradient::vtkDECGradient()
+{
+  // Default input: the active point scalars.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+int vtkDECGradient::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
+  if (start != utils::Start::Proceed)
+  {
+    return start == utils::Start::Finished ? 1 : 0;
+  }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  const utils::InputForm& form = execution.Form;
+  const char* operation = "the gradient acts on 0-forms (point scalars)";
+  if (!utils::RequireElement(this, form, utils::Element::Vertex, operation) ||
+    !vf::RequireComponents(this, form.Array->GetNumberOfComponents(), 1, operation))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.2);
+  auto& core = complex->GetPrivate();
+  const vf::Field cells = vf::GradientTriangles(core, form.Values.col(0));
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.6);
+  if (this->Location != VERTICES)
+  {
+    vf::StoreVectors(output, complex, utils::Element::Triangle, cells, this->OutputArrayName);
+  }
+  if (this->Location != TRIANGLES)
+  {
+    vf::StoreVectors(output, complex, utils::Element::Vertex, vf::TrianglesToVertices(core, cells),
+      this->OutputArrayName);
+  }
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECGradient::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Location: " << this->Location << "\n";
+  os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
+}

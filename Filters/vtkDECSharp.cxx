@@ -1,4 +1,66 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECSharp.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECFilterUtilities.h"
+#include "vtkDECVectorFieldsPrivate.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
 vtkStandardNewMacro(vtkDECSharp);
+
+namespace utils = vtkDECFilterUtilities;
+namespace vf = vtkDECVectorFields;
+
+vtkDECSharp::vtkDECSharp() = default;
+
+int vtkDECSharp::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
+  if (start != utils::Start::Proceed)
+  {
+    return start == utils::Start::Finished ? 1 : 0;
+  }
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  const utils::InputForm& form = execution.Form;
+  const char* operation = "sharp acts on primal 1-forms (field data, E tuples in DECEdges order)";
+  if (!utils::RequireElement(this, form, utils::Element::Edge, operation) ||
+    !vf::RequireComponents(this, form.Array->GetNumberOfComponents(), 1, operation) ||
+    !vf::RequireFormKind(this, form.Array, 1, false, operation))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.2);
+  auto& core = complex->GetPrivate();
+  const vf::Field cells = vf::SharpTriangles(core, form.Values.col(0));
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.6);
+  if (this->Location != VERTICES)
+  {
+    vf::StoreVectors(output, complex, utils::Element::Triangle, cells, this->OutputArrayName);
+  }
+  if (this->Location != TRIANGLES)
+  {
+    vf::StoreVectors(output, complex, utils::Element::Vertex, vf::TrianglesToVertices(core, cells),
+      this->OutputArrayName);
+  }
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDECSharp::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Location: " << this->Location << "\n";
+  os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
+}
