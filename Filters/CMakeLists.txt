@@ -27,11 +27,13 @@ set(classes
 set(private_headers
   vtkDECComplexPrivate.h
   vtkDECFilterUtilities.h
+  vtkDECIntrinsicDelaunay.h
   vtkDECLinearSolver.h
   vtkDECParitySets.h
   vtkDECVectorFieldsPrivate.h)
 set(private_sources
   vtkDECFilterUtilities.cxx
+  vtkDECIntrinsicDelaunay.cxx
   vtkDECLinearSolver.cxx
   vtkDECVectorFieldsPrivate.cxx)
 

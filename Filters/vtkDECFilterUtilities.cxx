@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECIntrinsicDelaunay.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
@@ -372,8 +373,22 @@ bool BuildLaplaceSystem(
   }
   if (options.IntrinsicDelaunay)
   {
-    error = "the intrinsic Delaunay Laplacian is not built yet";
-    return false;
+    // Cotan weights of the intrinsic Delaunay triangulation (vtkDECIntrinsicDelaunay.h).
+    if (options.Formulation != 0)
+    {
+      error = "IntrinsicDelaunay applies to the cotan formulation only (Formulation Cotan)";
+      return false;
+    }
+    vtkDECIntrinsicTriangulation intrinsic;
+    intrinsic.Build(core, /*flip=*/true);
+    system.Flips = intrinsic.Flips;
+    if (intrinsic.Flips > 0)
+    {
+      system.Stiffness = intrinsic.Stiffness();
+      system.Mass = intrinsic.Mass(options.Mass);
+      return true;
+    }
+    // No flip: the mesh is intrinsic Delaunay already, the operator is the plain one below.
   }
   const int starType =
     options.Formulation == 0 ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;

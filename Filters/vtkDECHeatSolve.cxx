@@ -6,6 +6,8 @@
 #include "vtkDECLinearSolver.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -31,12 +33,15 @@ struct vtkDECHeatSolve::vtkInternals
   int Scheme = -1;
   int BoundaryCondition = -1;
   int Mass = -1;
+  bool IntrinsicDelaunay = false;
 
-  bool Matches(vtkDECComplex* complex, double shift, int scheme, int bc, int mass) const
+  bool Matches(
+    vtkDECComplex* complex, double shift, int scheme, int bc, int mass, bool intrinsic) const
   {
     return this->Solver.IsFactored() && this->Complex == complex &&
       this->ComplexTime == complex->GetMTime() && this->Shift == shift &&
-      this->Scheme == scheme && this->BoundaryCondition == bc && this->Mass == mass;
+      this->Scheme == scheme && this->BoundaryCondition == bc && this->Mass == mass &&
+      this->IntrinsicDelaunay == intrinsic;
   }
 
   // The last state of an animated run (ReportTimeSteps), to continue forward.
@@ -48,12 +53,14 @@ struct vtkDECHeatSolve::vtkInternals
     vtkMTimeType ArrayTime = 0;
     double Dt = 0, Alpha = 0;
     int Scheme = -1, BoundaryCondition = -1, Mass = -1;
+    bool IntrinsicDelaunay = false;
     bool operator==(const StateKey& o) const
     {
       return this->Complex == o.Complex && this->ComplexTime == o.ComplexTime &&
         this->Array == o.Array && this->ArrayTime == o.ArrayTime && this->Dt == o.Dt &&
         this->Alpha == o.Alpha && this->Scheme == o.Scheme &&
-        this->BoundaryCondition == o.BoundaryCondition && this->Mass == o.Mass;
+        this->BoundaryCondition == o.BoundaryCondition && this->Mass == o.Mass &&
+        this->IntrinsicDelaunay == o.IntrinsicDelaunay;
     }
   };
   StateKey LastKey;
@@ -160,6 +167,7 @@ int vtkDECHeatSolve::RequestData(
   const vtkIdType nv = core.NumberOfVertices;
   utils::LaplaceOptions options;
   options.Mass = this->Mass;
+  options.IntrinsicDelaunay = this->IntrinsicDelaunay;
   utils::LaplaceSystem system;
   if (!utils::BuildLaplaceSystem(core, options, system, error))
   {
@@ -204,7 +212,8 @@ int vtkDECHeatSolve::RequestData(
     this->ReportTimeSteps && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   int firstStep = 0;
   vtkInternals::StateKey key{ complex, complex->GetMTime(), form.Array, form.Array->GetMTime(),
-    dt, this->DiffusionCoefficient, this->Scheme, this->BoundaryCondition, this->Mass };
+    dt, this->DiffusionCoefficient, this->Scheme, this->BoundaryCondition, this->Mass,
+    this->IntrinsicDelaunay };
   if (animated)
   {
     const double requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -266,7 +275,8 @@ int vtkDECHeatSolve::RequestData(
     {
       const double shift = this->Scheme == CRANK_NICOLSON ? 0.5 * alphaDt : alphaDt;
       vtkInternals& cache = *this->Internals;
-      if (!cache.Matches(complex, shift, this->Scheme, this->BoundaryCondition, this->Mass))
+      if (!cache.Matches(complex, shift, this->Scheme, this->BoundaryCondition, this->Mass,
+            this->IntrinsicDelaunay))
       {
         std::vector<vtkDECComplexPrivate::Triplet> triplets;
         triplets.reserve(stiffness.nonZeros() + numberOfFree);
@@ -304,6 +314,7 @@ int vtkDECHeatSolve::RequestData(
         cache.Scheme = this->Scheme;
         cache.BoundaryCondition = this->BoundaryCondition;
         cache.Mass = this->Mass;
+        cache.IntrinsicDelaunay = this->IntrinsicDelaunay;
       }
       solverName = vtkDECLinearSolver::BackendName();
       Eigen::MatrixXd rhs(numberOfFree, u.cols());
@@ -365,6 +376,14 @@ int vtkDECHeatSolve::RequestData(
   output->GetFieldData()->RemoveArray("DECSolver");
   output->GetFieldData()->AddArray(solver);
   utils::AddEdgesArray(output, complex);
+  output->GetFieldData()->RemoveArray("IntrinsicDelaunayFlips");
+  if (this->IntrinsicDelaunay)
+  {
+    vtkNew<vtkIdTypeArray> flips;
+    flips->SetName("IntrinsicDelaunayFlips");
+    flips->InsertNextValue(system.Flips);
+    output->GetFieldData()->AddArray(flips);
+  }
   return 1;
 }
 
@@ -377,6 +396,7 @@ void vtkDECHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scheme: " << this->Scheme << "\n";
   os << indent << "BoundaryCondition: " << this->BoundaryCondition << "\n";
   os << indent << "Mass: " << this->Mass << "\n";
+  os << indent << "IntrinsicDelaunay: " << this->IntrinsicDelaunay << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
   os << indent << "ReportTimeSteps: " << this->ReportTimeSteps << "\n";
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";

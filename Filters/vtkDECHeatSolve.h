@@ -39,6 +39,11 @@
  * of starting again from u0. Off by default, so that a static mesh is solved to
  * Time whatever the animation time is.
  *
+ * IntrinsicDelaunay (default off): K and M of the intrinsic Delaunay
+ * triangulation (see vtkDECLaplacian), so that heat stays non-negative on
+ * meshes with obtuse triangles; the field data then holds
+ * "IntrinsicDelaunayFlips". It is part of the factorization's key.
+ *
  * Output: point array (default "Heat"), a primal 0-form; points used by no
  * triangle keep their u0 value.
  *
@@ -124,6 +129,13 @@ public:
   ///@}
 
   ///@{
+  /// Cotan weights of the intrinsic Delaunay triangulation (edge flips). Default off.
+  vtkSetMacro(IntrinsicDelaunay, bool);
+  vtkGetMacro(IntrinsicDelaunay, bool);
+  vtkBooleanMacro(IntrinsicDelaunay, bool);
+  ///@}
+
+  ///@{
   /// Name of the output point array. Default "Heat".
   vtkSetStdStringFromCharMacro(OutputArrayName);
   vtkGetCharFromStdStringMacro(OutputArrayName);
@@ -155,6 +167,7 @@ protected:
   int Scheme = BACKWARD_EULER;
   int BoundaryCondition = NEUMANN;
   int Mass = MASS_MIXED;
+  bool IntrinsicDelaunay = false;
   std::string OutputArrayName = "Heat";
   bool ReportTimeSteps = false;
   int NumberOfFactorizations = 0;

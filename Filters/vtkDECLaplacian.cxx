@@ -4,6 +4,9 @@
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -43,6 +46,7 @@ int vtkDECLaplacian::RequestData(
   utils::LaplaceOptions options;
   options.Formulation = this->Formulation;
   options.Mass = this->Mass;
+  options.IntrinsicDelaunay = this->IntrinsicDelaunay;
   utils::LaplaceSystem system;
   std::string error;
   if (!utils::BuildLaplaceSystem(core, options, system, error))
@@ -86,6 +90,14 @@ int vtkDECLaplacian::RequestData(
   utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,
     this->Weak ? 2 : 0, this->Weak);
   utils::AddEdgesArray(output, complex);
+  output->GetFieldData()->RemoveArray("IntrinsicDelaunayFlips");
+  if (this->IntrinsicDelaunay)
+  {
+    vtkNew<vtkIdTypeArray> flips;
+    flips->SetName("IntrinsicDelaunayFlips");
+    flips->InsertNextValue(system.Flips);
+    output->GetFieldData()->AddArray(flips);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -96,5 +108,6 @@ void vtkDECLaplacian::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mass: " << this->Mass << "\n";
   os << indent << "Formulation: " << this->Formulation << "\n";
   os << indent << "Weak: " << this->Weak << "\n";
+  os << indent << "IntrinsicDelaunay: " << this->IntrinsicDelaunay << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
 }

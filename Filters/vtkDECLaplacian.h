@@ -13,7 +13,20 @@
  * The stiffness d0^T *1 d0 uses the circumcentric *1 (the cotan Laplacian,
  * weights (cot a + cot b)/2) for Formulation Cotan, or the *1 built from
  * barycentric dual edge lengths (the original library's operator) for
- * BarycentricDEC. Negative cotan weights on obtuse triangles are kept as they are.
+ * BarycentricDEC. Negative cotan weights on obtuse triangles are kept as they are
+ * unless IntrinsicDelaunay is on.
+ *
+ * IntrinsicDelaunay (default off) builds the cotan stiffness and the mass on
+ * the intrinsic Delaunay triangulation of the mesh (edge flips on the edge
+ * lengths, Fisher et al. 2007; see vtkDECIntrinsicDelaunay.h): the same surface
+ * and metric, but every cotan weight is non-negative, so the operator satisfies
+ * the maximum principle even on meshes with obtuse triangles. Off by default
+ * because it changes the result wherever the mesh is not Delaunay (the plain
+ * cotan operator is the one of the DEC identities, -d0^T *1 d0, and the one
+ * other libraries compute); turn it on for meshes with many obtuse triangles.
+ * On a mesh that is Delaunay already (no flip) the result is identical. When on,
+ * the output's field data holds "IntrinsicDelaunayFlips" (number of flips), so
+ * a changed result can be traced to the mesh. Cotan formulation only.
  *
  * Mass (the lumped M, dual cell areas) is Barycentric (one third of each
  * triangle), Circumcentric (signed Voronoi areas) or Mixed (Voronoi, clamped on
@@ -81,6 +94,13 @@ public:
   ///@}
 
   ///@{
+  /// Cotan weights of the intrinsic Delaunay triangulation (edge flips). Default off.
+  vtkSetMacro(IntrinsicDelaunay, bool);
+  vtkGetMacro(IntrinsicDelaunay, bool);
+  vtkBooleanMacro(IntrinsicDelaunay, bool);
+  ///@}
+
+  ///@{
   /// Name of the output point array. Default "Laplacian".
   vtkSetStdStringFromCharMacro(OutputArrayName);
   vtkGetCharFromStdStringMacro(OutputArrayName);
@@ -95,6 +115,7 @@ protected:
   int Mass = MASS_MIXED;
   int Formulation = COTAN;
   bool Weak = false;
+  bool IntrinsicDelaunay = false;
   std::string OutputArrayName = "Laplacian";
 
 private:

@@ -370,6 +370,22 @@
           by the mass; the result is a dual 2-form (point data). Default off.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="IntrinsicDelaunay"
+                         command="SetIntrinsicDelaunay"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Build the cotan weights and the mass on the intrinsic Delaunay
+          triangulation (edge flips on the edge lengths; same surface, same
+          metric), so that no cotan weight is negative on meshes with obtuse
+          triangles. Off by default: it changes the result wherever the mesh is
+          not Delaunay, and the plain cotan operator is the one of the DEC
+          identities. Identical result on a Delaunay mesh. When on, the field
+          data array IntrinsicDelaunayFlips counts the flips done. Cotan
+          formulation only.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="OutputArrayName"
                             command="SetOutputArrayName"
                             number_of_elements="1"
@@ -515,6 +531,22 @@
           Laplacian: Barycentric, Circumcentric (signed Voronoi areas) or Mixed
           (default; Voronoi areas clamped on obtuse triangles, always
           positive).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="IntrinsicDelaunay"
+                         command="SetIntrinsicDelaunay"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Build the cotan weights and the mass on the intrinsic Delaunay
+          triangulation (edge flips on the edge lengths; same surface, same
+          metric), so that no cotan weight is negative on meshes with obtuse
+          triangles. Off by default: it changes the result wherever the mesh is
+          not Delaunay, and the plain cotan operator is the one of the DEC
+          identities. Identical result on a Delaunay mesh. When on, the field
+          data array IntrinsicDelaunayFlips counts the flips done. Heat stays
+          non-negative with it on; changing it refactors.
         </Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="OutputArrayName"

@@ -1,3 +1,147 @@
 <ServerManagerConfiguration>
-  <!-- Being written (issue 4). -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="DECGeodesicDistance"
+                 class="vtkDECGeodesicDistance"
+                 label="DEC Geodesic Distance">
+      <Documentation long_help="Geodesic distance from source points by the heat method (Crane, Weischedel, Wardetzky 2013), without underflow on large meshes."
+                     short_help="Geodesic distance by the heat method.">
+        The DEC Geodesic Distance filter computes the distance along the
+        surface to the nearest source point: one backward Euler step of heat
+        flow (M + t K) u = M u0 from the sources, with t = Time Factor * h^2
+        (h the mean edge length), then the unit field X = -grad u / |grad u|
+        and the Poisson equation K phi = -div X. All sources are diffused at
+        once, so several sources give the distance to the nearest one. The
+        result is shifted so that its mean over the sources is 0. The heat
+        decays exponentially away from the sources and, on large meshes,
+        falls below the smallest double (about 1e-308) far from them; with
+        Avoid Underflow the heat is computed in exactly rescaled pieces (each
+        piece continues the previous one from the cut where it reached 1e-8 of
+        its maximum), so that the result is the heat method's at every size.
+        Sources: the point ids of Source Point Ids, the points where the
+        selected point array is non-zero, and the points (or cell points) of
+        an id selection given as Selection. The sparse factorizations are
+        kept between updates when only the sources change. Output: point
+        array GeodesicDistance (NaN on components without a source).
+      </Documentation>
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array"
+                          attribute_type="point"
+                          optional="1" />
+        <Documentation>
+          The triangle mesh.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Selection"
+                     command="SetSelectionConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkSelection" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional id selection of source points (Select Points On), or of
+          cells whose points become sources. Frustum and other selection
+          kinds are ignored with a warning.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list"
+                         input_domain_name="input_array"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Optional point array marking sources: every point where it is
+          non-zero is a source. None: no array.
+        </Documentation>
+      </StringVectorProperty>
+      <IdTypeVectorProperty name="SourcePointIds"
+                            command="AddSourcePointId"
+                            clean_command="ClearSourcePointIds"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
+                            use_index="0"
+                            number_of_elements="0">
+        <Documentation>
+          Point ids of source points (in addition to the array and the
+          selection).
+        </Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="TimeFactor"
+                            command="SetTimeFactor"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range"
+                           min="1e-12" />
+        <Documentation>
+          m in the heat time t = m h^2, h the mean edge length. Default 1 (the
+          paper's choice). Larger values smooth the distance.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BoundaryCondition"
+                         command="SetBoundaryCondition"
+                         number_of_elements="1"
+                         default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Neumann" />
+          <Entry value="1" text="Dirichlet" />
+          <Entry value="2" text="Average" />
+        </EnumerationDomain>
+        <Documentation>
+          Boundary condition of the heat step on meshes with a boundary:
+          Neumann, Dirichlet (u = 0 on the boundary), or the Average of the two
+          heat solutions (default; the paper's recommendation, closest to the
+          exact distance near the boundary). No effect on closed meshes.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="IntrinsicDelaunay"
+                         command="SetIntrinsicDelaunay"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Build all operators on the intrinsic Delaunay triangulation (edge
+          flips on the edge lengths; same surface and metric), so that cotan
+          weights are non-negative and the heat positive on meshes with
+          obtuse triangles. Off by default: identical result on Delaunay
+          meshes, a different (usually better) one on bad meshes. The field
+          data array IntrinsicDelaunayFlips counts the flips.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AvoidUnderflow"
+                         command="SetAvoidUnderflow"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Compute the heat in exactly rescaled pieces so that it never
+          underflows far from the sources (default on). Off: one solve, the
+          plain heat method, wrong far from the sources on very large or very
+          fine meshes.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="OutputArrayName"
+                            command="SetOutputArrayName"
+                            number_of_elements="1"
+                            default_values="GeodesicDistance">
+        <Documentation>
+          Name of the output point array. Default GeodesicDistance.
+        </Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="DEC" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

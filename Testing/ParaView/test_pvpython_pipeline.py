@@ -59,11 +59,12 @@ PROXIES = {
                      {"Input", "SelectInputArray", "Inverse", "DualType", "OutputArrayName"}),
     "DECLaplacian": ("DEC Laplacian",
                      {"Input", "SelectInputArray", "Mass", "Formulation", "Weak",
-                      "OutputArrayName"}),
+                      "IntrinsicDelaunay", "OutputArrayName"}),
     "DECHeatSolve": ("DEC Heat Solve",
                      {"Input", "SelectInputArray", "Time", "NumberOfSteps",
                       "DiffusionCoefficient", "Scheme", "BoundaryCondition", "Mass",
-                      "OutputArrayName", "ReportTimeSteps", "TimestepValues"}),
+                      "OutputArrayName", "ReportTimeSteps", "TimestepValues",
+                      "IntrinsicDelaunay"}),
     "DECAngleDefect": ("DEC Angle Defect", {"Input", "DualType"}),
 }
 
@@ -85,10 +86,11 @@ DEFAULTS = {
     "DECDualMesh": {"DualType": 1, "OutputDualEdges": 0},
     "DECExteriorDerivative": {"Dual": 0, "OutputArrayName": "ExteriorDerivative"},
     "DECHodgeStar": {"Inverse": 0, "DualType": 1, "OutputArrayName": "HodgeStar"},
-    "DECLaplacian": {"Mass": 2, "Formulation": 0, "Weak": 0, "OutputArrayName": "Laplacian"},
+    "DECLaplacian": {"Mass": 2, "Formulation": 0, "Weak": 0, "IntrinsicDelaunay": 0,
+                     "OutputArrayName": "Laplacian"},
     "DECHeatSolve": {"Time": 0.01, "NumberOfSteps": 10, "DiffusionCoefficient": 1.0,
                      "Scheme": 0, "BoundaryCondition": 0, "Mass": 2,
-                     "OutputArrayName": "Heat", "ReportTimeSteps": 0},
+                     "OutputArrayName": "Heat", "ReportTimeSteps": 0, "IntrinsicDelaunay": 0},
     "DECAngleDefect": {"DualType": 0},
 }
 
