@@ -12,6 +12,7 @@
 #include "vtkPLY.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <string>
@@ -36,26 +37,52 @@ bool ReadStrips(PlyFile* ply, int numberOfElements, char** elementNames, vtkIdTy
     static_cast<int>(offsetof(PlyStrip, Indices)), 1, PLY_UCHAR, PLY_INT,
     static_cast<int>(offsetof(PlyStrip, NumberOfIndices)) };
   // The PLY library reads elements in file order: read (and drop) the others.
-  std::vector<char> scratch(4096);
+  // Their list properties must be requested too: for an unrequested list the
+  // library's ASCII reader looks up the size of an internal type never set.
   for (int i = 0; i < numberOfElements; ++i)
   {
     int count = 0, properties = 0;
-    if (!vtkPLY::ply_get_element_description(ply, elementNames[i], &count, &properties))
+    PlyElement* element =
+      vtkPLY::ply_get_element_description(ply, elementNames[i], &count, &properties);
+    if (!element)
     {
       continue;
     }
     const bool isStrip = vtkPLY::equal_strings(elementNames[i], "tristrips");
     // Makes the element current (ply_get_element_description does not).
     vtkPLY::ply_get_element_setup(ply, elementNames[i], 0, nullptr);
+    std::vector<int> listSlots; // property p's list lands in scratch slot p
+    std::vector<PlyStrip> scratch(static_cast<std::size_t>(std::max(properties, 1)));
     if (isStrip)
     {
       vtkPLY::ply_get_property(ply, elementNames[i], &indices);
+    }
+    else
+    {
+      for (int p = 0; p < properties; ++p)
+      {
+        const PlyProperty* fileProperty = element->props[p];
+        if (fileProperty->is_list)
+        {
+          PlyProperty request = { fileProperty->name, fileProperty->external_type, PLY_INT,
+            static_cast<int>(p * sizeof(PlyStrip) + offsetof(PlyStrip, Indices)), 1,
+            fileProperty->count_external, PLY_INT,
+            static_cast<int>(p * sizeof(PlyStrip) + offsetof(PlyStrip, NumberOfIndices)) };
+          vtkPLY::ply_get_property(ply, elementNames[i], &request);
+          listSlots.push_back(p);
+        }
+      }
     }
     for (int j = 0; j < count; ++j)
     {
       if (!isStrip)
       {
         vtkPLY::ply_get_element(ply, scratch.data());
+        for (int p : listSlots)
+        {
+          free(scratch[p].Indices);
+          scratch[p] = PlyStrip{ 0, nullptr };
+        }
         continue;
       }
       PlyStrip strip{ 0, nullptr };
