@@ -31,6 +31,10 @@ run takes longer than ``--slow`` seconds is run once):
   ``vtkDECPrepareMesh`` (on the clean icosphere, and on the same surface as an
   unwelded soup of 3F points that it welds back), ``vtkDECTopology`` (cold:
   includes building the complex) and ``vtkDECEdgeMesh`` with dual edges.
+* Solvers: ``vtkDECGeodesicDistance`` (heat method; the first source pays
+  for the factorizations, a second source reuses them), ``vtkDECPoissonSolve``
+  on the closed sphere (factor + solve, then a new right-hand side), and
+  ``vtkDECHodgeDecomposition`` of a 1-form (two factorizations), each run once.
 
 The peak RSS rows are the process's maximum resident set size after the
 mesh was generated and at the end, and the growth between the two (what
@@ -62,6 +66,11 @@ STAGES = [
     ("prepare_soup", "vtkDECPrepareMesh, unwelded soup (3F points)"),
     ("topology", "vtkDECTopology, cold complex"),
     ("edge_mesh", "vtkDECEdgeMesh, with dual edges (warm complex)"),
+    ("geodesic", "vtkDECGeodesicDistance, first source (factorizes)"),
+    ("geodesic_again", "vtkDECGeodesicDistance, a new source (cached factors)"),
+    ("poisson", "vtkDECPoissonSolve, closed sphere (factorizes)"),
+    ("poisson_again", "vtkDECPoissonSolve, a new right-hand side"),
+    ("hodge", "vtkDECHodgeDecomposition of d z + noise (2 factorizations)"),
 ]
 
 
@@ -219,6 +228,59 @@ def worker(level, repeat, slow):
     soup = None
     filter_stage("topology", "vtkDECTopology", cold=True)
     filter_stage("edge_mesh", "vtkDECEdgeMesh", configure=lambda f: f.SetIncludeDualEdges(True))
+
+    # Geodesics: one source, then another one on the same filter (factors reused).
+    unit = points / np.linalg.norm(points, axis=1)[:, None]
+    geodesic = getattr(vtkdec, "vtkDECGeodesicDistance", None)
+    if geodesic is not None:
+        g = geodesic()
+        g.SetInputData(pd)
+
+        def source(sid):
+            def run():
+                g.ClearSourcePointIds()
+                g.AddSourcePointId(sid)
+                g.Update()
+            return run
+
+        result["geodesic"], result["geodesic_runs"] = _timed(source(0), 1, slow)
+        result["geodesic_again"], result["geodesic_again_runs"] = _timed(source(1), 1, slow)
+        d = numpy_support.vtk_to_numpy(g.GetOutput().GetPointData().GetArray("GeodesicDistance"))
+        result["antipode"] = float(d[int(np.argmin(unit @ unit[1]))])
+        g = None
+    poisson = getattr(vtkdec, "vtkDECPoissonSolve", None)
+    if poisson is not None:
+        f = numpy_support.numpy_to_vtk(-2.0 * z, deep=1)
+        f.SetName("f")
+        pd.GetPointData().AddArray(f)
+        p = poisson()
+        p.SetInputData(pd)
+        p.SetInputArrayToProcess(0, 0, 0, 0, "f")
+
+        def run_poisson():
+            p.Modified()
+            p.Update()
+
+        result["poisson"], result["poisson_runs"] = _timed(run_poisson, 1, slow)
+        f2 = numpy_support.vtk_to_numpy(f)
+        f2 *= 0.5  # a new right-hand side in place
+        f.Modified()
+        result["poisson_again"], result["poisson_again_runs"] = _timed(run_poisson, 1, slow)
+        p = None
+    hodge = getattr(vtkdec, "vtkDECHodgeDecomposition", None)
+    if hodge is not None:
+        edges = vtkIdTypeArray()
+        c = vtkDECComplex.GetSharedComplex(pd)
+        c.GetEdges(edges)
+        e = numpy_support.vtk_to_numpy(edges).reshape(-1, 2)
+        omega = z[e[:, 1]] - z[e[:, 0]] + 1e-3 * np.sin(np.arange(len(e)))
+        vtkdec.set_form(pd, "omega", omega, degree=1)
+        h = hodge()
+        h.SetInputData(pd)
+        h.SetInputArrayToProcess(0, 0, 0, 2, "omega")
+        h.SetDualType(0)  # barycentric *1: always positive
+        result["hodge"], result["hodge_runs"] = _timed(lambda: h.Update(), 1, slow)
+        h = None
     result["rss_end"] = _maxrss_mb()
     return result
 
@@ -263,6 +325,8 @@ def table(results, repeat):
     row("max abs(L z + 2 z) (mixed mass)",
         ["%.2e" % r["lap_error"] if "lap_error" in r else "n/a" for r in results])
     row("heat solver", [r.get("solver", "n/a") for r in results])
+    row("geodesic distance at the antipode (pi = 3.14159)",
+        ["%.4f" % r["antipode"] if "antipode" in r else "n/a" for r in results])
     row("peak RSS after mesh", ["%.0f MB" % r["rss_mesh"] for r in results])
     row("peak RSS at end", ["%.0f MB" % r["rss_end"] for r in results])
     row("peak RSS growth over mesh", ["%.0f MB" % (r["rss_end"] - r["rss_mesh"])
