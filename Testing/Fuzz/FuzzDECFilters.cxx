@@ -6,6 +6,19 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDECAngleDefect.h"
+#include "vtkDECCurl.h"
+#include "vtkDECCurvature.h"
+#include "vtkDECDeRham.h"
+#include "vtkDECDivergence.h"
+#include "vtkDECEdgeMesh.h"
+#include "vtkDECFlat.h"
+#include "vtkDECGeodesicDistance.h"
+#include "vtkDECGradient.h"
+#include "vtkDECHodgeDecomposition.h"
+#include "vtkDECPoissonSolve.h"
+#include "vtkDECPrepareMesh.h"
+#include "vtkDECSharp.h"
+#include "vtkDECTopology.h"
 #include "vtkDECComplex.h"
 #include "vtkDECDualMesh.h"
 #include "vtkDECExteriorDerivative.h"
@@ -177,6 +190,42 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   vtkNew<vtkDECAngleDefect> defect;
   defect->SetDualType(options % 3);
   Run(defect, mesh, 0, nullptr);
+
+  // Issue 3 and 4 filters: defaults plus a few options from the same byte.
+  vtkNew<vtkDECPrepareMesh> prepare;
+  Run(prepare, mesh, 0, nullptr);
+  vtkNew<vtkDECTopology> topology;
+  Run(topology, mesh, 0, nullptr);
+  vtkNew<vtkDECEdgeMesh> edges;
+  edges->SetIncludeDualEdges((options & 2) != 0);
+  Run(edges, mesh, 0, nullptr);
+  vtkNew<vtkDECCurvature> curvature;
+  Run(curvature, mesh, 0, nullptr);
+  vtkNew<vtkDECDeRham> deRham;
+  deRham->SetDegree(options % 3);
+  deRham->SetExpression(options % 3 == 0 ? "x*y + z" : "y*iHat - x*jHat + z*kHat");
+  Run(deRham, mesh, 0, nullptr);
+  vtkNew<vtkDECGradient> gradient;
+  Run(gradient, mesh, 0, "u");
+  vtkNew<vtkDECFlat> flat;
+  Run(flat, mesh, 0, "u");
+  vtkNew<vtkDECSharp> sharp;
+  Run(sharp, mesh, 2, "w");
+  vtkNew<vtkDECDivergence> divergence;
+  Run(divergence, mesh, 0, "u");
+  vtkNew<vtkDECCurl> curl;
+  Run(curl, mesh, 0, "u");
+  vtkNew<vtkDECPoissonSolve> poisson;
+  poisson->SetBoundaryCondition((options >> 1) & 1);
+  poisson->SetIntrinsicDelaunay((options & 32) != 0);
+  Run(poisson, mesh, 0, "u");
+  vtkNew<vtkDECHodgeDecomposition> hodge;
+  hodge->SetComputeHarmonicBasis((options & 16) != 0);
+  Run(hodge, mesh, 2, "w");
+  vtkNew<vtkDECGeodesicDistance> geodesic;
+  geodesic->SetIntrinsicDelaunay((options & 64) != 0);
+  geodesic->AddSourcePointId(options % 5);
+  Run(geodesic, mesh, 0, nullptr);
   vtkDECComplex::ClearCache();
   return 0;
 }
