@@ -46,32 +46,10 @@ int vtkDECAngleDefect::RequestData(
   vtkDECComplex* complex = execution.Complex;
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
-  const auto& angles = core.CornerAngles();
   this->UpdateProgress(0.3);
 
-  // Start from 2 pi, subtract angles, and (pi/2)(2 - m_e) per incident edge
-  // with m_e triangles: pi at ordinary boundary vertices, 0 inside.
-  Eigen::VectorXd defect = Eigen::VectorXd::Zero(nv);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    defect[v] = core.VertexIsReferenced[v] ? 2.0 * vtkMath::Pi() : 0.0;
-  }
-  for (vtkIdType t = 0; t < core.NumberOfTriangles(); ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      defect[core.Triangles[t][k]] -= angles[3 * t + k];
-    }
-  }
-  for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
-  {
-    const double correction = 0.5 * vtkMath::Pi() * (2.0 - static_cast<double>(core.EdgeDegree(e)));
-    if (correction != 0.0)
-    {
-      defect[core.Edges[e][0]] -= correction;
-      defect[core.Edges[e][1]] -= correction;
-    }
-  }
+  const std::vector<double>& defects = core.VertexAngleDefects();
+  Eigen::VectorXd defect = Eigen::Map<const Eigen::VectorXd>(defects.data(), nv);
   if (this->CheckAbort())
   {
     return 1;

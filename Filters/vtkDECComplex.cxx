@@ -260,6 +260,7 @@ void vtkDECComplexPrivate::Reset()
   this->ComponentCount = -1;
   this->DegenerateFlagsCache.clear();
   this->DefectsCache.reset();
+  this->AngleDefectsCache.clear();
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
@@ -531,6 +532,42 @@ const std::vector<double>& vtkDECComplexPrivate::CornerCotangents()
       [](double cosine, double sine) { return cosine / sine; });
   }
   return this->CornerCotangentsCache;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::VertexAngleDefects()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  auto& defect = this->AngleDefectsCache;
+  if (defect.size() == static_cast<std::size_t>(this->NumberOfVertices))
+  {
+    return defect;
+  }
+  const auto& angles = this->CornerAngles();
+  const double pi = 3.14159265358979323846;
+  defect.assign(this->NumberOfVertices, 0.0);
+  for (vtkIdType v = 0; v < this->NumberOfVertices; ++v)
+  {
+    defect[v] = this->VertexIsReferenced[v] ? 2.0 * pi : 0.0;
+  }
+  for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      defect[this->Triangles[t][k]] -= angles[3 * t + k];
+    }
+  }
+  // (pi/2)(2 - m_e) per incident edge with m_e triangles: pi at ordinary
+  // boundary vertices, 0 inside, and Gauss-Bonnet exact everywhere.
+  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  {
+    const double correction = 0.5 * pi * (2.0 - static_cast<double>(this->EdgeDegree(e)));
+    if (correction != 0.0)
+    {
+      defect[this->Edges[e][0]] -= correction;
+      defect[this->Edges[e][1]] -= correction;
+    }
+  }
+  return defect;
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfDegenerateTriangles()

@@ -97,6 +97,13 @@ public:
   const std::vector<double>& CornerAngles();
   /// Cotangent of the angle at corner k (opposite edge k): index 3t + k.
   const std::vector<double>& CornerCotangents();
+  /**
+   * Angle defect of each vertex: 2 pi - sum of its angles - (pi/2) sum over its
+   * edges of (2 - triangles at the edge), i.e. 2 pi - sum at interior vertices
+   * and pi - sum at ordinary boundary vertices; its sum is exactly 2 pi chi on
+   * every triangle mesh. 0 at isolated points.
+   */
+  const std::vector<double>& VertexAngleDefects();
   /// Triangles whose area is zero relative to their longest edge.
   vtkIdType NumberOfDegenerateTriangles();
   vtkIdType FirstDegenerateTriangle();
@@ -131,6 +138,7 @@ private:
   std::array<std::vector<double>, 3> DualPointsCache, DualLengthsCache, DualAreasCache;
   std::unique_ptr<SparseMatrix> D0Cache, D1Cache;
   std::unique_ptr<Defects> DefectsCache;
+  std::vector<double> AngleDefectsCache;
   vtkIdType DegenerateCount = -1;
   vtkIdType FirstDegenerate = -1;
   vtkIdType BoundaryLoops = -1;

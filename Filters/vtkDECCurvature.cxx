@@ -35,34 +35,6 @@ void AddFieldValue(vtkPolyData* output, const char* name, ValueT value)
   output->GetFieldData()->AddArray(array);
 }
 
-/// The angle defect of vtkDECAngleDefect: 2 pi - sum(theta) - (pi/2) sum_e (2 - m_e).
-Eigen::VectorXd AngleDefect(vtkDECComplexPrivate& core)
-{
-  const vtkIdType nv = core.NumberOfVertices;
-  const auto& angles = core.CornerAngles();
-  Eigen::VectorXd defect = Eigen::VectorXd::Zero(nv);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    defect[v] = core.VertexIsReferenced[v] ? 2.0 * vtkMath::Pi() : 0.0;
-  }
-  for (vtkIdType t = 0; t < core.NumberOfTriangles(); ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      defect[core.Triangles[t][k]] -= angles[3 * t + k];
-    }
-  }
-  for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
-  {
-    const double correction = 0.5 * vtkMath::Pi() * (2.0 - static_cast<double>(core.EdgeDegree(e)));
-    if (correction != 0.0)
-    {
-      defect[core.Edges[e][0]] -= correction;
-      defect[core.Edges[e][1]] -= correction;
-    }
-  }
-  return defect;
-}
 }
 
 int vtkDECCurvature::RequestData(
@@ -125,7 +97,7 @@ int vtkDECCurvature::RequestData(
       }
     }
   }
-  const Eigen::VectorXd defect = AngleDefect(core);
+  const std::vector<double>& defect = core.VertexAngleDefects(); // as vtkDECAngleDefect
   this->UpdateProgress(0.5);
   if (this->CheckAbort())
   {
