@@ -1,6 +1,10 @@
 """Bad input never crashes, hangs or silently gives wrong numbers: every filter
 either refuses it with an error that names the problem or computes a
-documented answer with a warning."""
+documented answer with a warning.
+
+The common start of every filter (vtkDECFilterUtilities: CheckInput,
+AcquireComplex, ReadSelectedForm) is what these tests exercise.
+"""
 import numpy as np
 import pytest
 

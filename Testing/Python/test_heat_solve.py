@@ -1,4 +1,8 @@
-"""Heat flow: analytic decay on the sphere, conservation, boundary conditions, reuse."""
+"""Heat flow: analytic decay on the sphere, conservation, boundary conditions, reuse.
+
+The factorizations go through the private vtkDECLinearSolver (CHOLMOD or
+Eigen); their reuse is checked with GetNumberOfFactorizations().
+"""
 import numpy as np
 import pytest
 

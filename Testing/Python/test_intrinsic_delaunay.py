@@ -5,6 +5,9 @@ planar Delaunay triangulation of its points, so the flipped stiffness must be
 the cotan stiffness of scipy's Delaunay triangulation, computed here from the
 coordinates. The stiffness is read through the weak Laplacian of the V unit
 vectors (one V-component point array: column j is -K e_j).
+
+The flips are done by the private vtkDECIntrinsicDelaunay, reached here
+through the filters' IntrinsicDelaunay option.
 """
 import numpy as np
 import pytest

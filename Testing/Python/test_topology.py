@@ -5,6 +5,9 @@ scipy (edge table by np.unique, components by scipy.sparse.csgraph, angles by
 arccos, orientation by a breadth-first flip, fans by a per-vertex search, Betti
 numbers from numpy.linalg.matrix_rank of the dense d0 and d1), never from the
 filter's own code. The shared third-party meshes are compared with SOURCES.md.
+
+Components, fans and orientability use the private union-find
+vtkDECParitySets through the core's MeshDefects().
 """
 import os
 import subprocess
