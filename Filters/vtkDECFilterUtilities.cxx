@@ -257,7 +257,7 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex)
   if (complex->GetNumberOfIsolatedVertices() > 0)
   {
     msg << complex->GetNumberOfIsolatedVertices()
-        << " points are used by no triangle; they are not part of the complex and get 0. ";
+        << " points are used by no triangle; they are not part of the complex and get 0 (NaN for geodesic distance, u0 in heat flow). ";
   }
   if (complex->GetNumberOfNonManifoldEdges() > 0)
   {
