@@ -89,6 +89,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
 __all__ = [
     "render",
+    "shared_window",
     "write_png",
     "compare_image",
     "make_lookup_table",
@@ -271,10 +272,11 @@ def render(polydata, array_name, association="points", overlay=None, overlay_col
     - ``title``: text at the top left.
     - ``line_width``: width of lines in ``polydata`` (default 3 for a line-only
       polydata, else 1) and of the overlay (default 1).
-    - ``window``: a render window from an earlier call to draw into again
-      (its renderers are replaced). Scripts that render many images should
-      reuse one window: VTK 9.2 under Xvfb runs out of X resources after a
-      few dozen offscreen windows.
+    - ``window``: the render window to draw into (its renderers are
+      replaced). Default: one offscreen window shared by every call in the
+      process (``shared_window()``), because VTK 9.2 under Xvfb runs out of X
+      resources after a few dozen offscreen windows. The image of a call is
+      therefore only valid until the next call; ``Finalize()`` on it is fine.
     """
     array, mode = _find_array(polydata, array_name, association)
     magnitude = array.GetNumberOfComponents() > 1
@@ -380,10 +382,8 @@ def render(polydata, array_name, association="points", overlay=None, overlay_col
                 float(size[0]) / float(size[1]))
 
     if window is None:
-        window = vtkRenderWindow()
-        window.SetOffScreenRendering(1)
-    else:
-        window.GetRenderers().RemoveAllItems()
+        window = shared_window()
+    window.GetRenderers().RemoveAllItems()
     window.SetMultiSamples(0)
     window.SetAlphaBitPlanes(0)
     window.SetSize(int(size[0]), int(size[1]))
@@ -393,6 +393,18 @@ def render(polydata, array_name, association="points", overlay=None, overlay_col
     if filename:
         write_png(window, filename)
     return window
+
+
+_SHARED_WINDOW = []
+
+
+def shared_window():
+    """The offscreen vtkRenderWindow that ``render`` draws into by default."""
+    if not _SHARED_WINDOW:
+        window = vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        _SHARED_WINDOW.append(window)
+    return _SHARED_WINDOW[0]
 
 
 def _grab(window):
