@@ -3,12 +3,12 @@
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECVectorFieldsPrivate.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -51,7 +51,6 @@ int vtkDECCurvature::RequestData(
   vtkDECComplex* complex = execution.Complex;
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
-  const vtkIdType nt = core.NumberOfTriangles();
 
   utils::LaplaceOptions options;
   options.Formulation = 0; // cotan
@@ -74,29 +73,8 @@ int vtkDECCurvature::RequestData(
     core.Points.data(), nv, 3);
   Eigen::MatrixXd meanNormal = 0.5 * (system.Stiffness * x);
 
-  // Area-weighted vertex normals from the triangles' vertex order.
-  Eigen::MatrixXd normals = Eigen::MatrixXd::Zero(nv, 3);
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    const auto& tri = core.Triangles[t];
-    const double* a = core.Point(tri[0]);
-    const double* b = core.Point(tri[1]);
-    const double* c = core.Point(tri[2]);
-    double u[3], w[3], n[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      u[i] = b[i] - a[i];
-      w[i] = c[i] - a[i];
-    }
-    vtkMath::Cross(u, w, n);
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        normals(tri[k], i) += n[i];
-      }
-    }
-  }
+  // Unit area-weighted vertex normals from the triangles' vertex order (0 where they cancel).
+  const vtkDECVectorFields::Field normals = vtkDECVectorFields::VertexNormals(core);
   const std::vector<double>& defect = core.VertexAngleDefects(); // as vtkDECAngleDefect
   this->UpdateProgress(0.5);
   if (this->CheckAbort())
