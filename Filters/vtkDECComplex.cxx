@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECComplex.h"
 #include "vtkDECComplexPrivate.h"
+#include "vtkDECIntrinsicDelaunay.h"
 #include "vtkDECParitySets.h"
 
 #include "vtkCellArray.h"
@@ -261,6 +262,7 @@ void vtkDECComplexPrivate::Reset()
   this->DegenerateFlagsCache.clear();
   this->DefectsCache.reset();
   this->AngleDefectsCache.clear();
+  this->IntrinsicCache.reset();
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
@@ -568,6 +570,19 @@ const std::vector<double>& vtkDECComplexPrivate::VertexAngleDefects()
     }
   }
   return defect;
+}
+
+std::shared_ptr<const vtkDECIntrinsicTriangulation>
+vtkDECComplexPrivate::IntrinsicDelaunayTriangulation()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (!this->IntrinsicCache)
+  {
+    auto triangulation = std::make_shared<vtkDECIntrinsicTriangulation>();
+    triangulation->Build(*this, /*flip=*/true);
+    this->IntrinsicCache = std::move(triangulation);
+  }
+  return this->IntrinsicCache;
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfDegenerateTriangles()

@@ -23,6 +23,7 @@
 #include <vector>
 
 class vtkPolyData;
+class vtkDECIntrinsicTriangulation;
 
 class vtkDECComplexPrivate
 {
@@ -104,6 +105,12 @@ public:
    * every triangle mesh. 0 at isolated points.
    */
   const std::vector<double>& VertexAngleDefects();
+  /**
+   * The intrinsic Delaunay triangulation of the mesh (vtkDECIntrinsicDelaunay.h),
+   * flipped once on first request and shared by every filter that asks
+   * (Laplacian, heat, Poisson, geodesics).
+   */
+  std::shared_ptr<const vtkDECIntrinsicTriangulation> IntrinsicDelaunayTriangulation();
   /// Triangles whose area is zero relative to their longest edge.
   vtkIdType NumberOfDegenerateTriangles();
   vtkIdType FirstDegenerateTriangle();
@@ -139,6 +146,7 @@ private:
   std::unique_ptr<SparseMatrix> D0Cache, D1Cache;
   std::unique_ptr<Defects> DefectsCache;
   std::vector<double> AngleDefectsCache;
+  std::shared_ptr<const vtkDECIntrinsicTriangulation> IntrinsicCache;
   vtkIdType DegenerateCount = -1;
   vtkIdType FirstDegenerate = -1;
   vtkIdType BoundaryLoops = -1;

@@ -379,13 +379,12 @@ bool BuildLaplaceSystem(
       error = "IntrinsicDelaunay applies to the cotan formulation only (Formulation Cotan)";
       return false;
     }
-    vtkDECIntrinsicTriangulation intrinsic;
-    intrinsic.Build(core, /*flip=*/true);
-    system.Flips = intrinsic.Flips;
-    if (intrinsic.Flips > 0)
+    const auto intrinsic = core.IntrinsicDelaunayTriangulation(); // flipped once per mesh
+    system.Flips = intrinsic->Flips;
+    if (intrinsic->Flips > 0)
     {
-      system.Stiffness = intrinsic.Stiffness();
-      system.Mass = intrinsic.Mass(options.Mass);
+      system.Stiffness = intrinsic->Stiffness();
+      system.Mass = intrinsic->Mass(options.Mass);
       return true;
     }
     // No flip: the mesh is intrinsic Delaunay already, the operator is the plain one below.

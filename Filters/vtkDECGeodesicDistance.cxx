@@ -52,7 +52,8 @@ struct vtkDECGeodesicDistance::vtkInternals
   double TimeFactor = -1.0;
   int BoundaryCondition = -1;
 
-  vtkDECIntrinsicTriangulation Triangulation;
+  // The core's shared intrinsic Delaunay triangulation, or the mesh itself.
+  std::shared_ptr<const vtkDECIntrinsicTriangulation> Triangulation;
   SparseMatrix Stiffness;
   Eigen::VectorXd Mass;
   std::vector<double> Cotangents; // 3F
@@ -321,8 +322,17 @@ int vtkDECGeodesicDistance::RequestData(
     cache.Dirichlet.reset();
     cache.Poisson.reset();
     cache.Complex = nullptr;
-    cache.Triangulation.Build(core, this->IntrinsicDelaunay);
-    const auto& tri = cache.Triangulation;
+    if (this->IntrinsicDelaunay)
+    {
+      cache.Triangulation = core.IntrinsicDelaunayTriangulation();
+    }
+    else
+    {
+      auto plain = std::make_shared<vtkDECIntrinsicTriangulation>();
+      plain->Build(core, /*flip=*/false);
+      cache.Triangulation = std::move(plain);
+    }
+    const auto& tri = *cache.Triangulation;
     cache.Stiffness = tri.Stiffness();
     cache.Mass = tri.Mass(2);
     cache.Cotangents = tri.CornerCotangents();
@@ -390,8 +400,8 @@ int vtkDECGeodesicDistance::RequestData(
     cache.TimeFactor = this->TimeFactor;
     cache.BoundaryCondition = this->BoundaryCondition;
   }
-  this->IntrinsicDelaunayFlips = cache.Triangulation.Flips;
-  const auto& tri = cache.Triangulation;
+  this->IntrinsicDelaunayFlips = cache.Triangulation->Flips;
+  const auto& tri = *cache.Triangulation;
   this->UpdateProgress(0.1);
   if (this->CheckAbort())
   {
