@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECIntrinsicDelaunay.h"
+#include "vtkDECLinearSolver.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
@@ -361,6 +362,64 @@ void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)
   {
     output->GetFieldData()->AddArray(complex->NewEdgesArray());
   }
+}
+
+vtkDECComplexPrivate::SparseMatrix RestrictSystem(const vtkDECComplexPrivate::SparseMatrix& k,
+  double shift, const Eigen::VectorXd& mass, const std::vector<int>& index, int n)
+{
+  std::vector<vtkDECComplexPrivate::Triplet> triplets;
+  triplets.reserve(k.nonZeros() + n);
+  for (int c = 0; c < k.outerSize(); ++c)
+  {
+    for (vtkDECComplexPrivate::SparseMatrix::InnerIterator it(k, c); it; ++it)
+    {
+      const int i = index[it.row()], j = index[it.col()];
+      if (i >= 0 && j >= 0)
+      {
+        triplets.emplace_back(i, j, shift * it.value());
+      }
+    }
+  }
+  if (mass.size() > 0)
+  {
+    for (std::size_t v = 0; v < index.size(); ++v)
+    {
+      if (index[v] >= 0)
+      {
+        triplets.emplace_back(index[v], index[v], mass[v]);
+      }
+    }
+  }
+  vtkDECComplexPrivate::SparseMatrix system(n, n);
+  system.setFromTriplets(triplets.begin(), triplets.end());
+  return system;
+}
+
+Eigen::MatrixXd SolveOnUnknowns(const vtkDECLinearSolver& solver, const Eigen::MatrixXd& rhs,
+  const std::vector<int>& index, int n)
+{
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(rhs.rows(), rhs.cols());
+  if (n == 0)
+  {
+    return x;
+  }
+  Eigen::MatrixXd reduced(n, rhs.cols());
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+  {
+    if (index[i] >= 0)
+    {
+      reduced.row(index[i]) = rhs.row(i);
+    }
+  }
+  const Eigen::MatrixXd solution = solver.Solve(reduced);
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+  {
+    if (index[i] >= 0)
+    {
+      x.row(i) = solution.row(index[i]);
+    }
+  }
+  return x;
 }
 
 bool BuildLaplaceSystem(

@@ -24,6 +24,7 @@ class vtkInformation;
 class vtkInformationVector;
 class vtkPolyData;
 class vtkDECComplex;
+class vtkDECLinearSolver;
 
 namespace vtkDECFilterUtilities
 {
@@ -139,6 +140,19 @@ struct LaplaceSystem
   Eigen::VectorXd Mass;
   vtkIdType Flips = 0; ///< edge flips done for IntrinsicDelaunay
 };
+
+/**
+ * The system shift * K + diag(mass) restricted to the unknowns, the rows and
+ * columns with index[i] >= 0, numbered index[i] in 0 .. n-1 (`mass` may be
+ * empty). The shared shape of every implicit solve: heat, Poisson, Hodge,
+ * geodesics.
+ */
+vtkDECComplexPrivate::SparseMatrix RestrictSystem(const vtkDECComplexPrivate::SparseMatrix& k,
+  double shift, const Eigen::VectorXd& mass, const std::vector<int>& index, int n);
+
+/// Solve with a factor of a RestrictSystem matrix: rhs rows gathered onto the unknowns, the solution scattered back, 0 elsewhere.
+Eigen::MatrixXd SolveOnUnknowns(const vtkDECLinearSolver& solver, const Eigen::MatrixXd& rhs,
+  const std::vector<int>& index, int n);
 
 /// Build K and M for these options; false with `error` when it cannot.
 bool BuildLaplaceSystem(

@@ -133,62 +133,6 @@ int NumberVertices(const std::vector<unsigned char>& keep, std::vector<int>& ind
   }
   return n;
 }
-
-/// The rows and columns `index` keeps of shift * K + diag(mass) (mass may be empty).
-SparseMatrix Restrict(
-  const SparseMatrix& k, double shift, const Eigen::VectorXd& mass, const std::vector<int>& index, int n)
-{
-  std::vector<vtkDECComplexPrivate::Triplet> triplets;
-  triplets.reserve(k.nonZeros() + n);
-  for (int c = 0; c < k.outerSize(); ++c)
-  {
-    for (SparseMatrix::InnerIterator it(k, c); it; ++it)
-    {
-      const int i = index[it.row()], j = index[it.col()];
-      if (i >= 0 && j >= 0)
-      {
-        triplets.emplace_back(i, j, shift * it.value());
-      }
-    }
-  }
-  if (mass.size() > 0)
-  {
-    for (std::size_t v = 0; v < index.size(); ++v)
-    {
-      if (index[v] >= 0)
-      {
-        triplets.emplace_back(index[v], index[v], mass[v]);
-      }
-    }
-  }
-  SparseMatrix a(n, n);
-  a.setFromTriplets(triplets.begin(), triplets.end());
-  return a;
-}
-
-/// Solve with `solver` on the unknowns of `index` (others 0).
-Eigen::VectorXd SolveOn(const vtkDECLinearSolver& solver, const std::vector<int>& index, int n,
-  const Eigen::VectorXd& rhs)
-{
-  Eigen::MatrixXd b(n, 1);
-  for (std::size_t v = 0; v < index.size(); ++v)
-  {
-    if (index[v] >= 0)
-    {
-      b(index[v], 0) = rhs[v];
-    }
-  }
-  const Eigen::MatrixXd x = solver.Solve(b);
-  Eigen::VectorXd result = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(index.size()));
-  for (std::size_t v = 0; v < index.size(); ++v)
-  {
-    if (index[v] >= 0)
-    {
-      result[v] = x(index[v], 0);
-    }
-  }
-  return result;
-}
 }
 
 int vtkDECGeodesicDistance::RequestData(
@@ -422,14 +366,14 @@ int vtkDECGeodesicDistance::RequestData(
   };
   if (useNeumann && !cache.Neumann &&
     !factor(cache.Neumann,
-      Restrict(cache.Stiffness, cache.Time, cache.Mass, cache.NeumannIndex, cache.NeumannSize)))
+      utils::RestrictSystem(cache.Stiffness, cache.Time, cache.Mass, cache.NeumannIndex, cache.NeumannSize)))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
   if (useDirichlet && !cache.Dirichlet && cache.DirichletSize > 0 &&
     !factor(cache.Dirichlet,
-      Restrict(cache.Stiffness, cache.Time, cache.Mass, cache.DirichletIndex, cache.DirichletSize)))
+      utils::RestrictSystem(cache.Stiffness, cache.Time, cache.Mass, cache.DirichletIndex, cache.DirichletSize)))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -461,7 +405,7 @@ int vtkDECGeodesicDistance::RequestData(
     double logScale = 0.0;
     for (int solve = 0; solve < MaxSolves; ++solve)
     {
-      const Eigen::VectorXd x = SolveOn(solver, index, n, rhs);
+      const Eigen::VectorXd x = utils::SolveOnUnknowns(solver, rhs, index, n).col(0);
       ++solves;
       double peak = 0.0;
       for (vtkIdType v = 0; v < nv; ++v)
@@ -632,7 +576,7 @@ int vtkDECGeodesicDistance::RequestData(
   if (!cache.Poisson && cache.PoissonSize > 0)
   {
     if (!factor(cache.Poisson,
-          Restrict(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.PoissonIndex, cache.PoissonSize)))
+          utils::RestrictSystem(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.PoissonIndex, cache.PoissonSize)))
     {
       vtkErrorMacro(<< error);
       return 0;
@@ -641,7 +585,8 @@ int vtkDECGeodesicDistance::RequestData(
   Eigen::VectorXd phi = Eigen::VectorXd::Zero(nv);
   if (cache.Poisson)
   {
-    phi = SolveOn(*cache.Poisson, cache.PoissonIndex, cache.PoissonSize, -divergence);
+    phi = utils::SolveOnUnknowns(
+      *cache.Poisson, -divergence, cache.PoissonIndex, cache.PoissonSize).col(0);
   }
   this->UpdateProgress(0.95);
 

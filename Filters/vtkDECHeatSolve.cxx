@@ -278,28 +278,8 @@ int vtkDECHeatSolve::RequestData(
       if (!cache.Matches(complex, shift, this->Scheme, this->BoundaryCondition, this->Mass,
             this->IntrinsicDelaunay))
       {
-        std::vector<vtkDECComplexPrivate::Triplet> triplets;
-        triplets.reserve(stiffness.nonZeros() + numberOfFree);
-        for (int c = 0; c < stiffness.outerSize(); ++c)
-        {
-          for (SparseMatrix::InnerIterator it(stiffness, c); it; ++it)
-          {
-            const int i = freeIndex[it.row()], j = freeIndex[it.col()];
-            if (i >= 0 && j >= 0)
-            {
-              triplets.emplace_back(i, j, shift * it.value());
-            }
-          }
-        }
-        for (vtkIdType v = 0; v < nv; ++v)
-        {
-          if (free[v])
-          {
-            triplets.emplace_back(freeIndex[v], freeIndex[v], mass[v]);
-          }
-        }
-        SparseMatrix system(numberOfFree, numberOfFree);
-        system.setFromTriplets(triplets.begin(), triplets.end());
+        const SparseMatrix system =
+          utils::RestrictSystem(stiffness, shift, mass, freeIndex, numberOfFree);
         this->UpdateProgress(0.1);
         if (!cache.Solver.Factorize(system, error))
         {

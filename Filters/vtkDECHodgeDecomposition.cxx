@@ -93,55 +93,6 @@ double EdgeSign(const vtkDECComplexPrivate& core, vtkIdType t, vtkIdType e)
   return core.TriangleEdgeSigns[t][k];
 }
 
-/// The rows/columns of `matrix` with index >= 0 in `index`, as an n x n matrix.
-SparseMatrix Restrict(const SparseMatrix& matrix, const std::vector<int>& index, int n)
-{
-  std::vector<Triplet> triplets;
-  triplets.reserve(matrix.nonZeros());
-  for (int c = 0; c < matrix.outerSize(); ++c)
-  {
-    for (SparseMatrix::InnerIterator it(matrix, c); it; ++it)
-    {
-      const int i = index[it.row()], j = index[it.col()];
-      if (i >= 0 && j >= 0)
-      {
-        triplets.emplace_back(i, j, it.value());
-      }
-    }
-  }
-  SparseMatrix reduced(n, n);
-  reduced.setFromTriplets(triplets.begin(), triplets.end());
-  return reduced;
-}
-
-/// Solve the pinned system: x = 0 where index < 0, A_reduced x = rhs elsewhere.
-Eigen::MatrixXd SolvePinned(
-  const vtkDECLinearSolver& solver, const Eigen::MatrixXd& rhs, const std::vector<int>& index, int n)
-{
-  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(rhs.rows(), rhs.cols());
-  if (n == 0)
-  {
-    return x;
-  }
-  Eigen::MatrixXd reduced(n, rhs.cols());
-  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
-  {
-    if (index[i] >= 0)
-    {
-      reduced.row(index[i]) = rhs.row(i);
-    }
-  }
-  const Eigen::MatrixXd solution = solver.Solve(reduced);
-  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
-  {
-    if (index[i] >= 0)
-    {
-      x.row(i) = solution.row(index[i]);
-    }
-  }
-  return x;
-}
-
 void AddNorms(vtkFieldData* fd, const char* name, const Eigen::MatrixXd& form, const Eigen::VectorXd& star)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -301,7 +252,7 @@ int vtkDECHodgeDecomposition::RequestData(
     if (nvertexUnknowns > 0)
     {
       const SparseMatrix k = core.Stiffness(star1);
-      if (!cache.Exact.Factorize(Restrict(k, vertexIndex, nvertexUnknowns), error))
+      if (!cache.Exact.Factorize(utils::RestrictSystem(k, 1.0, Eigen::VectorXd(), vertexIndex, nvertexUnknowns), error))
       {
         vtkErrorMacro("exact part: " << error);
         return 0;
@@ -357,7 +308,7 @@ int vtkDECHodgeDecomposition::RequestData(
   // ---- exact part ---------------------------------------------------------
   const Eigen::MatrixXd starOmega = star1.asDiagonal() * omega;
   Eigen::MatrixXd alpha =
-    SolvePinned(cache.Exact, d0.transpose() * starOmega, vertexIndex, nvertexUnknowns);
+    utils::SolveOnUnknowns(cache.Exact, d0.transpose() * starOmega, vertexIndex, nvertexUnknowns);
   {
     // Gauge: barycentric-area-weighted mean zero per component.
     const std::vector<double>& area = core.VertexDualAreas(vtkDECComplex::Barycentric);
@@ -382,7 +333,7 @@ int vtkDECHodgeDecomposition::RequestData(
   const Eigen::MatrixXd exact = d0 * alpha;
 
   // ---- co-exact part --------------------------------------------------------
-  Eigen::MatrixXd gamma = SolvePinned(cache.Coexact, d1 * omega, triangleIndex, ntriangleUnknowns);
+  Eigen::MatrixXd gamma = utils::SolveOnUnknowns(cache.Coexact, d1 * omega, triangleIndex, ntriangleUnknowns);
   const std::vector<double>& triangleArea = core.TriangleAreas();
   {
     // Gauge: sum_t gamma_t area_t = 0 per closed component.
@@ -530,7 +481,7 @@ int vtkDECHodgeDecomposition::RequestData(
       }
     }
     // Remove the exact parts.
-    const Eigen::MatrixXd potentials = SolvePinned(
+    const Eigen::MatrixXd potentials = utils::SolveOnUnknowns(
       cache.Exact, d0.transpose() * (star1.asDiagonal() * cochains), vertexIndex, nvertexUnknowns);
     const Eigen::MatrixXd projected = cochains - d0 * potentials;
     for (vtkIdType g = 0; g < harmonicSize; ++g)

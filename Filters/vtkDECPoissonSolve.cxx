@@ -337,21 +337,8 @@ int vtkDECPoissonSolve::RequestData(
   if (!(cache.FactorValid && cache.FactorStatus == status) && nunknown > 0)
   {
     cache.FactorValid = false;
-    std::vector<vtkDECComplexPrivate::Triplet> triplets;
-    triplets.reserve(stiffness.nonZeros());
-    for (int c = 0; c < stiffness.outerSize(); ++c)
-    {
-      for (SparseMatrix::InnerIterator it(stiffness, c); it; ++it)
-      {
-        const int i = unknownIndex[it.row()], j = unknownIndex[it.col()];
-        if (i >= 0 && j >= 0)
-        {
-          triplets.emplace_back(i, j, it.value());
-        }
-      }
-    }
-    SparseMatrix reduced(nunknown, nunknown);
-    reduced.setFromTriplets(triplets.begin(), triplets.end());
+    const SparseMatrix reduced =
+      utils::RestrictSystem(stiffness, 1.0, Eigen::VectorXd(), unknownIndex, nunknown);
     this->UpdateProgress(0.2);
     if (!cache.Solver.Factorize(reduced, error))
     {
