@@ -17,20 +17,6 @@ vtkStandardNewMacro(vtkDECAngleDefect);
 
 namespace utils = vtkDECFilterUtilities;
 
-namespace
-{
-template <typename ArrayT, typename ValueT>
-void AddFieldValue(vtkPolyData* output, const char* name, ValueT value)
-{
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName(name);
-  array->SetNumberOfValues(1);
-  array->SetValue(0, value);
-  output->GetFieldData()->RemoveArray(name);
-  output->GetFieldData()->AddArray(array);
-}
-}
-
 int vtkDECAngleDefect::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -103,9 +89,9 @@ int vtkDECAngleDefect::RequestData(
   }
   output->GetPointData()->AddArray(boundary);
 
-  AddFieldValue<vtkIdTypeArray>(output, "EulerCharacteristic", complex->GetEulerCharacteristic());
-  AddFieldValue<vtkIdTypeArray>(output, "BoundaryLoops", complex->GetNumberOfBoundaryLoops());
-  AddFieldValue<vtkDoubleArray>(output, "TotalAngleDefect", defect.sum());
+  utils::SetFieldValue<vtkIdTypeArray>(output, "EulerCharacteristic", complex->GetEulerCharacteristic());
+  utils::SetFieldValue<vtkIdTypeArray>(output, "BoundaryLoops", complex->GetNumberOfBoundaryLoops());
+  utils::SetFieldValue<vtkDoubleArray>(output, "TotalAngleDefect", defect.sum());
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

@@ -22,21 +22,6 @@ vtkStandardNewMacro(vtkDECCurvature);
 
 namespace utils = vtkDECFilterUtilities;
 
-namespace
-{
-template <typename ArrayT, typename ValueT>
-void AddFieldValue(vtkPolyData* output, const char* name, ValueT value)
-{
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName(name);
-  array->SetNumberOfValues(1);
-  array->SetValue(0, value);
-  output->GetFieldData()->RemoveArray(name);
-  output->GetFieldData()->AddArray(array);
-}
-
-}
-
 int vtkDECCurvature::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -235,8 +220,8 @@ int vtkDECCurvature::RequestData(
   output->GetPointData()->RemoveArray("IsBoundary");
   output->GetPointData()->AddArray(boundary);
 
-  AddFieldValue<vtkIdTypeArray>(output, "NumberOfClampedVertices", clamped);
-  AddFieldValue<vtkDoubleArray>(output, "MaximumClampedAmount", maxClamp);
+  utils::SetFieldValue<vtkIdTypeArray>(output, "NumberOfClampedVertices", clamped);
+  utils::SetFieldValue<vtkDoubleArray>(output, "MaximumClampedAmount", maxClamp);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

@@ -355,6 +355,18 @@ vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element w
   return array;
 }
 
+void ReportIntrinsicFlips(vtkPolyData* output, bool used, vtkIdType flips)
+{
+  if (used)
+  {
+    SetFieldValue<vtkIdTypeArray>(output, "IntrinsicDelaunayFlips", flips);
+  }
+  else
+  {
+    output->GetFieldData()->RemoveArray("IntrinsicDelaunayFlips");
+  }
+}
+
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)
 {
   // An input table passed through was checked by AcquireComplex; share it.

@@ -11,6 +11,8 @@
 #define vtkDECFilterUtilities_h
 
 #include "vtkDECComplexPrivate.h"
+#include "vtkFieldData.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
@@ -117,6 +119,21 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex);
  */
 vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element where,
   const Eigen::MatrixXd& values, const std::string& name, int degree, bool dual);
+
+/// Replace the one-tuple field array `name` of `output` by one holding `value`.
+template <typename ArrayT, typename ValueT>
+void SetFieldValue(vtkPolyData* output, const char* name, const ValueT& value)
+{
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(1);
+  array->SetValue(0, value);
+  output->GetFieldData()->RemoveArray(name);
+  output->GetFieldData()->AddArray(array);
+}
+
+/// Field data "IntrinsicDelaunayFlips" = `flips` when the option was `used`; removed otherwise.
+void ReportIntrinsicFlips(vtkPolyData* output, bool used, vtkIdType flips);
 
 /// Add the DECEdges table to the output's field data unless it is there already.
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);

@@ -643,20 +643,8 @@ int vtkDECGeodesicDistance::RequestData(
       }
     }
   }
-  vtkFieldData* fd = output->GetFieldData();
-  auto solver = vtkSmartPointer<vtkStringArray>::New();
-  solver->SetName("DECSolver");
-  solver->InsertNextValue(vtkDECLinearSolver::BackendName());
-  fd->RemoveArray("DECSolver");
-  fd->AddArray(solver);
-  fd->RemoveArray("IntrinsicDelaunayFlips");
-  if (this->IntrinsicDelaunay)
-  {
-    vtkNew<vtkIdTypeArray> flips;
-    flips->SetName("IntrinsicDelaunayFlips");
-    flips->InsertNextValue(tri.Flips);
-    fd->AddArray(flips);
-  }
+  utils::SetFieldValue<vtkStringArray>(output, "DECSolver", vtkDECLinearSolver::BackendName());
+  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, tri.Flips);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

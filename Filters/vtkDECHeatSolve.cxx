@@ -350,20 +350,9 @@ int vtkDECHeatSolve::RequestData(
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), steps * dt);
   }
   utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
-  auto solver = vtkSmartPointer<vtkStringArray>::New();
-  solver->SetName("DECSolver");
-  solver->InsertNextValue(solverName);
-  output->GetFieldData()->RemoveArray("DECSolver");
-  output->GetFieldData()->AddArray(solver);
+  utils::SetFieldValue<vtkStringArray>(output, "DECSolver", solverName);
   utils::AddEdgesArray(output, complex);
-  output->GetFieldData()->RemoveArray("IntrinsicDelaunayFlips");
-  if (this->IntrinsicDelaunay)
-  {
-    vtkNew<vtkIdTypeArray> flips;
-    flips->SetName("IntrinsicDelaunayFlips");
-    flips->InsertNextValue(system.Flips);
-    output->GetFieldData()->AddArray(flips);
-  }
+  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, system.Flips);
   return 1;
 }
 

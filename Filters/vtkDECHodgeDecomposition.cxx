@@ -515,21 +515,10 @@ int vtkDECHodgeDecomposition::RequestData(
   AddNorms(fd, "ExactNorm", exact, star1);
   AddNorms(fd, "CoexactNorm", coexact, star1);
   AddNorms(fd, "HarmonicNorm", harmonic, star1);
-  auto size = vtkSmartPointer<vtkIntArray>::New();
-  size->SetName("HarmonicBasisSize");
-  size->InsertNextValue(static_cast<int>(harmonicSize));
-  fd->RemoveArray("HarmonicBasisSize");
-  fd->AddArray(size);
-  auto starName = vtkSmartPointer<vtkStringArray>::New();
-  starName->SetName("HodgeStarDualType");
-  starName->InsertNextValue(vtkDECComplex::GetDualTypeName(dualType));
-  fd->RemoveArray("HodgeStarDualType");
-  fd->AddArray(starName);
-  auto solver = vtkSmartPointer<vtkStringArray>::New();
-  solver->SetName("DECSolver");
-  solver->InsertNextValue(vtkDECLinearSolver::BackendName());
-  fd->RemoveArray("DECSolver");
-  fd->AddArray(solver);
+  utils::SetFieldValue<vtkIntArray>(output, "HarmonicBasisSize", static_cast<int>(harmonicSize));
+  utils::SetFieldValue<vtkStringArray>(
+    output, "HodgeStarDualType", vtkDECComplex::GetDualTypeName(dualType));
+  utils::SetFieldValue<vtkStringArray>(output, "DECSolver", vtkDECLinearSolver::BackendName());
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

@@ -90,14 +90,7 @@ int vtkDECLaplacian::RequestData(
   utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,
     this->Weak ? 2 : 0, this->Weak);
   utils::AddEdgesArray(output, complex);
-  output->GetFieldData()->RemoveArray("IntrinsicDelaunayFlips");
-  if (this->IntrinsicDelaunay)
-  {
-    vtkNew<vtkIdTypeArray> flips;
-    flips->SetName("IntrinsicDelaunayFlips");
-    flips->InsertNextValue(system.Flips);
-    output->GetFieldData()->AddArray(flips);
-  }
+  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, system.Flips);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -429,11 +429,8 @@ int vtkDECPoissonSolve::RequestData(
   // ---- output ---------------------------------------------------------
   utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
   vtkFieldData* fd = output->GetFieldData();
-  auto solver = vtkSmartPointer<vtkStringArray>::New();
-  solver->SetName("DECSolver");
-  solver->InsertNextValue(nunknown > 0 ? vtkDECLinearSolver::BackendName() : "none");
-  fd->RemoveArray("DECSolver");
-  fd->AddArray(solver);
+  utils::SetFieldValue<vtkStringArray>(
+    output, "DECSolver", nunknown > 0 ? vtkDECLinearSolver::BackendName() : "none");
   auto corrections = vtkSmartPointer<vtkDoubleArray>::New();
   corrections->SetName("CompatibilityCorrection");
   corrections->SetNumberOfComponents(static_cast<int>(ncomp));
@@ -447,19 +444,8 @@ int vtkDECPoissonSolve::RequestData(
   }
   fd->RemoveArray("CompatibilityCorrection");
   fd->AddArray(corrections);
-  auto held = vtkSmartPointer<vtkIdTypeArray>::New();
-  held->SetName("NumberOfFixedPoints");
-  held->InsertNextValue(numberOfHeld);
-  fd->RemoveArray("NumberOfFixedPoints");
-  fd->AddArray(held);
-  fd->RemoveArray("IntrinsicDelaunayFlips");
-  if (this->IntrinsicDelaunay)
-  {
-    auto flips = vtkSmartPointer<vtkIdTypeArray>::New();
-    flips->SetName("IntrinsicDelaunayFlips");
-    flips->InsertNextValue(cache.System.Flips);
-    fd->AddArray(flips);
-  }
+  utils::SetFieldValue<vtkIdTypeArray>(output, "NumberOfFixedPoints", numberOfHeld);
+  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, cache.System.Flips);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;
