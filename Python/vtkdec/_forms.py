@@ -142,7 +142,7 @@ def operators(polydata, dual_type="circumcentric"):
     """
     pd = _polydata(polydata)
     dual = _dual_type(dual_type)
-    complex_ = _build_complex(pd)
+    complex_ = _shared_complex(pd)  # the filters' cached complex, not a new one
     if not complex_.IsMetricValid():
         t = complex_.GetFirstDegenerateTriangle()
         raise ValueError(
