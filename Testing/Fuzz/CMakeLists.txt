@@ -29,7 +29,8 @@ set(vtkdec_filters_dir "${CMAKE_SOURCE_DIR}/Filters")
 add_executable(FuzzDECOFFReader
   FuzzDECOFFReader.cxx
   "${vtkdec_filters_dir}/vtkDECOFFReader.cxx"
-  "${vtkdec_filters_dir}/vtkDECComplex.cxx")
+  "${vtkdec_filters_dir}/vtkDECComplex.cxx"
+  "${vtkdec_filters_dir}/vtkDECIntrinsicDelaunay.cxx")
 # DECFiltersModule.h is generated into the module's binary folder.
 target_include_directories(FuzzDECOFFReader PRIVATE
   "${vtkdec_filters_dir}"
