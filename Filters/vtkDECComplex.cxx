@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 
@@ -931,10 +932,98 @@ vtkDECComplexPrivate::SparseMatrix vtkDECComplexPrivate::Stiffness(const Vector&
 
 //------------------------------------------------------------------------------
 // Shared cache of complexes, keyed on the identity and modification time of
-// the mesh's points and polys.
+// the mesh's points and polys and on a fingerprint of their contents.
 //------------------------------------------------------------------------------
 namespace
 {
+/// Mixes 64-bit words into four independent lanes (the xxHash64 round), so a
+/// fingerprint of a large array runs at memory speed.
+class Fingerprinter
+{
+public:
+  void Add(std::uint64_t word)
+  {
+    std::uint64_t& lane = this->Lanes[this->Next];
+    lane = Rotate(lane + word * Prime2, 31) * Prime1;
+    this->Next = (this->Next + 1) & 3;
+    ++this->Count;
+  }
+  void AddBytes(const unsigned char* bytes, std::size_t size)
+  {
+    std::size_t i = 0;
+    for (; i + 8 <= size; i += 8)
+    {
+      std::uint64_t word;
+      std::memcpy(&word, bytes + i, 8);
+      this->Add(word);
+    }
+    std::uint64_t tail = 0;
+    if (size > i)
+    {
+      std::memcpy(&tail, bytes + i, size - i);
+    }
+    this->Add(tail ^ (static_cast<std::uint64_t>(size) << 56));
+  }
+  /// Values of any array: its bytes when contiguous, its tuples otherwise.
+  void AddArray(vtkDataArray* array)
+  {
+    if (!array)
+    {
+      this->Add(0);
+      return;
+    }
+    const vtkIdType values = array->GetNumberOfValues();
+    this->Add(static_cast<std::uint64_t>(array->GetDataType()));
+    this->Add(static_cast<std::uint64_t>(values));
+    if (array->HasStandardMemoryLayout())
+    {
+      this->AddBytes(static_cast<const unsigned char*>(array->GetVoidPointer(0)),
+        static_cast<std::size_t>(values) * static_cast<std::size_t>(array->GetDataTypeSize()));
+      return;
+    }
+    std::vector<double> tuple(static_cast<std::size_t>(std::max(array->GetNumberOfComponents(), 1)));
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      array->GetTuple(i, tuple.data());
+      this->AddBytes(reinterpret_cast<const unsigned char*>(tuple.data()), 8 * tuple.size());
+    }
+  }
+  std::uint64_t Value() const
+  {
+    std::uint64_t h = this->Count * Prime1;
+    for (int k = 0; k < 4; ++k)
+    {
+      h = Rotate(h ^ (Rotate(this->Lanes[k] * Prime2, 31) * Prime1), 27) * Prime1 + Prime2;
+    }
+    return h ^ (h >> 33);
+  }
+
+private:
+  static constexpr std::uint64_t Prime1 = 0x9E3779B185EBCA87ULL;
+  static constexpr std::uint64_t Prime2 = 0xC2B2AE3D27D4EB4FULL;
+  static std::uint64_t Rotate(std::uint64_t x, int r) { return (x << r) | (x >> (64 - r)); }
+  std::uint64_t Lanes[4] = { Prime1 + Prime2, Prime2, 0, 0 - Prime1 };
+  int Next = 0;
+  std::uint64_t Count = 0;
+};
+
+/// What the complex of `mesh` is built from: coordinates and cells. Catches
+/// in-place edits that a user announced only with the data set's Modified()
+/// (vtkPoints::SetPoint and writes into the arrays do not touch the MTimes of
+/// the points or the cells).
+std::uint64_t MeshFingerprint(vtkPolyData* mesh)
+{
+  Fingerprinter fingerprint;
+  vtkPoints* points = mesh->GetPoints();
+  fingerprint.AddArray(points ? points->GetData() : nullptr);
+  vtkCellArray* polys = mesh->GetPolys();
+  fingerprint.AddArray(polys ? polys->GetOffsetsArray() : nullptr);
+  fingerprint.AddArray(polys ? polys->GetConnectivityArray() : nullptr);
+  fingerprint.Add(static_cast<std::uint64_t>(mesh->GetNumberOfVerts()));
+  fingerprint.Add(static_cast<std::uint64_t>(mesh->GetNumberOfLines()));
+  return fingerprint.Value();
+}
+
 struct CacheEntry
 {
   vtkWeakPointer<vtkPoints> Points;
@@ -942,6 +1031,7 @@ struct CacheEntry
   vtkMTimeType PointsTime = 0;
   vtkMTimeType PolysTime = 0;
   vtkIdType CellOffset = 0;
+  std::uint64_t Fingerprint = 0;
   vtkSmartPointer<vtkDECComplex> Complex;
 };
 constexpr std::size_t MaximumCachedComplexes = 4;
@@ -965,6 +1055,7 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
   const vtkMTimeType pointsTime = points ? points->GetMTime() : 0;
   const vtkMTimeType polysTime = polys ? polys->GetMTime() : 0;
   const vtkIdType offset = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  const std::uint64_t fingerprint = MeshFingerprint(mesh);
   std::lock_guard<std::mutex> lock(CacheMutex);
   auto& cache = Cache();
   cache.erase(std::remove_if(cache.begin(), cache.end(),
@@ -975,13 +1066,18 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
     for (std::size_t i = 0; i < cache.size(); ++i)
     {
       const CacheEntry& entry = cache[i];
-      if (entry.Points == points && entry.Polys == polys && entry.PointsTime == pointsTime &&
-        entry.PolysTime == polysTime && entry.CellOffset == offset)
+      if (entry.Points == points && entry.Polys == polys)
       {
-        CacheEntry hit = entry;
-        cache.erase(cache.begin() + i);
-        cache.push_back(hit); // most recently used last
-        return hit.Complex;
+        if (entry.PointsTime == pointsTime && entry.PolysTime == polysTime &&
+          entry.CellOffset == offset && entry.Fingerprint == fingerprint)
+        {
+          CacheEntry hit = entry;
+          cache.erase(cache.begin() + i);
+          cache.push_back(hit); // most recently used last
+          return hit.Complex;
+        }
+        cache.erase(cache.begin() + i); // the same objects, edited: stale
+        break;
       }
     }
   }
@@ -997,7 +1093,7 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
     {
       cache.erase(cache.begin());
     }
-    cache.push_back({ points, polys, pointsTime, polysTime, offset, complex });
+    cache.push_back({ points, polys, pointsTime, polysTime, offset, fingerprint, complex });
   }
   return complex;
 }

@@ -10,7 +10,13 @@
  * computed on first request and cached. Acquire() shares one complex between
  * all filters of a pipeline: outputs are shallow copies of their input, so the
  * vtkPoints and polygon vtkCellArray objects, and hence the complex, are the same
- * all the way down the chain.
+ * all the way down the chain. A cached complex is reused only while those
+ * objects, their modification times and a 64-bit fingerprint of their contents
+ * (coordinates, offsets and connectivity) are unchanged, so coordinates or
+ * cells edited in place (vtkPoints::SetPoint, writes into the arrays through
+ * numpy) are seen as soon as the pipeline re-executes (the data set's
+ * Modified()); the fingerprint costs one pass over the arrays per request
+ * (8 ms at 327k triangles, 3 % of a build).
  *
  * Building is O(V + E + F) in memory and O(F log F) in time (one sort of the
  * 3F half-edges); there is no per-element search.
@@ -116,7 +122,7 @@ public:
 #ifndef __VTK_WRAP__
   /**
    * A complex for this mesh, shared with every other filter that asked for the
-   * same points and polys (unchanged since). Builds it if needed. Returns
+   * same points and polys objects, unchanged since (same MTimes, same contents). Builds it if needed. Returns
    * nullptr and fills `error` when Build() fails.
    */
   static vtkSmartPointer<vtkDECComplex> Acquire(vtkPolyData* mesh, std::string& error);
