@@ -50,22 +50,6 @@ inline double Norm(const double* a)
 {
   return std::sqrt(Dot(a, a));
 }
-inline double Distance(const double* a, const double* b)
-{
-  double d[3];
-  Sub(a, b, d);
-  return Norm(d);
-}
-/// Area of triangle (a, b, c).
-inline double TriangleArea(const double* a, const double* b, const double* c)
-{
-  double u[3], w[3], n[3];
-  Sub(b, a, u);
-  Sub(c, a, w);
-  Cross(u, w, n);
-  return 0.5 * Norm(n);
-}
-
 struct HalfEdge
 {
   std::uint64_t Key;  // min * V + max
@@ -114,6 +98,33 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
       error = msg.str();
       return false;
     }
+  }
+
+  double extent = 0.0;
+  if (nv > 0)
+  {
+    double low[3] = { this->Points[0], this->Points[1], this->Points[2] };
+    double high[3] = { low[0], low[1], low[2] };
+    for (vtkIdType v = 1; v < nv; ++v)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        low[i] = std::min(low[i], this->Points[3 * v + i]);
+        high[i] = std::max(high[i], this->Points[3 * v + i]);
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      // Halved first: the difference of two representable numbers may overflow.
+      extent = std::max(extent, 0.5 * high[i] - 0.5 * low[i]);
+    }
+  }
+  if (extent > 0.0 && std::isfinite(extent))
+  {
+    int exponent = 0;
+    std::frexp(extent, &exponent); // extent = f 2^exponent, f in [0.5, 1)
+    this->LengthScale = std::ldexp(1.0, exponent);
+    this->InverseLengthScale = std::ldexp(1.0, -exponent);
   }
 
   vtkCellArray* polys = mesh->GetPolys();
@@ -229,6 +240,8 @@ void vtkDECComplexPrivate::Reset()
 {
   this->NumberOfVertices = 0;
   this->CellOffset = 0;
+  this->LengthScale = 1.0;
+  this->InverseLengthScale = 1.0;
   this->Triangles.clear();
   this->Edges.clear();
   this->TriangleEdges.clear();
@@ -464,7 +477,7 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeLengths()
     vtkSMPTools::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType e = begin; e < end; ++e)
       {
-        lengths[e] = Distance(this->Point(this->Edges[e][0]), this->Point(this->Edges[e][1]));
+        lengths[e] = this->Distance(this->Point(this->Edges[e][0]), this->Point(this->Edges[e][1]));
       }
     });
   }
@@ -482,17 +495,35 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleAreas()
       for (vtkIdType t = begin; t < end; ++t)
       {
         const auto& tri = this->Triangles[t];
-        areas[t] = TriangleArea(this->Point(tri[0]), this->Point(tri[1]), this->Point(tri[2]));
+        areas[t] =
+          this->TriangleArea(this->Point(tri[0]), this->Point(tri[1]), this->Point(tri[2]));
       }
     });
   }
   return areas;
 }
 
+double vtkDECComplexPrivate::Distance(const double* a, const double* b) const
+{
+  double d[3];
+  this->UnitDifference(a, b, d);
+  return Norm(d) * this->LengthScale;
+}
+
+double vtkDECComplexPrivate::TriangleArea(const double* a, const double* b, const double* c) const
+{
+  double u[3], w[3], n[3];
+  this->UnitDifference(a, b, u);
+  this->UnitDifference(a, c, w);
+  Cross(u, w, n);
+  return 0.5 * Norm(n) * this->LengthScale * this->LengthScale;
+}
+
 namespace
 {
 /// Fill values[3t + k] = f(u . w, |u x w|) for every corner k of every triangle t,
-/// where u and w are the two edges leaving the corner.
+/// where u and w are the two edges leaving the corner (at unit scale: angles
+/// and cotangents do not depend on the scale).
 template <typename Function>
 void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& values, Function f)
 {
@@ -504,8 +535,8 @@ void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& val
       for (int k = 0; k < 3; ++k)
       {
         double u[3], w[3], n[3];
-        Sub(core.Point(tri[(k + 1) % 3]), core.Point(tri[k]), u);
-        Sub(core.Point(tri[(k + 2) % 3]), core.Point(tri[k]), w);
+        core.UnitDifference(core.Point(tri[k]), core.Point(tri[(k + 1) % 3]), u);
+        core.UnitDifference(core.Point(tri[k]), core.Point(tri[(k + 2) % 3]), w);
         Cross(u, w, n);
         values[3 * t + k] = f(Dot(u, w), Norm(n));
       }
@@ -522,6 +553,33 @@ const std::vector<double>& vtkDECComplexPrivate::CornerAngles()
     // atan2 is accurate for needles and for angles near pi.
     FillCornerValues(*this, this->CornerAnglesCache,
       [](double cosine, double sine) { return std::atan2(sine, cosine); });
+    // Coincident corners (distinct ids, one point) have no angle: give the
+    // triangle the limit of a needle, pi/2 at each of the two coincident
+    // corners and 0 at the third (pi/3 each when all three coincide), so every
+    // triangle's angles sum to pi and Gauss-Bonnet stays exact.
+    const double pi = 3.14159265358979323846;
+    auto& angles = this->CornerAnglesCache;
+    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+    {
+      const auto& tri = this->Triangles[t];
+      bool coincident[3]; // edge k, opposite corner k, has zero length
+      int count = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* p = this->Point(tri[(k + 1) % 3]);
+        const double* q = this->Point(tri[(k + 2) % 3]);
+        coincident[k] = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+        count += coincident[k] ? 1 : 0;
+      }
+      if (count == 0)
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        angles[3 * t + k] = count == 3 ? pi / 3.0 : (coincident[k] ? 0.0 : 0.5 * pi);
+      }
+    }
   }
   return this->CornerAnglesCache;
 }
@@ -661,9 +719,10 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType
       double* center = centers.data() + 3 * t;
       if (dualType == vtkDECComplex::Circumcentric)
       {
+        // At unit scale: n2 is a fourth power of the lengths.
         double ab[3], ac[3], n[3], t1[3], t2[3];
-        Sub(b, a, ab);
-        Sub(c, a, ac);
+        this->UnitDifference(a, b, ab);
+        this->UnitDifference(a, c, ac);
         Cross(ab, ac, n);
         const double n2 = Dot(n, n);
         Cross(n, ab, t1); // points into the triangle from ab
@@ -671,7 +730,7 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType
         const double sab = Dot(ab, ab), sac = Dot(ac, ac);
         for (int i = 0; i < 3; ++i)
         {
-          center[i] = a[i] + (sac * t1[i] + sab * t2[i]) / (2.0 * n2);
+          center[i] = a[i] + (sac * t1[i] + sab * t2[i]) / (2.0 * n2) * this->LengthScale;
         }
       }
       else if (dualType == vtkDECComplex::Incentric)
@@ -682,7 +741,7 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType
         for (int i = 0; i < 3; ++i)
         {
           // Three coincident points: the incenter is that point (the barycenter).
-          center[i] = sum > 0.0 ? (w0 * a[i] + w1 * b[i] + w2 * c[i]) / sum
+          center[i] = sum > 0.0 ? (w0 / sum) * a[i] + (w1 / sum) * b[i] + (w2 / sum) * c[i]
                                 : (a[i] + b[i] + c[i]) / 3.0;
         }
       }
@@ -736,7 +795,7 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeDualLengths(int dualType)
         }
         else
         {
-          sum += Distance(centers->data() + 3 * t, mid);
+          sum += this->Distance(centers->data() + 3 * t, mid);
         }
       }
       dual[e] = sum;
@@ -787,7 +846,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
             m1[i] = 0.5 * (v[i] + this->Point(tri[k1])[i]);
             m2[i] = 0.5 * (v[i] + this->Point(tri[k2])[i]);
           }
-          value = TriangleArea(v, m1, c) + TriangleArea(v, c, m2);
+          value = this->TriangleArea(v, m1, c) + this->TriangleArea(v, c, m2);
         }
         else
         {

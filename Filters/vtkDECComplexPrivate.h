@@ -62,6 +62,30 @@ public:
   }
   const double* Point(vtkIdType v) const { return this->Points.data() + 3 * v; }
 
+  /**
+   * The mesh scale: a power of two within a factor 2 of the largest extent of
+   * the points' bounding box (1 for an empty or one-point mesh), and its
+   * inverse. Metric quantities are computed from coordinate differences
+   * divided by it (exact, a power of two), so no square, cross product or
+   * product of lengths under- or overflows at any scale, and the results are
+   * the same, bit for bit, as at unit scale, multiplied by the right power of
+   * the scale. See UnitDifference().
+   */
+  double LengthScale = 1.0;
+  double InverseLengthScale = 1.0;
+
+  /// (b - a) / LengthScale for two points given by their coordinates (exact).
+  void UnitDifference(const double* a, const double* b, double r[3]) const
+  {
+    r[0] = (b[0] - a[0]) * this->InverseLengthScale;
+    r[1] = (b[1] - a[1]) * this->InverseLengthScale;
+    r[2] = (b[2] - a[2]) * this->InverseLengthScale;
+  }
+  /// Distance between two positions, computed at unit scale (no overflow).
+  double Distance(const double* a, const double* b) const;
+  /// Area of the triangle (a, b, c) of positions, computed at unit scale.
+  double TriangleArea(const double* a, const double* b, const double* c) const;
+
   /// Number of boundary loops (components of the boundary-edge graph).
   vtkIdType NumberOfBoundaryLoops();
 

@@ -61,8 +61,8 @@ int vtkDECCurl::RequestData(
       if (bad > 0)
       {
         vtkWarningMacro(<< bad << " vertices (first: " << first
-                        << ") have a non-positive circumcentric dual area; their curl is set "
-                           "to 0. Use the Mixed mass on meshes with obtuse triangles.");
+                        << ") " << utils::NonPositiveMassAdvice(this->Mass)
+                      << "; their curl is set to 0");
       }
     }
     utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,

@@ -128,8 +128,8 @@ int vtkDECCurvature::RequestData(
   if (nonPositive > 0)
   {
     vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive
-                    << ") have a non-positive dual area; their curvatures are set to 0. Use the "
-                       "Mixed mass on meshes with obtuse triangles.");
+                    << ") " << utils::NonPositiveMassAdvice(this->Mass)
+                    << "; their curvatures are set to 0");
   }
   if (clamped > 0 && maxInteriorClamp > this->ClampWarningTolerance)
   {

@@ -367,6 +367,17 @@ void ReportIntrinsicFlips(vtkPolyData* output, bool used, vtkIdType flips)
   }
 }
 
+std::string NonPositiveMassAdvice(int mass)
+{
+  if (mass == 1)
+  {
+    return "have a non-positive circumcentric dual area (obtuse triangles); use the Mixed mass "
+           "(the default), which is positive on every triangle of non-zero area";
+  }
+  return std::string("have a non-positive ") + (mass == 0 ? "barycentric" : "mixed") +
+    " mass, which happens only next to zero-area triangles; remove them with DECPrepareMesh";
+}
+
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)
 {
   // An input table passed through was checked by AcquireComplex; share it.

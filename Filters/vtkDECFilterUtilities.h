@@ -135,6 +135,15 @@ void SetFieldValue(vtkPolyData* output, const char* name, const ValueT& value)
 /// Field data "IntrinsicDelaunayFlips" = `flips` when the option was `used`; removed otherwise.
 void ReportIntrinsicFlips(vtkPolyData* output, bool used, vtkIdType flips);
 
+/**
+ * The end of a warning about vertices with a non-positive lumped mass, for the
+ * Mass option `mass` (0 barycentric, 1 circumcentric, 2 mixed): names the mass
+ * and the remedy that applies. Only the signed circumcentric (Voronoi) area can
+ * be negative on a valid mesh (obtuse triangles), so only it gets "use Mixed";
+ * the others are non-positive only next to zero-area triangles.
+ */
+std::string NonPositiveMassAdvice(int mass);
+
 /// Add the DECEdges table to the output's field data unless it is there already.
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);
 

@@ -36,8 +36,18 @@ double vtkDECIntrinsicTriangulation::HeronArea(double a, double b, double c)
   {
     std::swap(a, b);
   }
+  if (!(a > 0.0) || !std::isfinite(a))
+  {
+    return 0.0;
+  }
+  // At unit scale (a power of two, exact): p is a fourth power of the lengths.
+  int exponent = 0;
+  std::frexp(a, &exponent);
+  a = std::ldexp(a, -exponent);
+  b = std::ldexp(b, -exponent);
+  c = std::ldexp(c, -exponent);
   const double p = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
-  return p > 0.0 ? 0.25 * std::sqrt(p) : 0.0;
+  return p > 0.0 ? std::ldexp(0.25 * std::sqrt(p), 2 * exponent) : 0.0;
 }
 
 void vtkDECIntrinsicTriangulation::Build(vtkDECComplexPrivate& core, bool flip)

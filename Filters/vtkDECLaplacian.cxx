@@ -83,8 +83,8 @@ int vtkDECLaplacian::RequestData(
     if (nonPositive > 0)
     {
       vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive
-                      << ") have a non-positive circumcentric dual area; their Laplacian is set "
-                         "to 0. Use the Mixed mass on meshes with obtuse triangles.");
+                      << ") " << utils::NonPositiveMassAdvice(this->Mass)
+                      << "; their Laplacian is set to 0");
     }
   }
   utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,

@@ -16,27 +16,35 @@ Eigen::Map<const Eigen::Vector3d> P(const vtkDECComplexPrivate& core, vtkIdType 
 {
   return Eigen::Map<const Eigen::Vector3d>(core.Point(v));
 }
+
+/// (Point(b) - Point(a)) / LengthScale: the mesh at unit scale (exact).
+Eigen::Vector3d UnitEdge(const vtkDECComplexPrivate& core, vtkIdType a, vtkIdType b)
+{
+  Eigen::Vector3d r;
+  core.UnitDifference(core.Point(a), core.Point(b), r.data());
+  return r;
+}
 }
 
 Eigen::Vector3d TriangleNormal(const vtkDECComplexPrivate& core, vtkIdType t)
 {
   const auto& tri = core.Triangles[t];
-  const Eigen::Vector3d p0 = P(core, tri[0]);
-  return (P(core, tri[1]) - p0).cross(P(core, tri[2]) - p0);
+  return UnitEdge(core, tri[0], tri[1]).cross(UnitEdge(core, tri[0], tri[2]));
 }
 
 void BarycentricGradients(const vtkDECComplexPrivate& core, vtkIdType t, double grad[9])
 {
+  // At unit scale (n2 is a fourth power of the lengths), then divided by the scale.
   const auto& tri = core.Triangles[t];
-  const Eigen::Vector3d p[3] = { P(core, tri[0]), P(core, tri[1]), P(core, tri[2]) };
-  const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
+  const Eigen::Vector3d n = TriangleNormal(core, t);
   const double n2 = n.squaredNorm();
   for (int k = 0; k < 3; ++k)
   {
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     if (n2 > 0.0)
     {
-      g = n.cross(p[(k + 2) % 3] - p[(k + 1) % 3]) / n2;
+      g = n.cross(UnitEdge(core, tri[(k + 1) % 3], tri[(k + 2) % 3])) / n2 *
+        core.InverseLengthScale;
     }
     grad[3 * k] = g[0];
     grad[3 * k + 1] = g[1];

@@ -44,7 +44,10 @@ enum Location
 /// grad l_k of triangle t: 9 values (corner 0 xyz, corner 1 xyz, corner 2 xyz).
 void BarycentricGradients(const vtkDECComplexPrivate& core, vtkIdType t, double grad[9]);
 
-/// Unnormalized normal (p_b - p_a) x (p_c - p_a) of triangle t.
+/// Unnormalized normal (p_b - p_a) x (p_c - p_a) of triangle t, at unit scale
+/// (divided by the square of vtkDECComplexPrivate::LengthScale, so it never
+/// overflows); its direction and the ratios of its length between triangles
+/// (area weights) are those of the mesh.
 Eigen::Vector3d TriangleNormal(const vtkDECComplexPrivate& core, vtkIdType t);
 
 /// Unit vertex normals: the area-weighted sum of the triangle normals,
