@@ -605,7 +605,146 @@ vtkIdType RemoveDuplicates(Faces& faces, vtkIdType numPoints)
 }
 
 /**
- * Step 5: flip faces so that the two faces of every manifold edge traverse it
+ * Step 5: make the faces a manifold by giving every point one copy per fan.
+ * A corner is a (face, point) incidence; the corners of a point are joined
+ * across every manifold edge at it (an edge of exactly two faces, whatever
+ * their winding), never across a boundary edge or a non-manifold edge (three
+ * or more faces). Each class of joined corners is a fan. The fan of a point
+ * that comes first in face order keeps the point's id; every further fan gets
+ * a new point, numbered from numPoints on in the order the fans are met, whose
+ * source is appended to copySource. Since a face has two edges at each of its
+ * corners, a fan is a path or a cycle of faces, and only a face at the end of
+ * a path can lie on a non-manifold edge: so after the split every edge has at
+ * most two faces and every point one fan. A manifold mesh is left unchanged.
+ * Half-edges are bucketed by their smaller point id (a counting sort) and
+ * sorted within each bucket; the fans are found by union-find on the corners.
+ */
+void SplitIntoFans(Faces& faces, vtkIdType numPoints, std::vector<vtkIdType>& copySource,
+  vtkIdType& splitEdges, vtkIdType& splitVertices)
+{
+  const vtkIdType nf = faces.Size();
+  auto isSurface = [&faces](vtkIdType f) { return !faces.IsStrip[f] && faces.Count(f) >= 3; };
+  struct HalfEdge
+  {
+    vtkIdType Hi;       // the larger point id
+    vtkIdType CornerLo; // corner (index into faces.Ids) at the smaller point id
+    vtkIdType CornerHi; // corner at the larger one
+  };
+  std::vector<vtkIdType> bucket(numPoints + 1, 0);
+  auto forEachHalfEdge = [&](auto&& visit) {
+    for (vtkIdType f = 0; f < nf; ++f)
+    {
+      if (!isSurface(f))
+      {
+        continue;
+      }
+      const vtkIdType begin = faces.Offsets[f], n = faces.Count(f);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const vtkIdType c0 = begin + k, c1 = begin + (k + 1) % n;
+        const vtkIdType u = faces.Ids[c0], v = faces.Ids[c1];
+        if (u != v)
+        {
+          visit(u < v ? c0 : c1, u < v ? c1 : c0);
+        }
+      }
+    }
+  };
+  forEachHalfEdge([&](vtkIdType lo, vtkIdType) { ++bucket[faces.Ids[lo] + 1]; });
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+  std::vector<HalfEdge> halfEdges(bucket[numPoints]);
+  {
+    std::vector<vtkIdType> fill(bucket.begin(), bucket.end() - 1);
+    forEachHalfEdge([&](vtkIdType lo, vtkIdType hi) {
+      halfEdges[fill[faces.Ids[lo]]++] = { faces.Ids[hi], lo, hi };
+    });
+  }
+
+  // Union-find on the corners, joined across manifold edges.
+  std::vector<vtkIdType> parent(faces.Ids.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](vtkIdType c) {
+    while (parent[c] != c)
+    {
+      parent[c] = parent[parent[c]];
+      c = parent[c];
+    }
+    return c;
+  };
+  auto unite = [&](vtkIdType a, vtkIdType b) {
+    a = find(a);
+    b = find(b);
+    if (a != b)
+    {
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  };
+  for (vtkIdType lo = 0; lo < numPoints; ++lo)
+  {
+    const auto first = halfEdges.begin() + bucket[lo], last = halfEdges.begin() + bucket[lo + 1];
+    std::sort(first, last, [](const HalfEdge& a, const HalfEdge& b) {
+      return a.Hi != b.Hi ? a.Hi < b.Hi : a.CornerLo < b.CornerLo;
+    });
+    for (auto k = first; k < last;)
+    {
+      auto m = k + 1;
+      while (m < last && m->Hi == k->Hi)
+      {
+        ++m;
+      }
+      if (m - k == 2)
+      {
+        unite(k->CornerLo, (k + 1)->CornerLo);
+        unite(k->CornerHi, (k + 1)->CornerHi);
+      }
+      else if (m - k > 2)
+      {
+        ++splitEdges;
+      }
+      k = m;
+    }
+  }
+  halfEdges.clear();
+  halfEdges.shrink_to_fit();
+
+  // One point per fan: the first fan of a point keeps its id.
+  std::vector<vtkIdType> pointOfFan(faces.Ids.size(), -1);
+  std::vector<unsigned char> state(numPoints, 0); // 1: has a fan, 2: split
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    if (!isSurface(f))
+    {
+      continue;
+    }
+    for (vtkIdType c = faces.Offsets[f]; c < faces.Offsets[f + 1]; ++c)
+    {
+      const vtkIdType root = find(c);
+      if (pointOfFan[root] < 0)
+      {
+        const vtkIdType v = faces.Ids[c];
+        if (state[v] == 0)
+        {
+          state[v] = 1;
+          pointOfFan[root] = v;
+        }
+        else
+        {
+          if (state[v] == 1)
+          {
+            state[v] = 2;
+            ++splitVertices;
+          }
+          pointOfFan[root] = numPoints + static_cast<vtkIdType>(copySource.size());
+          copySource.push_back(v);
+        }
+      }
+      faces.Ids[c] = pointOfFan[root];
+    }
+  }
+}
+
+/**
+ * Step 6: flip faces so that the two faces of every manifold edge traverse it
  * in opposite directions, breadth first from the lowest face of each
  * component; components with a conflict are left as they were.
  */
@@ -806,16 +945,21 @@ int vtkDECPrepareMesh::RequestData(
   const vtkIdType numStrips = input->GetNumberOfStrips();
   vtkFieldData* outFD = output->GetFieldData();
 
-  vtkIdType triangulated = 0, merged = 0, unused = 0, degenerate = 0, duplicates = 0,
-            flipped = 0, nonOrientable = 0;
+  vtkIdType triangulated = 0, merged = 0, unused = 0, nonFinite = 0, degenerate = 0,
+            duplicates = 0, splitEdges = 0, splitVertices = 0, addedPoints = 0, flipped = 0,
+            nonOrientable = 0;
   const vtkIdType vertsAndLines = numVerts + numLines;
   auto writeCounts = [&](vtkIdType fallbacks) {
     AddCount(outFD, "NumberOfTriangulatedPolygons", triangulated);
     AddCount(outFD, "NumberOfFanTriangulationFallbacks", fallbacks);
     AddCount(outFD, "NumberOfMergedPoints", merged);
     AddCount(outFD, "NumberOfRemovedUnusedPoints", unused);
+    AddCount(outFD, "NumberOfRemovedNonFinitePoints", nonFinite);
     AddCount(outFD, "NumberOfRemovedDegenerateTriangles", degenerate);
     AddCount(outFD, "NumberOfRemovedDuplicateTriangles", duplicates);
+    AddCount(outFD, "NumberOfSplitEdges", splitEdges);
+    AddCount(outFD, "NumberOfSplitVertices", splitVertices);
+    AddCount(outFD, "NumberOfAddedPoints", addedPoints);
     AddCount(outFD, "NumberOfFlippedTriangles", flipped);
     AddCount(outFD, "NumberOfNonOrientableComponents", nonOrientable);
     AddCount(outFD, "NumberOfRemovedVertsAndLines", vertsAndLines);
@@ -829,32 +973,30 @@ int vtkDECPrepareMesh::RequestData(
     return 1;
   }
 
-  // ---- points as doubles, checked ------------------------------------------
+  // ---- points as doubles; NaN and Inf are checked against the faces below ---
   vtkPoints* inPoints = input->GetPoints();
   std::vector<double> P(3 * static_cast<std::size_t>(numInPoints));
+  std::vector<unsigned char> finite(numInPoints, 1);
+  vtkIdType numNonFinite = 0, firstNonFinite = -1;
+  for (vtkIdType i = 0; i < numInPoints; ++i)
   {
-    vtkIdType bad = 0, firstBad = -1;
-    for (vtkIdType i = 0; i < numInPoints; ++i)
+    double* x = P.data() + 3 * i;
+    inPoints->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
     {
-      double* x = P.data() + 3 * i;
-      inPoints->GetPoint(i, x);
-      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      finite[i] = 0;
+      if (numNonFinite++ == 0)
       {
-        if (bad++ == 0)
-        {
-          firstBad = i;
-        }
+        firstNonFinite = i;
       }
     }
-    if (bad > 0)
-    {
-      const double* x = P.data() + 3 * firstBad;
-      vtkErrorMacro("point " << firstBad << " has a NaN or infinite coordinate (" << x[0] << ", "
-                             << x[1] << ", " << x[2] << "); " << bad
-                             << " such points in all: fix or remove them first");
-      return 0;
-    }
   }
+  auto describePoint = [&P](vtkIdType i) {
+    std::ostringstream text;
+    const double* x = P.data() + 3 * i;
+    text << "point " << i << " (" << x[0] << ", " << x[1] << ", " << x[2] << ")";
+    return text.str();
+  };
   this->UpdateProgress(0.05);
 
   // ---- step 1: faces, triangulated or not ----------------------------------
@@ -866,13 +1008,19 @@ int vtkDECPrepareMesh::RequestData(
   Triangulator triangulator(P);
   {
     vtkIdType source = numVerts + numLines;
-    vtkIdType outOfRange = -1;
+    vtkIdType outOfRange = -1, nonFiniteCell = -1, nonFinitePoint = -1;
     auto checkIds = [&](vtkIdType n, const vtkIdType* ids) {
       for (vtkIdType k = 0; k < n; ++k)
       {
         if (ids[k] < 0 || ids[k] >= numInPoints)
         {
           outOfRange = source;
+          return false;
+        }
+        if (!finite[ids[k]])
+        {
+          nonFiniteCell = source;
+          nonFinitePoint = ids[k];
           return false;
         }
       }
@@ -910,7 +1058,8 @@ int vtkDECPrepareMesh::RequestData(
       }
     }
     auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
-    for (strips->GoToFirstCell(); outOfRange < 0 && !strips->IsDoneWithTraversal();
+    for (strips->GoToFirstCell();
+         outOfRange < 0 && nonFiniteCell < 0 && !strips->IsDoneWithTraversal();
          strips->GoToNextCell(), ++source)
     {
       vtkIdType n;
@@ -950,6 +1099,21 @@ int vtkDECPrepareMesh::RequestData(
                             << numInPoints << " points)");
       return 0;
     }
+    if (nonFiniteCell >= 0)
+    {
+      vtkErrorMacro(<< describePoint(nonFinitePoint) << ", used by cell " << nonFiniteCell
+                    << ", has a NaN or infinite coordinate (" << numNonFinite
+                    << " such points in all): fix or remove it first");
+      return 0;
+    }
+    if (numNonFinite > 0 && !this->RemoveUnusedPoints)
+    {
+      vtkErrorMacro(<< describePoint(firstNonFinite) << " has a NaN or infinite coordinate ("
+                    << numNonFinite
+                    << " such points in all, used by no polygon or strip): turn "
+                       "RemoveUnusedPoints on to drop them");
+      return 0;
+    }
   }
   this->UpdateProgress(0.25);
   if (this->CheckAbort())
@@ -960,21 +1124,60 @@ int vtkDECPrepareMesh::RequestData(
   // ---- step 2: merge points -------------------------------------------------
   std::vector<vtkIdType> rep(numInPoints);
   std::iota(rep.begin(), rep.end(), 0);
-  if (this->MergePoints && numInPoints > 1)
+  if (this->MergePoints && numInPoints - numNonFinite > 1)
   {
-    double bounds[6];
-    inPoints->GetBounds(bounds);
+    // Points with NaN or Inf coordinates (used by no face) are not merged:
+    // the others are merged on their own, keeping their id order.
+    std::vector<vtkIdType> finiteIds;
+    std::vector<double> finiteP;
+    if (numNonFinite > 0)
+    {
+      for (vtkIdType i = 0; i < numInPoints; ++i)
+      {
+        if (finite[i])
+        {
+          finiteIds.push_back(i);
+          finiteP.insert(finiteP.end(), P.begin() + 3 * i, P.begin() + 3 * i + 3);
+        }
+      }
+    }
+    const std::vector<double>& mergeP = numNonFinite > 0 ? finiteP : P;
+    const vtkIdType mergeN = numInPoints - numNonFinite;
+    double bounds[6] = { std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity() };
+    for (vtkIdType i = 0; i < mergeN; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        bounds[2 * c] = std::min(bounds[2 * c], mergeP[3 * i + c]);
+        bounds[2 * c + 1] = std::max(bounds[2 * c + 1], mergeP[3 * i + c]);
+      }
+    }
     const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
     const double tol = this->Tolerance * diagonal;
+    std::vector<vtkIdType> mergeRep(mergeN);
     if (tol > 0.0)
     {
-      MergeWithTolerance(P, numInPoints, bounds, tol, diagonal, rep);
+      MergeWithTolerance(mergeP, mergeN, bounds, tol, diagonal, mergeRep);
     }
     else
     {
-      MergeExact(P, numInPoints, rep);
+      MergeExact(mergeP, mergeN, mergeRep);
+    }
+    for (vtkIdType k = 0; k < mergeN; ++k)
+    {
+      if (numNonFinite > 0)
+      {
+        rep[finiteIds[k]] = finiteIds[mergeRep[k]];
+      }
+      else
+      {
+        rep[k] = mergeRep[k];
+      }
     }
     for (vtkIdType i = 0; i < numInPoints; ++i)
     {
@@ -994,7 +1197,7 @@ int vtkDECPrepareMesh::RequestData(
     return 1;
   }
 
-  // ---- steps 3 to 5 ---------------------------------------------------------
+  // ---- steps 3 to 6 ---------------------------------------------------------
   if (this->RemoveDegenerateTriangles)
   {
     degenerate = RemoveDegenerate(faces, P);
@@ -1015,9 +1218,24 @@ int vtkDECPrepareMesh::RequestData(
     return 1;
   }
 
+  // Points numInPoints and up are the copies made by step 5; copySource holds
+  // the point each one copies.
+  std::vector<vtkIdType> copySource;
+  if (this->SplitNonManifold)
+  {
+    SplitIntoFans(faces, numInPoints, copySource, splitEdges, splitVertices);
+    addedPoints = static_cast<vtkIdType>(copySource.size());
+  }
+  const vtkIdType numWorkPoints = numInPoints + addedPoints;
+  this->UpdateProgress(0.65);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
   if (this->OrientConsistently)
   {
-    Orient(faces, numInPoints, flipped, nonOrientable);
+    Orient(faces, numWorkPoints, flipped, nonOrientable);
   }
   this->UpdateProgress(0.75);
   if (this->CheckAbort())
@@ -1025,23 +1243,24 @@ int vtkDECPrepareMesh::RequestData(
     return 1;
   }
 
-  // ---- step 6: unused points; the point maps --------------------------------
-  std::vector<unsigned char> used(numInPoints, 0);
+  // ---- step 7: unused points; the point maps --------------------------------
+  std::vector<unsigned char> used(numWorkPoints, 0);
   for (vtkIdType id : faces.Ids)
   {
     used[id] = 1;
   }
-  std::vector<vtkIdType> newId(numInPoints, -1);
+  std::vector<vtkIdType> newId(numWorkPoints, -1);
   vtkIdType numOutPoints = 0;
-  for (vtkIdType i = 0; i < numInPoints; ++i)
+  for (vtkIdType i = 0; i < numWorkPoints; ++i)
   {
-    if (rep[i] != i)
+    if (i < numInPoints && rep[i] != i)
     {
       continue;
     }
     if (this->RemoveUnusedPoints && !used[i])
     {
       ++unused;
+      nonFinite += i < numInPoints && !finite[i] ? 1 : 0;
       continue;
     }
     newId[i] = numOutPoints++;
@@ -1057,11 +1276,12 @@ int vtkDECPrepareMesh::RequestData(
   vtkNew<vtkIdTypeArray> inputPointIds;
   inputPointIds->SetName("DECInputPointId");
   inputPointIds->SetNumberOfTuples(numOutPoints);
-  for (vtkIdType i = 0; i < numInPoints; ++i)
+  for (vtkIdType w = 0; w < numWorkPoints; ++w)
   {
-    const vtkIdType j = newId[i];
+    const vtkIdType j = newId[w];
     if (j >= 0)
     {
+      const vtkIdType i = w < numInPoints ? w : copySource[w - numInPoints];
       outPoints->GetData()->SetTuple(j, i, inPoints->GetData());
       srcPoints->SetId(j, i);
       dstPoints->SetId(j, j);
@@ -1218,8 +1438,12 @@ int vtkDECPrepareMesh::RequestData(
   item(merged, "merged points:");
   item(degenerate, "removed degenerate triangles:");
   item(duplicates, "removed duplicate triangles:");
+  item(splitEdges, "non-manifold edges cut open:");
+  item(splitVertices, "points split into one per fan:");
+  item(addedPoints, "points added by the split:");
   item(flipped, "flipped triangles:");
   item(unused, "removed unused points:");
+  item(nonFinite, "of them with NaN or infinite coordinates:");
   item(vertsAndLines, "dropped verts and lines:");
   item(nonOrientable, "non-orientable components (left as they were):");
   item(nonTriangles, "faces that are not triangles (TriangulatePolygons is off):");
@@ -1242,6 +1466,7 @@ void vtkDECPrepareMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "RemoveDegenerateTriangles: " << this->RemoveDegenerateTriangles << "\n";
   os << indent << "RemoveDuplicateTriangles: " << this->RemoveDuplicateTriangles << "\n";
+  os << indent << "SplitNonManifold: " << this->SplitNonManifold << "\n";
   os << indent << "OrientConsistently: " << this->OrientConsistently << "\n";
   os << indent << "RemoveUnusedPoints: " << this->RemoveUnusedPoints << "\n";
 }

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkDECPrepareMesh
- * @brief   make a surface mesh from elsewhere DEC-ready: triangulate, weld, clean, orient
+ * @brief   make a surface mesh from elsewhere DEC-ready: triangulate, weld, clean, split, orient
  *
  * Meshes from modelling tools, scanners and file readers are rarely a clean
  * triangle complex: they hold quads and n-gons, coincident points that split
  * the surface along seams (vtkOBJReader gives every face corner its own point
  * when the file has texture coordinates), points no face uses, zero-area and
- * repeated triangles, and inconsistently oriented faces. This filter repairs
+ * repeated triangles, non-manifold edges and vertices, and inconsistently
+ * oriented faces. This filter repairs
  * each of these in turn. Every step can be switched off (all are on by
  * default) and every step counts what it did; the counts are written to the
  * output's field data and one warning summarises them (no warning when the
@@ -27,8 +28,9 @@
  *    without notice, and its triangles overlap. Polygons of fewer than
  *    three corners produce no triangle (they are counted by step 3). With
  *    this step off, polygons and strips are passed on as they are: steps 3
- *    and 4 then look at triangles only, step 5 orients polygons of any size
- *    and leaves strips alone, and the output is not a triangle mesh.
+ *    and 4 then look at triangles only, steps 5 and 6 split and orient
+ *    polygons of any size and leave strips alone, and the output is not a
+ *    triangle mesh.
  * 2. MergePoints. Points closer than Tolerance times the diagonal of the
  *    input's bounding box are merged. Tolerance 0 (the default) merges only
  *    points with exactly equal coordinates, which welds a mesh on the vertex
@@ -52,34 +54,64 @@
  * 4. RemoveDuplicateTriangles. A triangle on the same three points as an
  *    earlier one, in any order (so also a copy of opposite winding), is
  *    removed; the first one is kept.
- * 5. OrientConsistently. The faces are visited component by component (faces
+ * 5. SplitNonManifold. The mesh is made a manifold by giving every point one
+ *    copy per fan. A corner (a face at a point) is joined to the corners of
+ *    the same point in its neighbours across every manifold edge (an edge of
+ *    exactly two faces, whatever their winding: step 6 orients them), never
+ *    across a boundary edge or a non-manifold edge (three or more faces); the
+ *    classes of joined corners are the fans. So a bow-tie point (faces
+ *    touching only at the point) gets one copy per fan, and the mesh is cut
+ *    open along its non-manifold edges: two cubes sharing an edge come out as
+ *    two closed cubes, a sheet with a fin along a line as three sheets with
+ *    boundaries, a "book" of k triangles on one edge as k triangles. Faces are
+ *    never glued across a non-manifold edge, so no choice among its faces is
+ *    made. Since a face has two edges at each corner, a fan is a path or a
+ *    cycle of faces and only its end faces can lie on a non-manifold edge:
+ *    afterwards every edge has at most two faces and every point one fan
+ *    (vtkDECTopology reports 0 non-manifold edges and vertices). The fan that
+ *    comes first in face order keeps the point; each further fan gets a new
+ *    point with the same coordinates and point data, numbered after all the
+ *    input's points in the order the fans are met. A manifold mesh (every
+ *    edge of at most two faces, every point one fan) is left unchanged, so
+ *    the step is on by default: it is what the DEC filters' warnings about
+ *    non-manifold edges and vertices point to. Strips (with
+ *    TriangulatePolygons off) are not split.
+ * 6. OrientConsistently. The faces are visited component by component (faces
  *    joined through manifold edges, i.e. edges of exactly two faces), breadth
  *    first from the lowest face id of each component, which keeps its
  *    orientation; faces are flipped (reversing their corners after the first)
  *    so that the two faces of each manifold edge traverse it in opposite
  *    directions. The global orientation of each component is therefore that
- *    of its first face, not an outward normal. No orientation is propagated
+ *    of its first face, not an outward normal. After step 5 every edge is
+ *    manifold or boundary, so every orientable component comes out
+ *    consistently oriented; with step 5 off, no orientation is propagated
  *    across a non-manifold edge (three or more faces), so the pieces meeting
  *    there are oriented independently. A component where this is impossible
  *    (a Moebius strip) is non-orientable: it is counted and left as it was.
  *    Flipped faces negate the cell data that depends on orientation: the
  *    active cell normals and primal 2-forms (arrays marked with
  *    vtkDECComplex::FORM_DEGREE() 2 and FORM_IS_DUAL() 0).
- * 6. RemoveUnusedPoints. Points used by no output face are removed and the
- *    rest renumbered in their input order. (Points merged into another are
- *    removed by step 2 whether or not this step is on.)
+ * 7. RemoveUnusedPoints. Points used by no output face are removed and the
+ *    rest renumbered in their input order (the copies made by step 5 after
+ *    them). (Points merged into another are removed by step 2 whether or not
+ *    this step is on.) This is also how points with a NaN or infinite
+ *    coordinate that no polygon or strip uses are dropped (they are not
+ *    merged by step 2).
  *
  * Vertices and lines (vtkPolyData verts and lines) are always dropped from
  * the output and counted: DEC filters ignore them.
  *
  * Data carried through and the maps back to the input:
  * - Point data are copied from each output point's input point (for merged
- *   points, the representative). The point array "DECInputPointId"
- *   (vtkIdTypeArray) gives, for every output point, that input point id,
- *   which is the smallest id of the points merged into it.
+ *   points, the representative; for the copies of a split point, that point).
+ *   The point array "DECInputPointId" (vtkIdTypeArray) gives, for every output
+ *   point, that input point id, which is the smallest id of the points merged
+ *   into it; all copies of a split point give the same input id.
  * - The field array "DECOutputPointIds" (vtkIdTypeArray, one tuple per INPUT
  *   point) gives the output point each input point went to, or -1 when it was
- *   removed, so that data can be carried both ways.
+ *   removed, so that data can be carried both ways. A split point maps to its
+ *   first copy (the fan of its first face); its other copies are the output
+ *   points whose DECInputPointId is that point, after it in id order.
  * - Cell data are copied from the input cell each output face came from; the
  *   cell array "DECInputCellId" (vtkIdTypeArray) gives that input cell id (in
  *   vtkPolyData cell order: verts, lines, polys, strips).
@@ -97,18 +129,25 @@
  * "NumberOfTriangulatedPolygons" (polygons of more than three corners and
  * strips that were split), "NumberOfFanTriangulationFallbacks",
  * "NumberOfMergedPoints" (input points merged into another point),
- * "NumberOfRemovedUnusedPoints", "NumberOfRemovedDegenerateTriangles",
- * "NumberOfRemovedDuplicateTriangles", "NumberOfFlippedTriangles" (faces
- * flipped by step 5), "NumberOfNonOrientableComponents",
- * "NumberOfRemovedVertsAndLines".
+ * "NumberOfRemovedUnusedPoints", "NumberOfRemovedNonFinitePoints" (those of
+ * the removed unused points that had a NaN or infinite coordinate),
+ * "NumberOfRemovedDegenerateTriangles", "NumberOfRemovedDuplicateTriangles",
+ * "NumberOfSplitEdges" (non-manifold edges cut open by step 5),
+ * "NumberOfSplitVertices" (points given more than one copy by step 5),
+ * "NumberOfAddedPoints" (the copies step 5 added),
+ * "NumberOfFlippedTriangles" (faces flipped by step 6),
+ * "NumberOfNonOrientableComponents", "NumberOfRemovedVertsAndLines".
  *
  * An input with no polygons and no strips gives a warning and an empty
- * output; a point with a NaN or infinite coordinate is an error.
+ * output. A point with a NaN or infinite coordinate is an error, naming the
+ * point and a cell using it, when a polygon or strip uses it; when none does,
+ * it is removed by step 7 and counted, or, with RemoveUnusedPoints off, it is
+ * an error.
  *
  * Complexity: O(N log N + F) time and O(N + F) memory for N points and F
  * faces: one sort of the points, counting sorts of the triangles and
- * half-edges by their smallest point id, a breadth-first search; no pairwise
- * search. A polygon of k > 4 corners costs O(k^2). On a 1.3 million triangle
+ * half-edges by their smallest point id, a union-find on the corners, a
+ * breadth-first search; no pairwise search. A polygon of k > 4 corners costs O(k^2). On a 1.3 million triangle
  * sphere (vtkdec.meshes.icosphere(8)) the whole filter takes well under two
  * seconds on one core.
  *
@@ -166,14 +205,25 @@ public:
   ///@}
 
   ///@{
-  /// Orient each connected component consistently (step 5). Default on.
+  /**
+   * Cut the mesh open along non-manifold edges and give each fan of faces at
+   * a point its own copy of the point (step 5), so that the output is a
+   * manifold. Leaves a manifold mesh unchanged. Default on.
+   */
+  vtkSetMacro(SplitNonManifold, bool);
+  vtkGetMacro(SplitNonManifold, bool);
+  vtkBooleanMacro(SplitNonManifold, bool);
+  ///@}
+
+  ///@{
+  /// Orient each connected component consistently (step 6). Default on.
   vtkSetMacro(OrientConsistently, bool);
   vtkGetMacro(OrientConsistently, bool);
   vtkBooleanMacro(OrientConsistently, bool);
   ///@}
 
   ///@{
-  /// Remove points that no output face uses (step 6). Default on.
+  /// Remove points that no output face uses (step 7). Default on.
   vtkSetMacro(RemoveUnusedPoints, bool);
   vtkGetMacro(RemoveUnusedPoints, bool);
   vtkBooleanMacro(RemoveUnusedPoints, bool);
@@ -190,6 +240,7 @@ protected:
   double Tolerance = 0.0;
   bool RemoveDegenerateTriangles = true;
   bool RemoveDuplicateTriangles = true;
+  bool SplitNonManifold = true;
   bool OrientConsistently = true;
   bool RemoveUnusedPoints = true;
 

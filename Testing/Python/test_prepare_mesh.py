@@ -24,11 +24,14 @@ import dectest
 
 COUNTS = ["NumberOfTriangulatedPolygons", "NumberOfFanTriangulationFallbacks",
           "NumberOfMergedPoints", "NumberOfRemovedUnusedPoints",
+          "NumberOfRemovedNonFinitePoints",
           "NumberOfRemovedDegenerateTriangles", "NumberOfRemovedDuplicateTriangles",
+          "NumberOfSplitEdges", "NumberOfSplitVertices", "NumberOfAddedPoints",
           "NumberOfFlippedTriangles", "NumberOfNonOrientableComponents",
           "NumberOfRemovedVertsAndLines"]
 STEPS = ["TriangulatePolygons", "MergePoints", "RemoveDegenerateTriangles",
-         "RemoveDuplicateTriangles", "OrientConsistently", "RemoveUnusedPoints"]
+         "RemoveDuplicateTriangles", "SplitNonManifold", "OrientConsistently",
+         "RemoveUnusedPoints"]
 
 # SOURCES.md: used vertices, chi, components, boundary loops, genus (None: n/a).
 # OBJ files on their v indices; tref.off after merging coincident vertices.
@@ -591,10 +594,11 @@ def test_moebius_strip_is_reported_non_orientable():
 
 def test_orientation_is_not_propagated_across_non_manifold_edges():
     # Three triangles on edge (0, 1); the third one is flipped relative to the
-    # first two but there is no manifold edge to decide it by.
+    # first two but there is no manifold edge to decide it by (the split,
+    # which would cut the edge open, is off).
     P = [(0, 0, 0), (1, 0, 0), (0.5, 1, 0), (0.5, -1, 0), (0.5, 0, 1)]
     polys = [(0, 1, 2), (1, 0, 3), (0, 1, 4)]
-    out, counts, _, _ = prepare(polydata(P, polys=polys))
+    out, counts, _, _ = prepare(polydata(P, polys=polys), SplitNonManifold=False)
     assert counts["NumberOfFlippedTriangles"] == 0
     assert counts["NumberOfNonOrientableComponents"] == 0
     assert cells_of(out) == polys
@@ -798,10 +802,12 @@ def _read_shared(path):
 
 @pytest.fixture(params=sorted(SOURCES))
 def prepared_shared(request, shared_meshes_dir):
+    # SOURCES.md describes the files as stored, bow ties included, so the
+    # split is off here; test_split_non_manifold_shared_meshes covers it.
     path = os.path.join(shared_meshes_dir, request.param)
     if not os.path.isfile(path):
         pytest.skip("missing " + path)
-    out, counts, errors, _ = prepare(_read_shared(path))
+    out, counts, errors, _ = prepare(_read_shared(path), SplitNonManifold=False)
     assert not errors, errors
     return request.param, out, counts
 
@@ -855,7 +861,7 @@ assert proxy.GetXMLLabel() == "DEC Prepare Mesh", proxy.GetXMLLabel()
 assert proxy.GetDocumentation().GetDescription()
 expected = {"TriangulatePolygons": 1, "MergePoints": 1, "Tolerance": 0.0,
             "RemoveDegenerateTriangles": 1, "RemoveDuplicateTriangles": 1,
-            "OrientConsistently": 1, "RemoveUnusedPoints": 1}
+            "SplitNonManifold": 1, "OrientConsistently": 1, "RemoveUnusedPoints": 1}
 for name, default in expected.items():
     prop = proxy.GetProperty(name)
     assert prop is not None, name
