@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <iomanip>
 #include <limits>
@@ -334,6 +335,14 @@ void AddValue(vtkFieldData* data, const char* name, ValueT value)
   Add(data, array);
 }
 
+/// An angle in degrees to three significant digits ("0", "1.5e-05", "60", "180").
+std::string FormatAngle(double degrees)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", degrees);
+  return text;
+}
+
 std::string Plural(vtkIdType n, const char* singular, const char* plural)
 {
   return std::to_string(n) + " " + (n == 1 ? singular : plural);
@@ -523,21 +532,19 @@ int vtkDECTopology::RequestData(
   vtkIdType obtuse = 0, degenerateCount = 0, firstDegenerate = -1;
   double minAngle = std::numeric_limits<double>::infinity();
   double maxAngle = -std::numeric_limits<double>::infinity();
+  // The range is over every triangle, the zero-area ones included (their
+  // angles are near 0, 0 and 180 degrees).
   for (vtkIdType t = 0; t < nf; ++t)
   {
     obtuse += obtuseArray->GetValue(offset + t);
-    if (degenerate[t])
+    if (degenerate[t] && degenerateCount++ == 0)
     {
-      if (degenerateCount++ == 0)
-      {
-        firstDegenerate = t;
-      }
-      continue;
+      firstDegenerate = t;
     }
     minAngle = std::min(minAngle, minArray->GetValue(offset + t));
     maxAngle = std::max(maxAngle, maxArray->GetValue(offset + t));
   }
-  if (degenerateCount == nf)
+  if (nf == 0)
   {
     minAngle = maxAngle = 0.0;
   }
@@ -738,13 +745,13 @@ int vtkDECTopology::RequestData(
   text << "; Betti numbers " << b0 << ", " << b1 << ", " << b2;
   text << "; mean valence " << std::setprecision(2) << meanValence << "\n";
   text << Plural(obtuse, "obtuse triangle", "obtuse triangles") << " (" << std::setprecision(1)
-       << (nf > 0 ? 100.0 * obtuse / nf : 0.0) << "%), angles " << std::setprecision(2)
-       << minAngle << " to " << maxAngle << " deg, " << nonDelaunayInterior
+       << (nf > 0 ? 100.0 * obtuse / nf : 0.0) << "%), angles " << FormatAngle(minAngle)
+       << " to " << FormatAngle(maxAngle) << " deg, " << nonDelaunayInterior
        << " non-Delaunay interior edges (" << nonDelaunay - nonDelaunayInterior << " other)";
   if (degenerateCount > 0)
   {
     text << "\n" << Plural(degenerateCount, "zero-area triangle", "zero-area triangles")
-         << " (first: " << firstDegenerate << "), left out of the angle range";
+         << " (first: " << firstDegenerate << "), angles near 0, 0 and 180 deg";
   }
   auto* summary = NewArray<vtkStringArray>("Summary", 1);
   summary->SetValue(0, text.str());

@@ -84,7 +84,10 @@
  *   CotanWeight 0 and CotanWeightSign 0, their local Delaunay flag comes from
  *   the angles (a + b <= 180, a <= 90 degrees; 0 on an edge with more than two
  *   triangles), they are neither obtuse nor well-centered unless an angle says
- *   so, and they are left out of AngleRange; a warning names the first one.
+ *   so, and a warning names the first one. AngleRange (and the summary) is
+ *   the smallest and largest corner angle over all triangles, zero-area ones
+ *   included: their angles are about 0, 0 and 180 degrees (exactly so for
+ *   collinear corners), so a needle gives a range reaching 180.
  *
  * Output arrays (added to the shallow copy of the input):
  * - point data: "Valence" (int), "IsRegular", "IsBoundary" (on an edge with
@@ -111,7 +114,8 @@
  *   "NumberOfObtuseTriangles", "NumberOfNonDelaunayEdges",
  *   "NumberOfNonDelaunayInteriorEdges" (vtkIdType); "IsManifold",
  *   "IsOrientable", "IsConsistentlyOriented" (int 0/1); "MeanValence" (2E / V)
- *   and "AngleRange" (2 components, degrees) (double); "Summary", a
+ *   and "AngleRange" (2 components Minimum, Maximum: the extreme corner
+ *   angles over all triangles, in degrees) (double); "Summary", a
  *   vtkStringArray holding one multi-line human-readable text, which
  *   ParaView's Information panel lists with the field arrays.
  * Arrays of these names already on the input are replaced.

@@ -27,7 +27,8 @@
         IsConsistentlyOriented (no two triangles run an edge the same way),
         MeanValence, counts of isolated points, boundary, non-manifold and
         orientation-conflict edges, non-manifold vertices, zero-area, obtuse
-        triangles and non-Delaunay edges, AngleRange, and Summary, a
+        triangles and non-Delaunay edges, AngleRange (smallest and largest
+        corner angle over all triangles, zero-area ones included), and Summary, a
         human-readable text of all this. Point data: Valence, IsRegular
         (valence 6 inside, 4 on the boundary), IsBoundary, IsNonManifold (more
         than one fan of triangles, or on an edge with more than two),

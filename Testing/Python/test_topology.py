@@ -585,9 +585,11 @@ def test_zero_area_triangle_warns_and_zeroes_its_cotan_weights():
     # the other edges keep their weights: edge (1, 3) sees two 45-degree corners
     assert weight[edges.index([1, 3])] == pytest.approx(1.0)
     assert sign[edges.index([1, 3])] == 1
-    # the flat triangle has angles 0, 0, 180 and is left out of the range
+    # the flat triangle has angles 0, 0, 180, and the range covers it
     assert cell_array(out, "MaximumAngle")[2] == pytest.approx(180.0)
-    assert field(out, "AngleRange") == pytest.approx((45.0, 90.0))
+    assert cell_array(out, "MinimumAngle")[2] == pytest.approx(0.0)
+    assert field(out, "AngleRange") == pytest.approx((0.0, 180.0))
+    assert "angles 0 to 180 deg" in summary(out)
     for name in ("CotanWeight", "MinimumAngle", "MaximumAngle", "Area"):
         data = out.GetFieldData().GetArray(name) or out.GetCellData().GetArray(name)
         assert np.all(np.isfinite(vtk_to_numpy(data)))
