@@ -605,6 +605,284 @@ def test_orientation_is_not_propagated_across_non_manifold_edges():
 
 
 # ---------------------------------------------------------------------------
+# step 5: splitting non-manifold edges and vertices (issue 7, item 8)
+# ---------------------------------------------------------------------------
+
+TOPOLOGY_FIELDS = ["EulerCharacteristic", "NumberOfComponents", "NumberOfNonManifoldEdges",
+                   "NumberOfNonManifoldVertices", "NumberOfOrientationConflicts",
+                   "NumberOfBoundaryEdges", "IsManifold", "IsConsistentlyOriented"]
+
+
+def dec_topology(pd):
+    """vtkDECTopology's one-tuple field arrays of TOPOLOGY_FIELDS, and its warnings."""
+    f = vtkdec.vtkDECTopology()
+    f.SetInputData(pd)
+    out, errors, warnings = dectest.run_filter(f)
+    assert not errors, errors
+    fd = out.GetFieldData()
+    return {name: int(fd.GetArray(name).GetValue(0)) for name in TOPOLOGY_FIELDS}, warnings
+
+
+def edge_face_counts(T):
+    """Number of triangles of every undirected edge."""
+    return undirected_edges(np.asarray(T))[1]
+
+
+def components(n, T):
+    """Number of connected components of the used points (through edges)."""
+    T = np.asarray(T)
+    e = directed_edges(T)
+    graph = sp.coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n))
+    _, label = connected_components(graph, directed=False)
+    return len(np.unique(label[np.unique(T)]))
+
+
+def assert_split_is_faithful(pd, out):
+    """Every output point copies its input point (coordinates and data), every
+    output triangle is its input cell on the input points, and the point maps
+    agree."""
+    Pin, Tin = arrays(pd)
+    Pout, Tout = arrays(out)
+    to_in = vtk_to_numpy(out.GetPointData().GetArray("DECInputPointId"))
+    to_out = vtk_to_numpy(out.GetFieldData().GetArray("DECOutputPointIds"))
+    source = vtk_to_numpy(out.GetCellData().GetArray("DECInputCellId"))
+    assert np.array_equal(Pout, Pin[to_in])
+    for t, cell in enumerate(source):  # the same (merged) input points, up to a flip
+        expected = to_in[to_out[Tin[cell]]]
+        assert canonical(to_in[Tout[t]]) in (canonical(expected), canonical(expected[::-1]))
+    used = np.flatnonzero(to_out >= 0)
+    assert np.all(to_in[to_out[used]] <= used)  # the smallest of the merged ids
+    assert np.array_equal(Pin[to_in[to_out[used]]], Pin[used])
+    # Copies come after the point they copy, which maps to its first copy.
+    for j in range(len(to_in)):
+        assert to_out[to_in[j]] <= j
+    return Pout, Tout, to_in
+
+
+def test_bow_tie_vertex_is_split_into_one_point_per_fan():
+    # Two triangles sharing only point 0.
+    P = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (-1, 0, 0), (0, -1, 0)]
+    pd = polydata(P, polys=[(0, 1, 2), (0, 3, 4)])
+    value = numpy_to_vtk(np.arange(5, dtype=np.float64) + 10.0, deep=1)
+    value.SetName("f")
+    pd.GetPointData().AddArray(value)
+    before, _ = dec_topology(pd)
+    assert before["NumberOfNonManifoldVertices"] == 1 and before["NumberOfComponents"] == 1
+    out, counts, errors, warnings = prepare(pd)
+    assert not errors
+    assert counts["NumberOfSplitVertices"] == 1 and counts["NumberOfAddedPoints"] == 1
+    assert counts["NumberOfSplitEdges"] == 0
+    assert len(warnings) == 1 and "points split into one per fan: 1" in warnings[0]
+    Pout, Tout, to_in = assert_split_is_faithful(pd, out)
+    assert len(Pout) == 6 and np.count_nonzero(to_in == 0) == 2  # two copies of point 0
+    assert cells_of(out) == [(0, 1, 2), (5, 3, 4)]  # the first fan keeps the id
+    f = vtk_to_numpy(out.GetPointData().GetArray("f"))
+    assert np.array_equal(f, np.arange(5, dtype=np.float64)[to_in] + 10.0)
+    after, warnings = dec_topology(out)
+    assert not warnings
+    assert after["NumberOfNonManifoldVertices"] == 0 and after["IsManifold"] == 1
+    assert after["NumberOfComponents"] == 2 == components(len(Pout), Tout)
+    assert after["EulerCharacteristic"] == 2  # two triangles: 2 (3 - 3 + 1)
+
+
+@pytest.mark.parametrize("pages", [3, 4, 5])
+def test_book_of_triangles_on_one_edge_is_cut_open(pages):
+    # `pages` triangles on the edge (0, 1), fanned around it, alternate windings.
+    P = [(0, 0, 0), (0, 0, 1)]
+    polys = []
+    for k in range(pages):
+        angle = 2 * np.pi * k / pages
+        P.append((np.cos(angle), np.sin(angle), 0.5))
+        polys.append((0, 1, k + 2) if k % 2 == 0 else (1, 0, k + 2))
+    pd = polydata(P, polys=polys)
+    assert edge_face_counts(polys).max() == pages
+    out, counts, errors, _ = prepare(pd)
+    assert not errors
+    # The cut: one edge; both its ends get one copy per page.
+    assert counts["NumberOfSplitEdges"] == 1
+    assert counts["NumberOfSplitVertices"] == 2
+    assert counts["NumberOfAddedPoints"] == 2 * (pages - 1)
+    Pout, Tout, to_in = assert_split_is_faithful(pd, out)
+    assert len(Pout) == pages + 2 + 2 * (pages - 1)
+    assert edge_face_counts(Tout).max() == 1
+    after, _ = dec_topology(out)
+    assert after["NumberOfNonManifoldEdges"] == 0 and after["NumberOfNonManifoldVertices"] == 0
+    assert after["NumberOfComponents"] == pages and after["EulerCharacteristic"] == pages
+
+
+def cube(origin):
+    """The 12 outward-oriented triangles of a unit cube at `origin`."""
+    corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    tris = [t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))]
+    return corners + np.asarray(origin, float), np.array(tris)
+
+
+def signed_volume(P, T):
+    return np.einsum("ij,ij->i", P[T[:, 0]], np.cross(P[T[:, 1]], P[T[:, 2]])).sum() / 6.0
+
+
+def test_two_cubes_sharing_an_edge_become_two_closed_cubes():
+    # Cube A on [0,1]^3, cube B on [1,2]x[1,2]x[0,1]: they share the edge
+    # x = y = 1, which has four triangles. Every third triangle is flipped.
+    PA, TA = cube((0, 0, 0))
+    PB, TB = cube((1, 1, 0))
+    P = np.vstack([PA, PB])
+    T = np.vstack([TA, TB + 8])
+    T[::3] = T[::3, ::-1]
+    pd = polydata(P, polys=T)  # MergePoints welds the two shared corners
+    out, counts, errors, warnings = prepare(pd)
+    assert not errors
+    assert counts["NumberOfMergedPoints"] == 2
+    assert counts["NumberOfSplitEdges"] == 1 and counts["NumberOfSplitVertices"] == 2
+    assert counts["NumberOfAddedPoints"] == 2
+    assert counts["NumberOfNonOrientableComponents"] == 0
+    Pout, Tout, to_in = assert_split_is_faithful(pd, out)
+    assert len(Pout) == 16
+    after, _ = dec_topology(out)
+    assert after == {"EulerCharacteristic": 4, "NumberOfComponents": 2,
+                     "NumberOfNonManifoldEdges": 0, "NumberOfNonManifoldVertices": 0,
+                     "NumberOfOrientationConflicts": 0, "NumberOfBoundaryEdges": 0,
+                     "IsManifold": 1, "IsConsistentlyOriented": 1}
+    # Each cube is closed and consistently oriented: its signed volume is +-1.
+    source = vtk_to_numpy(out.GetCellData().GetArray("DECInputCellId"))
+    for cells in (source < 12, source >= 12):
+        assert abs(signed_volume(Pout, Tout[cells])) == pytest.approx(1.0)
+
+
+def test_two_spheres_touching_at_a_point_come_apart():
+    # Sphere B is sphere A reflected through A's point 0: they touch there
+    # only, and share that point (id 0).
+    PA, TA = arrays(meshes.icosphere(2))
+    PB = (2 * PA[0] - PA)[1:]
+    TB = TA + len(PA) - 1
+    TB[TA == 0] = 0
+    P = np.vstack([PA, PB])
+    T = np.vstack([TA, TB])
+    pd = polydata(P, polys=T)
+    before, _ = dec_topology(pd)
+    assert before["NumberOfNonManifoldVertices"] == 1 and before["NumberOfComponents"] == 1
+    assert before["EulerCharacteristic"] == 3
+    out, counts, errors, _ = prepare(pd)
+    assert not errors
+    assert counts["NumberOfMergedPoints"] == 0
+    assert counts["NumberOfSplitVertices"] == 1 and counts["NumberOfAddedPoints"] == 1
+    Pout, Tout, _ = assert_split_is_faithful(pd, out)
+    # By hand: V - E + F of the output, components of its edge graph.
+    edges, per_edge = undirected_edges(Tout)
+    chi = len(np.unique(Tout)) - len(edges) + len(Tout)
+    after, warnings = dec_topology(out)
+    assert not warnings
+    assert chi == 4 and components(len(Pout), Tout) == 2
+    assert after["EulerCharacteristic"] == chi and after["NumberOfComponents"] == 2
+    assert after["NumberOfNonManifoldVertices"] == 0 and after["NumberOfBoundaryEdges"] == 0
+    assert after["IsConsistentlyOriented"] == 1
+
+
+@pytest.mark.parametrize("make", ["icosphere", "torus", "disk", "half_flipped", "moebius"])
+def test_split_leaves_manifold_meshes_unchanged(make):
+    if make == "moebius":
+        P, T = moebius()  # non-orientable, but a manifold
+    elif make == "half_flipped":
+        P, T = arrays(meshes.icosphere(2))
+        T = T.copy()
+        T[1::2] = T[1::2, ::-1]  # orientation conflicts are not cuts
+    else:
+        P, T = arrays(getattr(meshes, make)())
+    pd = polydata(P, polys=T)
+    on, counts_on, errors, _ = prepare(pd)
+    off, counts_off, _, _ = prepare(pd, SplitNonManifold=False)
+    assert not errors
+    assert counts_on["NumberOfSplitEdges"] == counts_on["NumberOfSplitVertices"] == 0
+    assert counts_on["NumberOfAddedPoints"] == 0
+    assert counts_on == counts_off
+    assert on.GetNumberOfPoints() == off.GetNumberOfPoints() == len(P)
+    assert on.GetNumberOfPolys() == off.GetNumberOfPolys() == len(T)
+    assert np.array_equal(arrays(on)[1], arrays(off)[1])
+
+
+def test_split_off_keeps_the_non_manifold_mesh():
+    P = [(0, 0, 0), (0, 0, 1), (1, 0, 0.5), (-1, 0, 0.5), (0, 1, 0.5)]
+    pd = polydata(P, polys=[(0, 1, 2), (1, 0, 3), (0, 1, 4)])
+    out, counts, errors, _ = prepare(pd, SplitNonManifold=False)
+    assert not errors and out.GetNumberOfPoints() == 5
+    assert counts["NumberOfSplitEdges"] is not None and counts["NumberOfSplitEdges"] == 0
+    after, _ = dec_topology(out)
+    assert after["NumberOfNonManifoldEdges"] == 1 and after["IsManifold"] == 0
+
+
+def test_split_is_linear_on_a_big_mesh_with_a_few_non_manifold_spots():
+    import time
+    # A 100,000-triangle torus with fins (one extra triangle on an edge) and
+    # bow ties (one extra triangle on a point), far apart from each other.
+    P, T = arrays(meshes.torus(n_major=250, n_minor=200))
+    assert len(T) == 100000
+    edges = np.sort(directed_edges(T), axis=1)
+    extra_P, extra_T = [], []
+    n = len(P)
+    fins, bows = [], []
+    for k in range(5):
+        a, b = edges[7919 * k + 11]
+        apex = n + len(extra_P)
+        extra_P.append(P[a] + P[b] + 0.01)
+        extra_T.append((a, b, apex))
+        fins.append((a, b))
+    for k in range(4):
+        v = T[20011 * k + 5000, 0]
+        p = n + len(extra_P)
+        extra_P += [P[v] * 1.01 + [0.0, 0.0, 0.001], P[v] * 1.02]
+        extra_T.append((v, p, p + 1))
+        bows.append(v)
+    touched = np.array([x for f in fins for x in f] + bows)
+    assert len(np.unique(touched)) == len(touched)  # the spots share no point
+    P2, T2 = np.vstack([P, extra_P]), np.vstack([T, extra_T])
+    pd = polydata(P2, polys=T2)
+    start = time.perf_counter()
+    out, counts, errors, _ = prepare(pd)
+    elapsed = time.perf_counter() - start
+    assert not errors
+    assert counts["NumberOfSplitEdges"] == len(fins)
+    assert counts["NumberOfSplitVertices"] == 2 * len(fins) + len(bows)
+    assert counts["NumberOfAddedPoints"] == 2 * len(fins) + len(bows)
+    assert out.GetNumberOfPoints() == len(P2) + counts["NumberOfAddedPoints"]
+    assert elapsed < 10.0, elapsed  # well under a second when the machine is idle
+    after, _ = dec_topology(out)
+    assert after["NumberOfNonManifoldEdges"] == 0 and after["NumberOfNonManifoldVertices"] == 0
+    # The torus (chi 0) stays whole; each extra triangle is a component of its own.
+    assert after["NumberOfComponents"] == 1 + len(fins) + len(bows)
+    assert after["EulerCharacteristic"] == len(fins) + len(bows)
+    assert after["IsConsistentlyOriented"] == 1
+
+
+def test_split_non_manifold_shared_meshes(shared_meshes_dir):
+    """With the split (the default), polygon_mesh.off's 2 bow-tie vertices
+    (SOURCES.md) are split and every shared mesh comes out a manifold; the
+    others, manifold already, come out as with the split off."""
+    for name in sorted(SOURCES):
+        path = os.path.join(shared_meshes_dir, name)
+        if not os.path.isfile(path):
+            continue
+        pd = _read_shared(path)
+        on, counts, errors, _ = prepare(pd)
+        assert not errors, (name, errors)
+        after, _ = dec_topology(on)
+        assert after["NumberOfNonManifoldEdges"] == 0, name
+        assert after["NumberOfNonManifoldVertices"] == 0, name
+        off, counts_off, _, _ = prepare(pd, SplitNonManifold=False)
+        P, T = arrays(on)
+        if name == "polygon_mesh.off":
+            assert counts["NumberOfSplitVertices"] == 2 and counts["NumberOfSplitEdges"] == 0
+            added = counts["NumberOfAddedPoints"]
+            assert len(P) == SOURCES[name][0] + added
+            chi, _, loops, genus = topology(P, T)
+            assert chi == SOURCES[name][1] + added and genus is not None
+        else:
+            assert counts["NumberOfAddedPoints"] == 0, name
+            assert counts == counts_off, name
+            assert np.array_equal(T, arrays(off)[1]), name
+
+
+# ---------------------------------------------------------------------------
 # step 6 and the id maps
 # ---------------------------------------------------------------------------
 
@@ -767,6 +1045,50 @@ def test_nan_coordinate_is_an_error():
     f.SetInputData(polydata(P, polys=T))
     out, errors, _ = dectest.run_filter(f)
     assert any("point 7" in e and "NaN" in e for e in errors), errors
+    assert out.GetNumberOfPoints() == 0
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_nan_on_an_unused_point_is_removed_and_counted(bad):
+    # Issue 7, item 8: RemoveUnusedPoints drops a NaN point no face uses.
+    P, T = arrays(meshes.icosphere(1))
+    n = len(P)
+    P2 = np.vstack([P, [(bad, 0, 0), (1, bad, 2), P[3]]])  # two bad, one coincident
+    pd = polydata(P2, polys=T)
+    out, counts, errors, warnings = prepare(pd)
+    assert not errors, errors
+    assert counts["NumberOfRemovedUnusedPoints"] == 2  # the coincident one is merged
+    assert counts["NumberOfRemovedNonFinitePoints"] == 2
+    assert counts["NumberOfMergedPoints"] == 1
+    assert len(warnings) == 1 and "NaN or infinite coordinates: 2" in warnings[0]
+    Pout, Tout = arrays(out)
+    assert np.array_equal(Pout, P) and np.array_equal(Tout, T)
+    to_out = vtk_to_numpy(out.GetFieldData().GetArray("DECOutputPointIds"))
+    assert to_out[n] == -1 and to_out[n + 1] == -1 and to_out[n + 2] == 3
+    # Merging with a tolerance skips them too.
+    out, counts, errors, _ = prepare(pd, Tolerance=1e-6)
+    assert not errors and out.GetNumberOfPoints() == n
+    assert counts["NumberOfRemovedNonFinitePoints"] == 2
+
+
+def test_nan_on_a_used_point_is_an_error_naming_it_and_its_cell():
+    P, T = arrays(meshes.icosphere(1))
+    P = np.vstack([P, [(np.nan, 0, 0)]])  # unused, would be dropped
+    P[5, 2] = np.nan  # used
+    cell = int(np.flatnonzero((T == 5).any(axis=1))[0])
+    out, counts, errors, _ = prepare(polydata(P, polys=T))
+    assert errors  # (the executive adds a second one)
+    assert "point 5" in errors[0] and "cell %d" % cell in errors[0] and "NaN" in errors[0]
+    assert "2 such points" in errors[0]
+    assert out.GetNumberOfPoints() == 0
+
+
+def test_nan_on_an_unused_point_is_an_error_when_unused_points_are_kept():
+    P, T = arrays(meshes.icosphere(1))
+    P = np.vstack([P, [(0, np.nan, 0)]])
+    out, _, errors, _ = prepare(polydata(P, polys=T), RemoveUnusedPoints=False)
+    assert errors and "point %d" % (len(P) - 1) in errors[0]
+    assert "RemoveUnusedPoints" in errors[0]
     assert out.GetNumberOfPoints() == 0
 
 
