@@ -595,6 +595,63 @@ def test_zero_area_triangle_warns_and_zeroes_its_cotan_weights():
         assert np.all(np.isfinite(vtk_to_numpy(data)))
 
 
+def corner_angles_degrees(P, T):
+    """Corner angles of every triangle, by atan2(|u x w|, u . w) at each corner."""
+    P, T = np.asarray(P, float), np.asarray(T)
+    angles = np.empty(T.shape)
+    for k in range(3):
+        u = P[T[:, (k + 1) % 3]] - P[T[:, k]]
+        w = P[T[:, (k + 2) % 3]] - P[T[:, k]]
+        angles[:, k] = np.arctan2(np.linalg.norm(np.cross(u, w), axis=1),
+                                  np.einsum("ij,ij->i", u, w))
+    return np.degrees(angles)
+
+
+@pytest.mark.parametrize("height", [0.0, 1e-13, 1e-7, 1e-3])
+def test_needle_angle_range_reaches_180_degrees(height):
+    # Issue 7, item 8: a needle printed "angles 0.00 to 0.00 deg". Its true
+    # range is about 0 to 180 (exactly so when the corners are collinear,
+    # a zero-area triangle, which is also reported as such).
+    P = [[0, 0, 0], [2, 0, 0], [1, height, 0]]
+    out, errors, warnings = topology(meshes.from_arrays(P, [[0, 1, 2]]))
+    assert not errors
+    degrees = corner_angles_degrees(P, [[0, 1, 2]])
+    lo, hi = field(out, "AngleRange")
+    assert lo == pytest.approx(degrees.min(), abs=1e-9)
+    assert hi == pytest.approx(degrees.max(), abs=1e-9)
+    assert hi > 179.0
+    assert "angles %.3g to %.3g deg" % (degrees.min(), degrees.max()) in summary(out)
+    degenerate = field(out, "NumberOfDegenerateTriangles")
+    assert degenerate == (1 if height < 2e-12 else 0)  # 2 A <= 1e-12 l_max^2
+    assert any("zero area" in w for w in warnings) == (degenerate == 1)
+
+
+def test_angle_range_is_over_every_triangle():
+    # A perturbed disk plus a flat and a nearly flat triangle hung on its rim.
+    P, T = meshes.to_arrays(meshes.disk())
+    rng = np.random.default_rng(7)
+    P = P + 0.02 * rng.standard_normal(P.shape)
+    rim = int(np.argmax(np.linalg.norm(P[:, :2], axis=1)))
+    far = P[rim] * 1.5
+    P2 = np.vstack([P, [far, 2 * far - P[rim], far + [0, 1e-4, 0]]])
+    n = len(P)
+    T2 = np.vstack([T, [[rim, n, n + 1], [rim, n + 1, n + 2]]])
+    out, errors, _ = topology(meshes.from_arrays(P2, T2))
+    assert not errors
+    degrees = corner_angles_degrees(P2, T2)
+    np.testing.assert_allclose(cell_array(out, "MinimumAngle"), degrees.min(1), atol=1e-9)
+    np.testing.assert_allclose(cell_array(out, "MaximumAngle"), degrees.max(1), atol=1e-9)
+    lo, hi = field(out, "AngleRange")
+    assert lo == pytest.approx(degrees.min(), abs=1e-9)
+    assert hi == pytest.approx(degrees.max(), abs=1e-9)
+    assert "angles %.3g to %.3g deg" % (degrees.min(), degrees.max()) in summary(out)
+    # Without the two hung triangles the range is the disk's own.
+    out, _, _ = topology(meshes.from_arrays(P, T))
+    degrees = corner_angles_degrees(P, T)
+    assert field(out, "AngleRange") == pytest.approx((degrees.min(), degrees.max()), abs=1e-9)
+    assert 10 < degrees.min() < degrees.max() < 170
+
+
 def test_rank_budget_exceeded_gives_minus_one_and_a_warning():
     pd = theta_complex()
     out, errors, warnings = topology(pd, MaximumRankWork=0)
