@@ -141,6 +141,29 @@ def test_prepare_mesh_makes_the_warnings_go_away(make, name):
     assert not errors and not warnings, (errors, warnings)
 
 
+def book():
+    # Three triangles on the edge (0, 1): a non-manifold edge.
+    points = np.array([[0, 0, 0], [0, 0, 1], [1, 0, 0.5], [-1, 0.2, 0.5], [0.1, 1, 0.5]], float)
+    return with_u(meshes.from_arrays(points, np.array([[0, 1, 2], [1, 0, 3], [0, 1, 4]])))
+
+
+@pytest.mark.parametrize("make", [bow_tie, book])
+@pytest.mark.parametrize("name", FILTERS)
+def test_prepare_mesh_makes_the_non_manifold_warnings_go_away(make, name):
+    # Issue 7, item 8: the warnings about non-manifold edges and vertices
+    # suggest DECPrepareMesh; with its default SplitNonManifold it repairs them.
+    pd = make()
+    _, errors, warnings = run(name, pd)
+    assert not errors and any("non-manifold" in w or "more than two" in w for w in warnings)
+    prepare = vtkdec.vtkDECPrepareMesh()
+    prepare.SetInputData(pd)
+    prepared, errors, _ = dectest.run_filter(prepare)
+    assert not errors
+    assert prepared.GetFieldData().GetArray("NumberOfSplitVertices").GetValue(0) > 0
+    _, errors, warnings = run(name, prepared)
+    assert not errors and not warnings, (errors, warnings)
+
+
 def test_warnings_name_no_problem_on_a_clean_mesh():
     for name in FILTERS:
         _, errors, warnings = run(name, with_u(meshes.torus()))
