@@ -458,7 +458,9 @@ int vtkDECDualMesh::RequestData(
   {
     vtkWarningMacro(<< nonManifold << " vertices (first: " << firstNonManifold
                     << ") are non-manifold (more than one fan of triangles, or on an edge of "
-                       "more than two triangles); their dual polygon covers one fan only");
+                       "more than two triangles); their dual polygon covers one fan only. "
+                       "DECPrepareMesh (SplitNonManifold, on by default) gives each fan its own "
+                       "point");
   }
 
   // Point data (a 0-form) -> cell data (the dual 2-form): ids match one to one.

@@ -144,8 +144,12 @@ int vtkDECHodgeDecomposition::RequestData(
     vtkErrorMacro("the Hodge decomposition needs a consistently oriented manifold mesh ("
       << defects.OrientationConflicts << " orientation conflicts, "
       << defects.NonOrientableComponents << " non-orientable components, "
-      << core.NumberOfNonManifoldEdges
-      << " non-manifold edges); clean and orient it with DEC Prepare Mesh");
+      << core.NumberOfNonManifoldEdges << " non-manifold edges); "
+      << (defects.NonOrientableComponents > 0
+             ? "a non-orientable surface (a Moebius strip) cannot be oriented, not even by DEC "
+               "Prepare Mesh"
+             : "DEC Prepare Mesh cuts non-manifold edges open (SplitNonManifold) and orients the "
+               "mesh (OrientConsistently), both on by default"));
     return 0;
   }
   const vtkIdType nv = core.NumberOfVertices;
