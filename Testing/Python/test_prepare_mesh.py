@@ -854,6 +854,26 @@ def test_split_is_linear_on_a_big_mesh_with_a_few_non_manifold_spots():
     assert after["IsConsistentlyOriented"] == 1
 
 
+@pytest.mark.parametrize("remove_duplicates", [True, False])
+def test_random_triangle_soups_come_out_manifold_and_oriented(remove_duplicates):
+    # Few points, many triangles: non-manifold edges and bow ties everywhere.
+    rng = np.random.default_rng(1)
+    for trial in range(150):
+        n = int(rng.integers(4, 12))
+        T = np.array([rng.choice(n, 3, replace=False) for _ in range(int(rng.integers(1, 30)))])
+        out, counts, errors, _ = prepare(polydata(rng.standard_normal((n, 3)), polys=T),
+                                         RemoveDuplicateTriangles=remove_duplicates)
+        assert not errors, (trial, errors)
+        _, Tout = arrays(out)
+        assert edge_face_counts(Tout).max() <= 2, trial
+        assert len(bowtie_vertices(Tout, out.GetNumberOfPoints())) == 0, trial
+        after, _ = dec_topology(out)
+        assert after["NumberOfNonManifoldEdges"] == after["NumberOfNonManifoldVertices"] == 0
+        if counts["NumberOfNonOrientableComponents"] == 0:
+            assert after["IsConsistentlyOriented"] == 1, trial
+        assert out.GetNumberOfPoints() == len(np.unique(T)) + counts["NumberOfAddedPoints"]
+
+
 def test_split_non_manifold_shared_meshes(shared_meshes_dir):
     """With the split (the default), polygon_mesh.off's 2 bow-tie vertices
     (SOURCES.md) are split and every shared mesh comes out a manifold; the
