@@ -94,7 +94,7 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
     {
       std::ostringstream msg;
       msg << "point " << v << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ", "
-          << p[2] << ")";
+          << p[2] << "); if no triangle uses it, DECPrepareMesh (RemoveUnusedPoints) removes it";
       error = msg.str();
       return false;
     }

@@ -255,10 +255,17 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex)
   auto& core = complex->GetPrivate();
   const vtkDECComplexPrivate::Defects& defects = core.MeshDefects();
   std::ostringstream msg;
+  // What DECPrepareMesh would repair of what was found, named by its step.
+  std::vector<std::string> repairs;
   if (complex->GetNumberOfIsolatedVertices() > 0)
   {
     msg << complex->GetNumberOfIsolatedVertices()
         << " points are used by no triangle; they are not part of the complex and get 0 (NaN for geodesic distance, u0 in heat flow). ";
+    repairs.emplace_back("removes unused points (RemoveUnusedPoints)");
+  }
+  if (complex->GetNumberOfNonManifoldEdges() > 0 || defects.NonManifoldVertices > 0)
+  {
+    repairs.emplace_back("splits non-manifold edges and vertices (SplitNonManifold)");
   }
   if (complex->GetNumberOfNonManifoldEdges() > 0)
   {
@@ -279,11 +286,13 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex)
     msg << defects.DuplicateTriangles << " triangles repeat the vertices of another (first: "
         << "triangle " << defects.FirstDuplicateTriangle
         << "); each copy counts, so areas and weights there are doubled. ";
+    repairs.emplace_back("removes duplicate triangles (RemoveDuplicateTriangles)");
   }
   if (defects.NonOrientableComponents > 0)
   {
     msg << defects.NonOrientableComponents << " components are not orientable (first triangle: "
-        << defects.FirstNonOrientableTriangle << "). ";
+        << defects.FirstNonOrientableTriangle
+        << "); no orientation of them exists, so 2-forms follow each triangle's own orientation. ";
   }
   else if (defects.OrientationConflicts > 0)
   {
@@ -292,10 +301,16 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex)
         << " edges crossed twice the same way, first: edge " << defects.FirstOrientationConflict
         << " = (" << edge[0] << ", " << edge[1] << ")); 2-forms follow each triangle's own "
         << "orientation. ";
+    repairs.emplace_back("orients every component consistently (OrientConsistently)");
   }
-  if (msg.tellp() > 0)
+  if (!repairs.empty())
   {
-    msg << "DECPrepareMesh repairs duplicates, orientation and unused points.";
+    msg << "DECPrepareMesh";
+    for (std::size_t i = 0; i < repairs.size(); ++i)
+    {
+      msg << (i == 0 ? " " : (i + 1 == repairs.size() ? " and " : ", ")) << repairs[i];
+    }
+    msg << ".";
   }
   return msg.str();
 }
