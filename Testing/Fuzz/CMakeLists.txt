@@ -52,7 +52,7 @@ target_compile_definitions(FuzzDECFilters PRIVATE DECFILTERS_STATIC_DEFINE)
 target_compile_options(FuzzDECFilters PRIVATE ${vtkdec_fuzz_flags})
 target_link_options(FuzzDECFilters PRIVATE ${vtkdec_fuzz_flags})
 target_link_libraries(FuzzDECFilters PRIVATE
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMisc VTK::IOPLY
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMisc
   Eigen3::Eigen)
 
 if (BUILD_TESTING)
