@@ -374,8 +374,8 @@ public:
     this->Last = this->Pos;
     if (this->End - this->Pos < size)
     {
-      this->Problem = std::string("the input ends inside a ") + Info(type).Name + " (" +
-        std::to_string(size) + " bytes needed, " + std::to_string(this->End - this->Pos) +
+      this->Problem = std::string("the input ends inside a value of type ") + Info(type).Name +
+        " (" + std::to_string(size) + " bytes needed, " + std::to_string(this->End - this->Pos) +
         " left)";
       return false;
     }
@@ -478,7 +478,8 @@ public:
     std::string_view token;
     if (!this->NextToken(token))
     {
-      this->Problem = std::string("the input ends where a ") + Info(type).Name + " is expected";
+      this->Problem =
+        std::string("the input ends where a value of type ") + Info(type).Name + " is expected";
       return false;
     }
     const char* begin = token.data();
@@ -505,7 +506,7 @@ public:
       }
       if (ok && (value < info.Min || value > info.Max))
       {
-        this->Problem = "'" + std::string(token) + "' is out of the range of a " + info.Name;
+        this->Problem = "'" + std::string(token) + "' is out of the range of type " + info.Name;
         return false;
       }
     }
@@ -515,7 +516,7 @@ public:
     }
     if (!ok)
     {
-      this->Problem = "'" + std::string(token) + "' is not a " + info.Name;
+      this->Problem = "'" + std::string(token) + "' is not a valid " + info.Name + " value";
       return false;
     }
     return true;
