@@ -18,10 +18,10 @@ if [[ ! -f "$build_dir/build.ninja" ]]; then
     -DVTKDEC_BUILD_FUZZERS=ON -DVTKDEC_BUILD_PLUGIN=OFF -DVTKDEC_WRAP_PYTHON=OFF \
     -DPython3_EXECUTABLE=/usr/bin/python3
 fi
-ninja -C "$build_dir" -j"${VTKDEC_JOBS:-2}" FuzzDECOFFReader FuzzDECFilters
+ninja -C "$build_dir" -j"${VTKDEC_JOBS:-2}" FuzzDECOFFReader FuzzDECPLYReader FuzzDECFilters
 
 status=0
-for target in off:FuzzDECOFFReader filters:FuzzDECFilters; do
+for target in off:FuzzDECOFFReader ply:FuzzDECPLYReader filters:FuzzDECFilters; do
   corpus=${target%%:*}
   binary=${target##*:}
   work="$build_dir/corpus/$corpus"

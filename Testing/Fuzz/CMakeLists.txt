@@ -14,7 +14,7 @@
 #
 # The first folder collects new inputs; corpus/off holds the seeds and every
 # input that once crashed (kept as regression cases). ctest runs the target once
-# over corpus/off.
+# over corpus/off (FuzzDECPLYReader likewise over corpus/ply).
 
 if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "vtkDEC: VTKDEC_BUILD_FUZZERS needs clang, the C++ compiler is "
@@ -41,6 +41,21 @@ target_link_options(FuzzDECOFFReader PRIVATE ${vtkdec_fuzz_flags})
 target_link_libraries(FuzzDECOFFReader PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel Eigen3::Eigen)
 
+# The PLY reader, the same way (its own parser: no VTK::IOPLY).
+add_executable(FuzzDECPLYReader
+  FuzzDECPLYReader.cxx
+  "${vtkdec_filters_dir}/vtkDECPLYReader.cxx"
+  "${vtkdec_filters_dir}/vtkDECComplex.cxx"
+  "${vtkdec_filters_dir}/vtkDECIntrinsicDelaunay.cxx")
+target_include_directories(FuzzDECPLYReader PRIVATE
+  "${vtkdec_filters_dir}"
+  "${CMAKE_BINARY_DIR}/Filters")
+target_compile_definitions(FuzzDECPLYReader PRIVATE DECFILTERS_STATIC_DEFINE)
+target_compile_options(FuzzDECPLYReader PRIVATE ${vtkdec_fuzz_flags})
+target_link_options(FuzzDECPLYReader PRIVATE ${vtkdec_fuzz_flags})
+target_link_libraries(FuzzDECPLYReader PRIVATE
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel Eigen3::Eigen)
+
 # Every filter and the core on arbitrary points, cells and arrays. The module's
 # sources are compiled in (Eigen's Cholesky: CHOLMOD is not instrumented).
 file(GLOB vtkdec_filter_sources "${vtkdec_filters_dir}/*.cxx")
@@ -59,7 +74,10 @@ if (BUILD_TESTING)
   # Regression runs: every seed and former crash, once (no new inputs).
   add_test(NAME fuzz.FuzzDECOFFReader
     COMMAND FuzzDECOFFReader -runs=0 "${CMAKE_CURRENT_SOURCE_DIR}/corpus/off")
+  add_test(NAME fuzz.FuzzDECPLYReader
+    COMMAND FuzzDECPLYReader -runs=0 "${CMAKE_CURRENT_SOURCE_DIR}/corpus/ply")
   add_test(NAME fuzz.FuzzDECFilters
     COMMAND FuzzDECFilters -runs=0 "${CMAKE_CURRENT_SOURCE_DIR}/corpus/filters")
-  set_tests_properties(fuzz.FuzzDECOFFReader fuzz.FuzzDECFilters PROPERTIES LABELS "fuzz")
+  set_tests_properties(fuzz.FuzzDECOFFReader fuzz.FuzzDECPLYReader fuzz.FuzzDECFilters
+    PROPERTIES LABELS "fuzz")
 endif ()
