@@ -30,6 +30,7 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <exception>
 #include <new>
 #include <string>
 #include <string_view>
@@ -107,7 +108,7 @@ struct Element
 {
   std::string Name;
   uint64_t Count = 0;
-  int Line = 0; // header line of the element keyword
+  long long Line = 0; // header line of the element keyword
   std::vector<Property> Properties;
 
   /// Index of the scalar property `name`, or -1.
@@ -136,8 +137,8 @@ struct Header
   Format DataFormat = Format::Ascii;
   std::vector<Element> Elements;
   std::vector<std::string> Comments;
-  size_t BodyOffset = 0; // first byte after the end_header line
-  int BodyLine = 0;      // line number of that byte
+  size_t BodyOffset = 0;  // first byte after the end_header line
+  long long BodyLine = 0; // line number of that byte
 };
 
 std::vector<std::string_view> SplitWords(std::string_view text)
@@ -183,7 +184,7 @@ std::string RestOfLine(std::string_view text, std::string_view keyword)
 bool ParseHeader(std::string_view data, Header& header, std::string& error)
 {
   size_t pos = 0;
-  int line = 0;
+  long long line = 0;
   bool sawFormat = false;
   while (true)
   {
@@ -464,7 +465,7 @@ private:
 class AsciiReader
 {
 public:
-  AsciiReader(const char* data, size_t begin, size_t end, int line)
+  AsciiReader(const char* data, size_t begin, size_t end, long long line)
     : Data(data)
     , Pos(begin)
     , End(end)
@@ -617,8 +618,8 @@ private:
   const char* Data;
   size_t Pos;
   size_t End;
-  int Line;
-  int LastLine;
+  long long Line;
+  long long LastLine;
 };
 
 //------------------------------------------------------------------------------
@@ -1226,14 +1227,11 @@ int vtkDECPLYReader::CanReadFile(const char* filename)
     return 0;
   }
   std::ifstream file(filename, std::ios::in | std::ios::binary);
-  char head[5] = {};
-  file.read(head, 5);
-  const std::streamsize n = file.gcount();
-  if (n < 3 || std::memcmp(head, "ply", 3) != 0)
-  {
-    return 0;
-  }
-  return n == 3 || head[3] == '\n' || (head[3] == '\r' && (n == 4 || head[4] == '\n')) ? 1 : 0;
+  char head[64] = {};
+  file.read(head, sizeof(head));
+  const std::string_view text(head, static_cast<size_t>(std::max<std::streamsize>(file.gcount(), 0)));
+  const std::vector<std::string_view> words = SplitWords(text.substr(0, text.find('\n')));
+  return words.size() == 1 && words[0] == "ply" ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -1335,6 +1333,12 @@ int vtkDECPLYReader::RequestData(
   {
     output->Initialize();
     vtkErrorMacro(<< source << ": out of memory");
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    output->Initialize();
+    vtkErrorMacro(<< source << ": " << e.what());
     return 0;
   }
   this->UpdateProgress(1.0);

@@ -280,6 +280,10 @@ def test_can_read_file_checks_the_ply_line(tmp_path):
     bad.write_bytes(b"plyx\n")
     assert vtkdec.vtkDECPLYReader.CanReadFile(str(good)) == 1
     assert vtkdec.vtkDECPLYReader.CanReadFile(str(bad)) == 0
+    bad.write_bytes(b"solid ply\n")
+    assert vtkdec.vtkDECPLYReader.CanReadFile(str(bad)) == 0
+    good.write_bytes(b"ply \t\nformat ascii 1.0\n")  # the reader accepts blanks after ply too
+    assert vtkdec.vtkDECPLYReader.CanReadFile(str(good)) == 1
     assert vtkdec.vtkDECPLYReader.CanReadFile(str(tmp_path / "absent.ply")) == 0
 
 
