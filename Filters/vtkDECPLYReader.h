@@ -15,7 +15,10 @@
  * `property list COUNTTYPE ITEMTYPE NAME`, then `end_header`. Types are
  * char/int8, uchar/uint8, short/int16, ushort/uint16, int/int32, uint/uint32,
  * float/float32, double/float64. Lines may end with CR LF. The comments (and
- * obj_info lines, prefixed "obj_info ") are kept in GetComments().
+ * obj_info lines, prefixed "obj_info ") are kept in GetComments(). An ASCII
+ * body is read as a sequence of blank-separated values (one record per line
+ * is usual but not required); integer properties take integers ("3" or
+ * "3.0"), float properties decimal numbers, nan and inf included.
  *
  * Element `vertex` (required; properties x, y, z required, any numeric type):
  *
