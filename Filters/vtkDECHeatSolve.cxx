@@ -16,6 +16,7 @@
 #include "vtkStringArray.h"
 #include "vtkWeakPointer.h"
 
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkDECHeatSolve);
@@ -63,6 +64,13 @@ struct vtkDECHeatSolve::vtkInternals
         this->IntrinsicDelaunay == o.IntrinsicDelaunay;
     }
   };
+  // The factorization of K with one vertex pinned per component, for the
+  // long-time path (see RequestData), with what identifies it.
+  vtkDECLinearSolver PinnedSolver;
+  vtkWeakPointer<vtkDECComplex> PinnedComplex;
+  vtkMTimeType PinnedComplexTime = 0;
+  bool PinnedIntrinsicDelaunay = false;
+
   StateKey LastKey;
   vtkWeakPointer<vtkDECComplex> LastComplex; // guards LastKey.Complex against reuse
   vtkWeakPointer<vtkDataArray> LastArray;
@@ -86,6 +94,9 @@ const char* vtkDECHeatSolve::GetSolverName()
 
 namespace
 {
+/// shift max(K_vv / M_v) above which the long-time path is taken (see RequestData).
+constexpr double LongTimeRatio = 1e10;
+
 /// Largest eigenvalue of M^-1 K over the free vertices, by power iteration in
 /// the M inner product (a lower bound that converges from below).
 double EstimateLargestEigenvalue(
@@ -116,6 +127,81 @@ double EstimateLargestEigenvalue(
   }
   return lambda;
 }
+
+/**
+ * Mass bookkeeping of the components that hold no vertex (Neumann): the heat
+ * M u summed over each is conserved by every scheme, exactly in exact
+ * arithmetic. Restore() puts back what rounding lost, which matters when
+ * alpha dt is large: then M + alpha dt K is nearly singular along the
+ * constants and the solve's error lies mostly there.
+ */
+struct ConservedMass
+{
+  std::vector<vtkIdType> Component; // per vertex: conserved component, or -1
+  Eigen::VectorXd Mass;              // per component
+  Eigen::MatrixXd Total;             // per component and column: sum M u of the initial state
+
+  ConservedMass(vtkDECComplexPrivate& core, const std::vector<unsigned char>& free,
+    const Eigen::VectorXd& mass, const Eigen::MatrixXd& u0)
+  {
+    const std::vector<vtkIdType>& component = core.VertexComponents();
+    const vtkIdType nc = core.NumberOfComponents();
+    std::vector<unsigned char> held(nc, 0);
+    for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)
+    {
+      if (component[v] >= 0 && !free[v])
+      {
+        held[component[v]] = 1;
+      }
+    }
+    this->AllConserved = std::none_of(held.begin(), held.end(), [](unsigned char h) { return h; });
+    this->Component.assign(core.NumberOfVertices, -1);
+    this->Mass = Eigen::VectorXd::Zero(nc);
+    for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)
+    {
+      if (component[v] >= 0 && !held[component[v]])
+      {
+        this->Component[v] = component[v];
+        this->Mass[component[v]] += mass[v];
+      }
+    }
+    this->Total = this->Totals(u0, mass);
+  }
+  bool AllConserved = true; // no component holds a vertex
+  Eigen::MatrixXd Totals(const Eigen::MatrixXd& u, const Eigen::VectorXd& mass) const
+  {
+    Eigen::MatrixXd totals = Eigen::MatrixXd::Zero(this->Mass.size(), u.cols());
+    for (std::size_t v = 0; v < this->Component.size(); ++v)
+    {
+      if (this->Component[v] >= 0)
+      {
+        totals.row(this->Component[v]) += mass[v] * u.row(v);
+      }
+    }
+    return totals;
+  }
+  /// Add to each conserved component the constant that gives it `target` (per component).
+  void Shift(Eigen::MatrixXd& u, const Eigen::MatrixXd& current, const Eigen::MatrixXd& target) const
+  {
+    for (std::size_t v = 0; v < this->Component.size(); ++v)
+    {
+      const vtkIdType c = this->Component[v];
+      if (c >= 0 && this->Mass[c] > 0.0)
+      {
+        u.row(v) += (target.row(c) - current.row(c)) / this->Mass[c];
+      }
+    }
+  }
+  void Restore(Eigen::MatrixXd& u, const Eigen::VectorXd& mass) const
+  {
+    this->Shift(u, this->Totals(u, mass), this->Total);
+  }
+  /// Subtract each conserved component's mass-weighted mean.
+  void RemoveMean(Eigen::MatrixXd& u, const Eigen::VectorXd& mass) const
+  {
+    this->Shift(u, this->Totals(u, mass), Eigen::MatrixXd::Zero(this->Mass.size(), u.cols()));
+  }
+};
 }
 
 int vtkDECHeatSolve::RequestInformation(
@@ -228,6 +314,7 @@ int vtkDECHeatSolve::RequestData(
       firstStep = last.LastSteps;
     }
   }
+  const ConservedMass conserved(core, free, mass, form.Values);
   std::string solverName = "none (explicit)";
   if (steps > firstStep && numberOfFree > 0)
   {
@@ -264,6 +351,7 @@ int vtkDECHeatSolve::RequestData(
             u.row(v) -= (alphaDt / mass[v]) * flux.row(v);
           }
         }
+        conserved.Restore(u, mass);
         this->UpdateProgress(static_cast<double>(step + 1) / steps);
         if (this->CheckAbort())
         {
@@ -274,62 +362,192 @@ int vtkDECHeatSolve::RequestData(
     else
     {
       const double shift = this->Scheme == CRANK_NICOLSON ? 0.5 * alphaDt : alphaDt;
-      vtkInternals& cache = *this->Internals;
-      if (!cache.Matches(complex, shift, this->Scheme, this->BoundaryCondition, this->Mass,
-            this->IntrinsicDelaunay))
+      // How far the mass sinks below the rounding of shift K in M + shift K:
+      // beyond about 1e10 the matrix is singular along the constants to within
+      // 1e-6, a direct solve loses the heat's mean, and past 1e16 the mass is
+      // gone altogether (the factorization fails or returns zeros).
+      double ratio = 0.0;
+      for (vtkIdType v = 0; v < nv; ++v)
       {
-        const SparseMatrix system =
-          utils::RestrictSystem(stiffness, shift, mass, freeIndex, numberOfFree);
-        this->UpdateProgress(0.1);
-        if (!cache.Solver.Factorize(system, error))
+        if (free[v])
         {
-          cache.Complex = nullptr;
-          vtkErrorMacro(<< error);
-          return 0;
+          ratio = std::max(ratio, shift * std::abs(stiffness.coeff(v, v)) / mass[v]);
         }
-        ++this->NumberOfFactorizations;
-        cache.Complex = complex;
-        cache.ComplexTime = complex->GetMTime();
-        cache.Shift = shift;
-        cache.Scheme = this->Scheme;
-        cache.BoundaryCondition = this->BoundaryCondition;
-        cache.Mass = this->Mass;
-        cache.IntrinsicDelaunay = this->IntrinsicDelaunay;
       }
-      solverName = vtkDECLinearSolver::BackendName();
-      Eigen::MatrixXd rhs(numberOfFree, u.cols());
-      for (int step = firstStep; step < steps; ++step)
+      vtkInternals& cache = *this->Internals;
+      if (ratio > LongTimeRatio && conserved.AllConserved)
       {
-        // rhs = M u_n - (K u_n for Crank-Nicolson) - (held boundary flux), free rows only.
-        Eigen::MatrixXd flux;
-        if (this->Scheme == CRANK_NICOLSON)
+        // Long-time path, well conditioned for any alpha dt (every component is
+        // Neumann). With u = mean + w (mean: the conserved mass-weighted mean,
+        // w: mass-orthogonal to constants) and eps = 1 / shift, a step is
+        //   backward Euler: w' = eps y,   Crank-Nicolson: w' = 2 eps y - w,
+        // where (K + eps M) y = M w. y is found by the fixed-point iteration
+        // y <- K^+ (M w - eps M y), K^+ the Neumann solve with one vertex pinned
+        // per component; it contracts by eps / lambda_1 < 1e-10 lambda_max /
+        // lambda_1 per iteration, so a few iterations reach rounding.
+        std::vector<int> pinnedIndex(nv, -1);
+        int numberOfUnpinned = 0;
         {
-          flux = stiffness * u;
-        }
-        for (vtkIdType v = 0; v < nv; ++v)
-        {
-          if (free[v])
+          std::vector<unsigned char> pinned(core.NumberOfComponents(), 0);
+          const std::vector<vtkIdType>& component = core.VertexComponents();
+          for (vtkIdType v = 0; v < nv; ++v)
           {
-            auto row = rhs.row(freeIndex[v]);
-            row = mass[v] * u.row(v) - shift * heldFlux.row(v);
-            if (this->Scheme == CRANK_NICOLSON)
+            if (free[v])
             {
-              row -= shift * flux.row(v);
+              if (!pinned[component[v]])
+              {
+                pinned[component[v]] = 1;
+                continue;
+              }
+              pinnedIndex[v] = numberOfUnpinned++;
             }
           }
         }
-        const Eigen::MatrixXd next = cache.Solver.Solve(rhs);
-        for (vtkIdType v = 0; v < nv; ++v)
+        if (!(cache.PinnedSolver.IsFactored() && cache.PinnedComplex == complex &&
+              cache.PinnedComplexTime == complex->GetMTime() &&
+              cache.PinnedIntrinsicDelaunay == this->IntrinsicDelaunay))
         {
-          if (free[v])
+          cache.PinnedComplex = nullptr;
+          if (numberOfUnpinned > 0 &&
+            !cache.PinnedSolver.Factorize(utils::RestrictSystem(stiffness, 1.0, Eigen::VectorXd(),
+                                            pinnedIndex, numberOfUnpinned),
+              error))
           {
-            u.row(v) = next.row(freeIndex[v]);
+            vtkErrorMacro("the Neumann stiffness matrix (one vertex pinned per component) could "
+                          "not be factored: " << error);
+            return 0;
+          }
+          ++this->NumberOfFactorizations;
+          cache.PinnedComplex = complex;
+          cache.PinnedComplexTime = complex->GetMTime();
+          cache.PinnedIntrinsicDelaunay = this->IntrinsicDelaunay;
+        }
+        solverName = vtkDECLinearSolver::BackendName();
+        auto pseudoInverse = [&](const Eigen::MatrixXd& b) {
+          Eigen::MatrixXd y = numberOfUnpinned > 0
+            ? utils::SolveOnUnknowns(cache.PinnedSolver, b, pinnedIndex, numberOfUnpinned)
+            : Eigen::MatrixXd::Zero(b.rows(), b.cols());
+          conserved.RemoveMean(y, mass);
+          return y;
+        };
+        const double eps = 1.0 / shift;
+        for (int step = firstStep; step < steps; ++step)
+        {
+          Eigen::MatrixXd w = u;
+          conserved.RemoveMean(w, mass);
+          const Eigen::MatrixXd b = mass.asDiagonal() * w;
+          Eigen::MatrixXd y = pseudoInverse(b);
+          bool converged = false;
+          for (int iteration = 0; iteration < 100 && !converged; ++iteration)
+          {
+            const Eigen::MatrixXd next = pseudoInverse(b - eps * (mass.asDiagonal() * y));
+            converged = (next - y).norm() <= 1e-15 * next.norm();
+            y = next;
+          }
+          if (!converged)
+          {
+            vtkErrorMacro("alpha dt = " << shift << " is so large that the mass is below the "
+                          "rounding of alpha dt K (ratio " << ratio << "), and the long-time "
+                          "iteration does not converge on this mesh: use a smaller Time or more "
+                          "NumberOfSteps");
+            return 0;
+          }
+          Eigen::MatrixXd next = this->Scheme == CRANK_NICOLSON ? Eigen::MatrixXd(2.0 * eps * y - w)
+                                                                 : Eigen::MatrixXd(eps * y);
+          conserved.Shift(next, Eigen::MatrixXd::Zero(conserved.Mass.size(), u.cols()),
+            conserved.Total);
+          for (vtkIdType v = 0; v < nv; ++v)
+          {
+            if (free[v])
+            {
+              u.row(v) = next.row(v);
+            }
+          }
+          this->UpdateProgress(0.2 + 0.8 * (step + 1) / steps);
+          if (this->CheckAbort())
+          {
+            return 1;
           }
         }
-        this->UpdateProgress(0.2 + 0.8 * (step + 1) / steps);
-        if (this->CheckAbort())
+      }
+      else
+      {
+        if (!cache.Matches(complex, shift, this->Scheme, this->BoundaryCondition, this->Mass,
+              this->IntrinsicDelaunay))
         {
-          return 1;
+          const SparseMatrix system =
+            utils::RestrictSystem(stiffness, shift, mass, freeIndex, numberOfFree);
+          this->UpdateProgress(0.1);
+          if (!cache.Solver.Factorize(system, error))
+          {
+            cache.Complex = nullptr;
+            if (ratio > LongTimeRatio)
+            {
+              vtkErrorMacro("M + alpha dt K could not be factored: alpha dt = "
+                << shift << " is so large that the mass is below the rounding of alpha dt K "
+                   "(ratio " << ratio << "; the mesh's lengths scale it as length^-2). Use a "
+                   "smaller Time or more NumberOfSteps (" << error << ")");
+            }
+            else
+            {
+              vtkErrorMacro(<< error);
+            }
+            return 0;
+          }
+          ++this->NumberOfFactorizations;
+          cache.Complex = complex;
+          cache.ComplexTime = complex->GetMTime();
+          cache.Shift = shift;
+          cache.Scheme = this->Scheme;
+          cache.BoundaryCondition = this->BoundaryCondition;
+          cache.Mass = this->Mass;
+          cache.IntrinsicDelaunay = this->IntrinsicDelaunay;
+        }
+        if (ratio > LongTimeRatio && conserved.Mass.size() > 0 &&
+          (conserved.Mass.array() > 0.0).any())
+        {
+          vtkWarningMacro("alpha dt = " << shift << " is so large that the mass is below the "
+            "rounding of alpha dt K (ratio " << ratio << "): on the closed components of this "
+            "Dirichlet run the heat's mean is restored from its conservation, but the rest of "
+            "the solution there carries rounding errors of about " << ratio * 1.1e-16
+            << " relative; use a smaller Time or more NumberOfSteps");
+        }
+        solverName = vtkDECLinearSolver::BackendName();
+        Eigen::MatrixXd rhs(numberOfFree, u.cols());
+        for (int step = firstStep; step < steps; ++step)
+        {
+          // rhs = M u_n - (K u_n for Crank-Nicolson) - (held boundary flux), free rows only.
+          Eigen::MatrixXd flux;
+          if (this->Scheme == CRANK_NICOLSON)
+          {
+            flux = stiffness * u;
+          }
+          for (vtkIdType v = 0; v < nv; ++v)
+          {
+            if (free[v])
+            {
+              auto row = rhs.row(freeIndex[v]);
+              row = mass[v] * u.row(v) - shift * heldFlux.row(v);
+              if (this->Scheme == CRANK_NICOLSON)
+              {
+                row -= shift * flux.row(v);
+              }
+            }
+          }
+          const Eigen::MatrixXd next = cache.Solver.Solve(rhs);
+          for (vtkIdType v = 0; v < nv; ++v)
+          {
+            if (free[v])
+            {
+              u.row(v) = next.row(freeIndex[v]);
+            }
+          }
+          conserved.Restore(u, mass);
+          this->UpdateProgress(0.2 + 0.8 * (step + 1) / steps);
+          if (this->CheckAbort())
+          {
+            return 1;
+          }
         }
       }
     }

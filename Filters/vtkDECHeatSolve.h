@@ -22,6 +22,24 @@
  * (boundary vertices keep their u0 values). On a closed mesh Dirichlet has no
  * boundary to hold and acts like Neumann (with a warning).
  *
+ * Conservation at any time. On every component that holds no vertex, each
+ * step restores sum_i M_ii u_i from its initial value (a no-op in exact
+ * arithmetic) so rounding cannot drift it. When alpha dt is so large that the
+ * mass sinks below the rounding of alpha dt K in M + alpha dt K (shift times
+ * max_i K_ii / M_ii above 1e10, e.g. Time 1e7 on a unit sphere of 2,562
+ * vertices), that matrix is singular along the constants to working precision
+ * and a direct solve would lose the mean (it used to: 0.13 % at Time 1e10,
+ * zeros from 1e16). A Neumann run then takes a long-time path, exact for any
+ * alpha dt: u = mean + w, w mass-orthogonal to the constants, and one step is
+ * w' = eps y (backward Euler) or w' = 2 eps y - w (Crank-Nicolson), eps = 1 /
+ * shift, with (K + eps M) y = M w solved by a fixed-point iteration on the
+ * Neumann solve with one vertex pinned per component (its own factorization of
+ * K, kept like the other). The long-time limit is the mass-weighted mean on
+ * each component, to rounding. A Dirichlet run whose mesh also has closed
+ * components warns in that regime with the size of the rounding there; where
+ * vertices are held, M + alpha dt K stays well conditioned at any time (its
+ * limit is the harmonic extension of the held values).
+ *
  * One sparse Cholesky factorization (CHOLMOD when built with it, Eigen's
  * SimplicialLDLT otherwise; field data string "DECSolver" says which) per
  * execution, reused for every step. The factor is kept between executions and
