@@ -565,7 +565,7 @@ def test_circumcentric_mass_with_obtuse_triangles_warns():
     # The two acute corners of a very obtuse triangle have negative signed Voronoi areas.
     pd = meshes.from_arrays([[0, 0, 0], [1, 0, 0], [0.5, 0.05, 0]], [[0, 1, 2]])
     values, _, _, warnings = curvature(pd, mass=1, boundary=MODES["Compute"], quiet=False)
-    assert any("non-positive dual area" in w for w in warnings), warnings
+    assert any("non-positive circumcentric dual area" in w and "Mixed" in w for w in warnings), warnings
     for name in ARRAYS:
         assert np.all(np.isfinite(values[name]))
 
