@@ -40,9 +40,14 @@ int vtkDECCurvature::RequestData(
   utils::LaplaceOptions options;
   options.Formulation = 0; // cotan
   options.Mass = this->Mass;
+  // The mean curvature normal is defined by the plain cotan Laplacian of the coordinates (the
+  // intrinsic Delaunay triangulation does not carry the embedding); only new triangles help.
+  options.NegativeWeightsRemedy = "the mean curvature normal is the standard cotan one all the "
+                                  "same; only remeshing the input removes them (DEC Prepare Mesh "
+                                  "keeps the triangles' shapes)";
   utils::LaplaceSystem system;
   std::string error;
-  if (!utils::BuildLaplaceSystem(core, options, system, error))
+  if (!utils::BuildLaplaceSystem(this, core, options, system, error))
   {
     vtkErrorMacro(<< error);
     return 0;

@@ -434,8 +434,38 @@ Eigen::MatrixXd SolveOnUnknowns(const vtkDECLinearSolver& solver, const Eigen::M
   return x;
 }
 
-bool BuildLaplaceSystem(
-  vtkDECComplexPrivate& core, const LaplaceOptions& options, LaplaceSystem& system, std::string& error)
+vtkIdType CountNegativeWeights(const vtkDECComplexPrivate::SparseMatrix& k)
+{
+  const Eigen::VectorXd diagonal = k.diagonal();
+  vtkIdType count = 0;
+  for (int col = 0; col < k.outerSize(); ++col)
+  {
+    for (vtkDECComplexPrivate::SparseMatrix::InnerIterator it(k, col); it; ++it)
+    {
+      if (it.row() < col &&
+        it.value() > 1e-12 * std::sqrt(std::abs(diagonal[it.row()] * diagonal[col])))
+      {
+        ++count;
+      }
+    }
+  }
+  return count;
+}
+
+void WarnNegativeWeights(vtkAlgorithm* self, vtkIdType count, vtkIdType edges, const char* remedy)
+{
+  if (count > 0 && self)
+  {
+    vtkWarningWithObjectMacro(self, << count << " of " << edges
+                                    << " edges have a negative cotan weight (non-Delaunay edges: "
+                                       "obtuse opposite angles), so the cotan operator has no "
+                                       "maximum principle; "
+                                    << remedy);
+  }
+}
+
+bool BuildLaplaceSystem(vtkAlgorithm* self, vtkDECComplexPrivate& core,
+  const LaplaceOptions& options, LaplaceSystem& system, std::string& error)
 {
   if (options.Formulation < 0 || options.Formulation > 1 || options.Mass < 0 || options.Mass > 2)
   {
@@ -468,6 +498,12 @@ bool BuildLaplaceSystem(
     : core.VertexDualAreas(
         options.Mass == 0 ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
   system.Mass = Eigen::Map<const Eigen::VectorXd>(mass.data(), static_cast<Eigen::Index>(mass.size()));
+  system.NegativeWeights = 0;
+  if (options.Formulation == 0 && !options.IntrinsicDelaunay)
+  {
+    system.NegativeWeights = CountNegativeWeights(system.Stiffness);
+    WarnNegativeWeights(self, system.NegativeWeights, core.NumberOfEdges(), options.NegativeWeightsRemedy);
+  }
   return true;
 }
 

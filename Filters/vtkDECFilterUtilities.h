@@ -144,6 +144,10 @@ struct LaplaceOptions
   int Formulation = 0; ///< 0 cotan (circumcentric *1), 1 barycentric DEC (*1 from barycentric duals)
   int Mass = 2;        ///< 0 barycentric, 1 circumcentric (signed Voronoi), 2 mixed (Meyer)
   bool IntrinsicDelaunay = false; ///< cotan weights of the intrinsic Delaunay triangulation
+  /// What removes negative cotan weights, for the warning of BuildLaplaceSystem: the filters
+  /// with an IntrinsicDelaunay option keep the default, the others name their own remedy.
+  const char* NegativeWeightsRemedy = "turn on IntrinsicDelaunay (its cotan weights are all "
+                                      "non-negative)";
 };
 
 /**
@@ -156,6 +160,7 @@ struct LaplaceSystem
   vtkDECComplexPrivate::SparseMatrix Stiffness;
   Eigen::VectorXd Mass;
   vtkIdType Flips = 0; ///< edge flips done for IntrinsicDelaunay
+  vtkIdType NegativeWeights = 0; ///< edges with a negative cotan weight (plain cotan operator only)
 };
 
 /**
@@ -171,9 +176,28 @@ vtkDECComplexPrivate::SparseMatrix RestrictSystem(const vtkDECComplexPrivate::Sp
 Eigen::MatrixXd SolveOnUnknowns(const vtkDECLinearSolver& solver, const Eigen::MatrixXd& rhs,
   const std::vector<int>& index, int n);
 
-/// Build K and M for these options; false with `error` when it cannot.
-bool BuildLaplaceSystem(
-  vtkDECComplexPrivate& core, const LaplaceOptions& options, LaplaceSystem& system, std::string& error);
+/**
+ * Edges with a negative weight in the stiffness K (V x V, K_ij = -w_ij): the vertex pairs i < j
+ * with K_ij > 1e-12 sqrt(K_ii K_jj) (the tolerance keeps the right angles of a regular grid,
+ * whose weights are 0 up to rounding, out of the count). A positive count means K is not an
+ * M-matrix: no discrete maximum principle, and heat can go negative.
+ */
+vtkIdType CountNegativeWeights(const vtkDECComplexPrivate::SparseMatrix& k);
+
+/**
+ * One warning through `self` when `count` > 0: the count of edges with negative cotan weights
+ * (of `edges` in all), what they break, and `remedy` (what the user can do about it).
+ */
+void WarnNegativeWeights(vtkAlgorithm* self, vtkIdType count, vtkIdType edges, const char* remedy);
+
+/**
+ * Build K and M for these options; false with `error` when it cannot. When the plain cotan
+ * operator is used (Formulation 0 without IntrinsicDelaunay) and has negative weights, their
+ * count goes to system.NegativeWeights and one warning (WarnNegativeWeights, with
+ * options.NegativeWeightsRemedy) goes out through `self` (none when `self` is nullptr).
+ */
+bool BuildLaplaceSystem(vtkAlgorithm* self, vtkDECComplexPrivate& core,
+  const LaplaceOptions& options, LaplaceSystem& system, std::string& error);
 
 /**
  * The dual edges as polyline cells, the convention of vtkDECDualMesh's

@@ -169,7 +169,7 @@ int vtkDECHeatSolve::RequestData(
   options.Mass = this->Mass;
   options.IntrinsicDelaunay = this->IntrinsicDelaunay;
   utils::LaplaceSystem system;
-  if (!utils::BuildLaplaceSystem(core, options, system, error))
+  if (!utils::BuildLaplaceSystem(this, core, options, system, error))
   {
     vtkErrorMacro(<< error);
     return 0;

@@ -49,7 +49,7 @@ int vtkDECLaplacian::RequestData(
   options.IntrinsicDelaunay = this->IntrinsicDelaunay;
   utils::LaplaceSystem system;
   std::string error;
-  if (!utils::BuildLaplaceSystem(core, options, system, error))
+  if (!utils::BuildLaplaceSystem(this, core, options, system, error))
   {
     vtkErrorMacro(<< error);
     return 0;

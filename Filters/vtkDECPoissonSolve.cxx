@@ -139,7 +139,7 @@ int vtkDECPoissonSolve::RequestData(
     options.Formulation = this->Formulation;
     options.Mass = this->Mass;
     options.IntrinsicDelaunay = this->IntrinsicDelaunay;
-    if (!utils::BuildLaplaceSystem(core, options, cache.System, error))
+    if (!utils::BuildLaplaceSystem(nullptr, core, options, cache.System, error))
     {
       vtkErrorMacro(<< error);
       return 0;
@@ -150,6 +150,9 @@ int vtkDECPoissonSolve::RequestData(
     cache.Mass = this->Mass;
     cache.IntrinsicDelaunay = this->IntrinsicDelaunay;
   }
+  // Warned on every execution, also when the operator comes from the cache.
+  utils::WarnNegativeWeights(this, cache.System.NegativeWeights, core.NumberOfEdges(),
+    utils::LaplaceOptions().NegativeWeightsRemedy);
   const SparseMatrix& stiffness = cache.System.Stiffness;
   const Eigen::VectorXd& mass = cache.System.Mass;
   for (vtkIdType v = 0; v < nv; ++v)

@@ -19,7 +19,18 @@ import numpy as np
 
 from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 
-__all__ = ["VTKMessages", "capture_vtk_messages", "run_filter", "read_mesh"]
+__all__ = ["VTKMessages", "capture_vtk_messages", "run_filter", "read_mesh",
+           "NEGATIVE_WEIGHTS", "unexpected_warnings"]
+
+#: Text of the warning every filter that runs the plain cotan operator gives on a
+#: mesh with negative cotan weights (vtkDECFilterUtilities::WarnNegativeWeights).
+NEGATIVE_WEIGHTS = "have a negative cotan weight"
+
+
+def unexpected_warnings(warnings):
+    """The warnings other than the negative-cotan-weight one, which is true on
+    every mesh with obtuse triangles (tests that check it do so explicitly)."""
+    return [w for w in warnings if NEGATIVE_WEIGHTS not in w]
 
 
 class VTKMessages:

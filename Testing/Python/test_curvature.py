@@ -54,7 +54,7 @@ def curvature(pd, mass=None, boundary=None, tolerance=None, quiet=True):
     out, errors, warnings = dectest.run_filter(alg)
     assert not errors, errors
     if quiet:
-        assert not warnings, warnings
+        assert not dectest.unexpected_warnings(warnings), warnings
     pdata = out.GetPointData()
     values = {name: vtk_to_numpy(pdata.GetArray(name)).astype(float) for name in ARRAYS}
     values["MeanCurvatureNormal"] = vtk_to_numpy(pdata.GetArray("MeanCurvatureNormal")).astype(float)
@@ -464,6 +464,7 @@ def test_clamping_is_counted_and_warned_only_beyond_tolerance():
     clamped = H * H - K < 0
     np.testing.assert_allclose(values["PrincipalCurvature1"][clamped], H[clamped], rtol=1e-15)
     _, _, _, warnings = curvature(pd, tolerance=0.0, quiet=False)
+    warnings = dectest.unexpected_warnings(warnings)
     assert len(warnings) == 1 and "ClampWarningTolerance" in warnings[0], warnings
     _, field, _, _ = curvature(meshes.torus(n_major=48, n_minor=24))
     assert field["NumberOfClampedVertices"] == 0 and field["MaximumClampedAmount"] == 0.0
@@ -506,7 +507,7 @@ def test_boundary_handling_modes():
                              for v in np.flatnonzero(boundary)])
         np.testing.assert_allclose(runs["InteriorAverage"][0][key][boundary], expected,
                                    rtol=1e-12, atol=1e-15)
-    warnings = runs["NaN"][3]
+    warnings = dectest.unexpected_warnings(runs["NaN"][3])
     assert len(warnings) == 1 and "NaN" in warnings[0], warnings
     # The default boundary values stay close to the sphere's 1/r.
     default = runs["InteriorAverage"][0]

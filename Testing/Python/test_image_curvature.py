@@ -36,7 +36,7 @@ def run(pd):
     alg.SetInputData(pd)
     out, errors, warnings = dectest.run_filter(alg)
     assert not errors, errors
-    assert not warnings, warnings
+    assert not dectest.unexpected_warnings(warnings), warnings
     return out
 
 

@@ -60,7 +60,7 @@ def run(algorithm, pd):
     algorithm.SetInputData(pd)
     out, errors, warnings = dectest.run_filter(algorithm)
     assert not errors, errors
-    assert not warnings, warnings
+    assert not dectest.unexpected_warnings(warnings), warnings
     return out
 
 

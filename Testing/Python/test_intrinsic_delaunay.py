@@ -35,7 +35,7 @@ def laplacian(pd, name, intrinsic, weak=False, mass=None):
         f.SetMass(mass)
     out, errors, warnings = dectest.run_filter(f)
     assert not errors, errors
-    assert not warnings, warnings
+    assert not dectest.unexpected_warnings(warnings), warnings
     flips = out.GetFieldData().GetArray("IntrinsicDelaunayFlips")
     return vtk_to_numpy(out.GetPointData().GetArray("Laplacian")), (
         flips.GetValue(0) if flips else None)

@@ -44,7 +44,7 @@ def poisson(pd, values=None, mask=None, expect_warnings=False, **settings):
     out, errors, warnings = dectest.run_filter(solver)
     assert not errors, errors
     if not expect_warnings:
-        assert not warnings, warnings
+        assert not dectest.unexpected_warnings(warnings), warnings
     u = vtk_to_numpy(out.GetPointData().GetArray(solver.GetOutputArrayName())).astype(float)
     return solver, out, u, warnings
 
