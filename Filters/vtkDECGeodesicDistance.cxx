@@ -13,6 +13,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -41,6 +42,8 @@ constexpr double ReliableHeat = 1e-8;
 constexpr double ReliableHeatMMatrix = 1e-30;
 /// At most this many rescaled solves per heat computation.
 constexpr int MaxSolves = 10000;
+/// Below this TimeFactor the heat step is near its t -> 0 limit (see the class documentation).
+constexpr double SmallTimeFactor = 0.01;
 }
 
 /// Everything that depends only on the mesh and the parameters, kept between executions.
@@ -57,14 +60,21 @@ struct vtkDECGeodesicDistance::vtkInternals
   SparseMatrix Stiffness;
   Eigen::VectorXd Mass;
   std::vector<double> Cotangents; // 3F
+  std::vector<double> AngleSums;  // V: the sum of the corner angles at each vertex
   std::vector<double> Layouts;    // 6F: corner k at (x, y) = Layouts[6t + 2k ..]
   double Time = 0.0;              // t of level 0
   bool HasBoundary = false;
   bool IsMMatrix = false; // no positive off-diagonal entry in K
+  vtkIdType NegativeWeights = 0; // edges with a negative cotan weight (plain operator only)
   std::vector<int> NeumannIndex, DirichletIndex, PoissonIndex; // vertex -> unknown, or -1
   int NeumannSize = 0, DirichletSize = 0, PoissonSize = 0;
 
   std::unique_ptr<vtkDECLinearSolver> Neumann, Dirichlet, Poisson;
+  // Poisson with phi = 0 at every source (several sources in a component), for these sources.
+  std::unique_ptr<vtkDECLinearSolver> SourcePoisson;
+  std::vector<unsigned char> PoissonSources;
+  std::vector<int> SourcePoissonIndex;
+  int SourcePoissonSize = 0;
 
   bool Matches(vtkDECComplex* complex, bool intrinsic, double m, int bc) const
   {
@@ -90,6 +100,21 @@ int vtkDECGeodesicDistance::FillInputPortInformation(int port, vtkInformation* i
     return 1;
   }
   return this->Superclass::FillInputPortInformation(port, info);
+}
+
+void vtkDECGeodesicDistance::SetBoundaryCondition(int condition)
+{
+  const int clamped = std::min(std::max(condition, static_cast<int>(NEUMANN)), static_cast<int>(AVERAGE));
+  if (clamped != condition)
+  {
+    vtkWarningMacro("BoundaryCondition " << condition << " is not one of 0 (Neumann), 1 "
+                                         "(Dirichlet), 2 (Average); using " << clamped);
+  }
+  if (this->BoundaryCondition != clamped)
+  {
+    this->BoundaryCondition = clamped;
+    this->Modified();
+  }
 }
 
 void vtkDECGeodesicDistance::SetSourcePointIds(vtkIdList* ids)
@@ -255,6 +280,14 @@ int vtkDECGeodesicDistance::RequestData(
     vtkErrorMacro("TimeFactor must be positive and finite (got " << this->TimeFactor << ")");
     return 0;
   }
+  if (this->TimeFactor < SmallTimeFactor)
+  {
+    vtkWarningMacro("TimeFactor " << this->TimeFactor << " is below " << SmallTimeFactor
+                                  << ": the heat falls by a factor of about TimeFactor per ring of "
+                                     "triangles, so its gradient follows the mesh's edge paths "
+                                     "rather than the surface and the distance is several times "
+                                     "less accurate than with TimeFactor 1 (the default)");
+  }
 
   // ---- mesh-dependent cache ---------------------------------------------
   vtkInternals& cache = *this->Internals;
@@ -265,6 +298,8 @@ int vtkDECGeodesicDistance::RequestData(
     cache.Neumann.reset();
     cache.Dirichlet.reset();
     cache.Poisson.reset();
+    cache.SourcePoisson.reset();
+    cache.PoissonSources.clear();
     cache.Complex = nullptr;
     if (this->IntrinsicDelaunay)
     {
@@ -280,6 +315,14 @@ int vtkDECGeodesicDistance::RequestData(
     cache.Stiffness = tri.Stiffness();
     cache.Mass = tri.Mass(2);
     cache.Cotangents = tri.CornerCotangents();
+    cache.AngleSums.assign(nv, 0.0);
+    for (vtkIdType t = 0; t < nf; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        cache.AngleSums[tri.Triangles[t][k]] += std::atan2(1.0, cache.Cotangents[3 * t + k]);
+      }
+    }
     cache.IsMMatrix = true;
     for (int col = 0; col < cache.Stiffness.outerSize() && cache.IsMMatrix; ++col)
     {
@@ -292,6 +335,8 @@ int vtkDECGeodesicDistance::RequestData(
         }
       }
     }
+    cache.NegativeWeights =
+      this->IntrinsicDelaunay ? 0 : utils::CountNegativeWeights(cache.Stiffness);
     cache.Layouts.assign(6 * nf, 0.0);
     for (vtkIdType t = 0; t < nf; ++t)
     {
@@ -345,6 +390,9 @@ int vtkDECGeodesicDistance::RequestData(
     cache.BoundaryCondition = this->BoundaryCondition;
   }
   this->IntrinsicDelaunayFlips = cache.Triangulation->Flips;
+  utils::WarnNegativeWeights(this, cache.NegativeWeights, core.NumberOfEdges(),
+    "the heat can go negative and the distance is wrong near such edges; turn on "
+    "IntrinsicDelaunay (the default)");
   const auto& tri = *cache.Triangulation;
   this->UpdateProgress(0.1);
   if (this->CheckAbort())
@@ -387,7 +435,8 @@ int vtkDECGeodesicDistance::RequestData(
   {
     if (isSource[v])
     {
-      u0[v] = cache.Mass[v]; // M u0 with u0 = 1 at the sources
+      // The same heat per unit of angle at every source (see the class documentation).
+      u0[v] = cache.AngleSums[v] / (2.0 * vtkMath::Pi());
       componentHasSource[components[v]] = 1;
     }
   }
@@ -573,36 +622,84 @@ int vtkDECGeodesicDistance::RequestData(
       divergence[f[i]] += 0.5 * (cache.Cotangents[3 * t + i2] * e1 + cache.Cotangents[3 * t + i1] * e2);
     }
   }
-  if (!cache.Poisson && cache.PoissonSize > 0)
-  {
-    if (!factor(cache.Poisson,
-          utils::RestrictSystem(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.PoissonIndex, cache.PoissonSize)))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-  }
-  Eigen::VectorXd phi = Eigen::VectorXd::Zero(nv);
-  if (cache.Poisson)
-  {
-    phi = utils::SolveOnUnknowns(
-      *cache.Poisson, -divergence, cache.PoissonIndex, cache.PoissonSize).col(0);
-  }
-  this->UpdateProgress(0.95);
-
-  // Shift each component so that the mean over its sources is 0.
+  // Sources per component: one source is held by the pinned (Neumann) system and a shift;
+  // several are all held at phi = 0 (Dirichlet), which needs its own factorization.
   const vtkIdType nc = core.NumberOfComponents();
-  std::vector<double> shift(nc, 0.0);
   std::vector<vtkIdType> count(nc, 0);
   for (vtkIdType v = 0; v < nv; ++v)
   {
     if (isSource[v])
     {
-      shift[components[v]] += phi[v];
       ++count[components[v]];
     }
   }
-  vtkIdType orphans = 0;
+  const bool severalSources = std::any_of(count.begin(), count.end(), [](vtkIdType n) { return n > 1; });
+  Eigen::VectorXd phi = Eigen::VectorXd::Zero(nv);
+  if (!severalSources)
+  {
+    if (!cache.Poisson && cache.PoissonSize > 0 &&
+      !factor(cache.Poisson,
+        utils::RestrictSystem(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.PoissonIndex, cache.PoissonSize)))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    if (cache.Poisson)
+    {
+      phi = utils::SolveOnUnknowns(
+        *cache.Poisson, -divergence, cache.PoissonIndex, cache.PoissonSize).col(0);
+    }
+    // phi is defined up to a constant per component: make it 0 at the source.
+    std::vector<double> shift(nc, 0.0);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (isSource[v])
+      {
+        shift[components[v]] = phi[v];
+      }
+    }
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (components[v] >= 0)
+      {
+        phi[v] -= shift[components[v]];
+      }
+    }
+  }
+  else
+  {
+    // The unknowns: the points of components with a source, except the sources (phi = 0).
+    if (!cache.SourcePoisson || cache.PoissonSources != isSource)
+    {
+      cache.SourcePoisson.reset();
+      std::vector<unsigned char> keep(nv, 0);
+      for (vtkIdType v = 0; v < nv; ++v)
+      {
+        keep[v] = core.VertexIsReferenced[v] && components[v] >= 0 && count[components[v]] > 0 &&
+          !isSource[v];
+      }
+      cache.SourcePoissonSize = NumberVertices(keep, cache.SourcePoissonIndex);
+      cache.PoissonSources = isSource;
+      if (cache.SourcePoissonSize > 0 &&
+        !factor(cache.SourcePoisson,
+          utils::RestrictSystem(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.SourcePoissonIndex,
+            cache.SourcePoissonSize)))
+      {
+        cache.PoissonSources.clear();
+        vtkErrorMacro(<< error);
+        return 0;
+      }
+    }
+    if (cache.SourcePoisson)
+    {
+      phi = utils::SolveOnUnknowns(*cache.SourcePoisson, -divergence, cache.SourcePoissonIndex,
+        cache.SourcePoissonSize).col(0);
+    }
+  }
+  this->UpdateProgress(0.95);
+
+  // A distance: >= 0, and exactly 0 at every source.
+  vtkIdType orphans = 0, clamped = 0;
   Eigen::MatrixXd distance(nv, 1);
   for (vtkIdType v = 0; v < nv; ++v)
   {
@@ -612,11 +709,21 @@ int vtkDECGeodesicDistance::RequestData(
       distance(v, 0) = std::numeric_limits<double>::quiet_NaN();
       orphans += c >= 0 ? 1 : 0;
     }
+    else if (isSource[v])
+    {
+      distance(v, 0) = 0.0;
+    }
+    else if (phi[v] < 0.0)
+    {
+      distance(v, 0) = 0.0;
+      ++clamped;
+    }
     else
     {
-      distance(v, 0) = phi[v] - shift[c] / static_cast<double>(count[c]);
+      distance(v, 0) = phi[v];
     }
   }
+  this->NumberOfClampedPoints = clamped;
   if (orphans > 0)
   {
     vtkWarningMacro(<< orphans
@@ -644,6 +751,7 @@ int vtkDECGeodesicDistance::RequestData(
     }
   }
   utils::SetFieldValue<vtkStringArray>(output, "DECSolver", vtkDECLinearSolver::BackendName());
+  utils::SetFieldValue<vtkIdTypeArray>(output, "GeodesicClampedPoints", clamped);
   utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, tri.Flips);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
@@ -662,4 +770,5 @@ void vtkDECGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
   os << indent << "NumberOfHeatSolves: " << this->NumberOfHeatSolves << "\n";
   os << indent << "IntrinsicDelaunayFlips: " << this->IntrinsicDelaunayFlips << "\n";
+  os << indent << "NumberOfClampedPoints: " << this->NumberOfClampedPoints << "\n";
 }

@@ -4,18 +4,33 @@
  * @brief   geodesic distance from a set of source points by the heat method, without underflow
  *
  * The heat method of Crane, Weischedel and Wardetzky (2013): (1) one backward
- * Euler step of heat flow (M + t K) u = M u0 from u0 = 1 at the sources, 0
- * elsewhere, with t = TimeFactor * hbar^2 (hbar the mean edge length of the
- * input); (2) the unit vector field X = -grad u / |grad u| on each triangle;
- * (3) the Poisson equation K phi = -div X (Neumann). K is the cotan stiffness,
- * M the mixed lumped mass (see vtkDECLaplacian). All sources go into the one
- * initial heat u0, so several sources give the distance to the nearest one
- * (phi needs no per-source normalisation, and nothing is halved). phi is
- * defined up to a constant on each connected component: the output is shifted
- * so that the mean of phi over the component's sources is 0 (so the distance is
- * 0 at a single source, and about 0 at each of several). grad and div are computed
- * from edge lengths (each triangle laid out in its plane), so they work unchanged
- * on the intrinsic Delaunay triangulation.
+ * Euler step of heat flow (M + t K) u = u0 from the sources, with t =
+ * TimeFactor * hbar^2 (hbar the mean edge length of the input); (2) the unit
+ * vector field X = -grad u / |grad u| on each triangle; (3) the Poisson
+ * equation K phi = -div X. K is the cotan stiffness, M the mixed lumped mass
+ * (see vtkDECLaplacian). grad and div are computed from edge lengths (each
+ * triangle laid out in its plane), so they work unchanged on the intrinsic
+ * Delaunay triangulation.
+ *
+ * Several sources. All sources go into the one initial heat, so several
+ * sources give the distance to the nearest one (nothing is halved). Each
+ * source s gets the same heat per unit of angle: u0_s = Theta_s / (2 pi),
+ * Theta_s the sum of its corner angles (1 at a flat interior vertex, 1/2 on a
+ * straight boundary, 1/4 at a square corner), 0 elsewhere. The heat of a unit
+ * point source is then the same function of the distance at every source, so
+ * no source takes ground from another: with the area-weighted heat M 1_S the
+ * boundary between two sources moves by about sqrt(t) log(M_a / M_b) (spot,
+ * 3 sources: 12 % mean error, against 2.9 % with this weighting). The
+ * distance is 0 at every source and >= 0: on a connected component with one
+ * source, phi (defined up to a constant) is shifted to 0 at the source; on a
+ * component with several, the Poisson equation is solved with phi = 0 held at
+ * all of them (Dirichlet), which makes every source exactly 0 (a shift can
+ * only make one of them 0; the Neumann phi differs between sources by up to
+ * 5 % of the mesh's diameter on real meshes) and is as accurate as or more
+ * accurate than the Neumann phi with the best shift (icosphere(5), 2-3
+ * sources: 0.50-0.87 % mean error against the great-circle distance). Points
+ * where phi is still negative (next to a source, on bad meshes) get 0; the
+ * field data "GeodesicClampedPoints" counts them.
  *
  * No underflow (AvoidUnderflow, default on). The heat of one backward Euler
  * step decays exponentially with the distance from the sources, like
@@ -50,19 +65,35 @@
  * reaches about 18 sqrt(t)). The triangle gradient uses its three vertices
  * on a common scale, so it is computed from numbers near 1.
  *
- * Boundary conditions for the heat step (the Poisson step is always Neumann):
- * NEUMANN, DIRICHLET (u = 0 on the boundary), or AVERAGE (default) of the two
- * heat solutions, which the paper recommends: Neumann alone bends the distance
+ * Boundary conditions for the heat step (the Poisson step has the natural,
+ * Neumann, condition on the boundary): NEUMANN, DIRICHLET (u = 0 on the
+ * boundary), or AVERAGE (default) of the two heat solutions, which the paper
+ * recommends: Neumann alone bends the distance
  * towards the boundary, Dirichlet away from it, their average is close to
  * the exact distance. On a closed mesh the three are the same (one
  * factorization).
  *
- * IntrinsicDelaunay (default off): every operator (K, M, grad, div) is built
- * on the intrinsic Delaunay triangulation of the mesh (vtkDECIntrinsicDelaunay.h),
- * which keeps the heat positive on meshes with obtuse triangles. Off by
- * default for the reasons given in vtkDECLaplacian (same result on a
- * Delaunay mesh; different, usually better, on a bad one); the field data
- * array "IntrinsicDelaunayFlips" then says how many flips were done.
+ * IntrinsicDelaunay (default on, unlike the other filters): every operator
+ * (K, M, grad, div) is built on the intrinsic Delaunay triangulation of the
+ * mesh (vtkDECIntrinsicDelaunay.h): the same surface with the same metric,
+ * whose cotan weights are all non-negative, so the heat is positive and its
+ * gradient meaningful on meshes with obtuse triangles. The distance is a
+ * property of the surface, not of its triangulation: on the koala of the
+ * shared meshes (slivers down to 0.01 degrees) the mean relative error against
+ * exact (MMP) geodesics is 14.5 % with the plain cotan operator and 0.67 %
+ * with this one; on a Delaunay mesh both are the same (no flip). Off, a mesh
+ * with negative cotan weights gets a warning with their count. The field data
+ * array "IntrinsicDelaunayFlips" says how many flips were done.
+ *
+ * TimeFactor. Stored as given; a value that is not positive and finite is
+ * refused. Below 0.01 the filter warns: one backward Euler step reduces the
+ * heat by a factor of about TimeFactor per ring of triangles, so for small
+ * TimeFactor the heat at a vertex is dominated by the paths with the fewest
+ * edges, its gradient follows the mesh's edge paths rather than the surface,
+ * and the distance tends to a mesh-dependent limit (measured, mean relative
+ * error at TimeFactor 1 / 0.01 / 0.001: icosphere(5) 0.7 / 3.4 / 3.8 %, the
+ * koala 0.8 / 13 / 18 %). Values up to about 1 are best on real meshes; larger
+ * ones smooth the distance.
  *
  * Sources: the point ids given with SetSourcePointIds / AddSourcePointId, the
  * points where the point array selected with SetInputArrayToProcess(0, ...) is
@@ -77,14 +108,16 @@
  * condition needs it) and of K (Poisson, one vertex per component pinned; the
  * discrete divergence sums to 0 on every component, so pinning is exact) are
  * kept between executions while the mesh (complex), TimeFactor,
- * BoundaryCondition and IntrinsicDelaunay stay the same: new sources only
- * cost solves. GetNumberOfFactorizations() counts them over the filter's
+ * BoundaryCondition and IntrinsicDelaunay stay the same: new single sources
+ * only cost solves. Several sources in a component need one more
+ * factorization, of K with all the sources held, kept while the set of
+ * sources stays the same. GetNumberOfFactorizations() counts them over the filter's
  * life. The mass is the mixed one (vtkDECLaplacian), computed on the
  * triangulation in use.
  *
  * Output: the point array "GeodesicDistance" (OutputArrayName), a primal
- * 0-form; points used by no triangle, and points of a connected component
- * without a source (with a warning), get NaN. GetNumberOfHeatSolves() says how
+ * 0-form, >= 0 and exactly 0 at the sources; points used by no triangle, and
+ * points of a connected component without a source (with a warning), get NaN. GetNumberOfHeatSolves() says how
  * many rescaled pieces the last execution needed.
  *
  * @sa vtkDECHeatSolve vtkDECLaplacian
@@ -117,14 +150,21 @@ public:
   };
 
   ///@{
-  /// m in t = m hbar^2 (hbar: mean edge length). Default 1 (the paper's choice).
-  vtkSetClampMacro(TimeFactor, double, 1e-12, VTK_DOUBLE_MAX);
+  /**
+   * m in t = m hbar^2 (hbar: mean edge length of the input). Default 1 (the paper's choice).
+   * Stored as given (not clamped): RequestData refuses a value that is not positive and
+   * finite, and warns below 0.01 (see the class documentation).
+   */
+  vtkSetMacro(TimeFactor, double);
   vtkGetMacro(TimeFactor, double);
   ///@}
 
   ///@{
-  /// Boundary condition of the heat step. Default AVERAGE.
-  vtkSetClampMacro(BoundaryCondition, int, NEUMANN, AVERAGE);
+  /**
+   * Boundary condition of the heat step. Default AVERAGE. A value outside NEUMANN ..
+   * AVERAGE is clamped into that range with a warning.
+   */
+  virtual void SetBoundaryCondition(int condition);
   vtkGetMacro(BoundaryCondition, int);
   void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(NEUMANN); }
   void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(DIRICHLET); }
@@ -132,7 +172,7 @@ public:
   ///@}
 
   ///@{
-  /// Build the operators on the intrinsic Delaunay triangulation. Default off.
+  /// Build the operators on the intrinsic Delaunay triangulation. Default on.
   vtkSetMacro(IntrinsicDelaunay, bool);
   vtkGetMacro(IntrinsicDelaunay, bool);
   vtkBooleanMacro(IntrinsicDelaunay, bool);
@@ -172,6 +212,8 @@ public:
   vtkGetMacro(NumberOfHeatSolves, int);
   /// Intrinsic Delaunay flips of the last execution (0 when IntrinsicDelaunay is off).
   vtkGetMacro(IntrinsicDelaunayFlips, vtkIdType);
+  /// Points of the last execution whose phi was negative and set to 0 (field "GeodesicClampedPoints").
+  vtkGetMacro(NumberOfClampedPoints, vtkIdType);
 
 protected:
   vtkDECGeodesicDistance();
@@ -182,13 +224,14 @@ protected:
 
   double TimeFactor = 1.0;
   int BoundaryCondition = AVERAGE;
-  bool IntrinsicDelaunay = false;
+  bool IntrinsicDelaunay = true;
   bool AvoidUnderflow = true;
   std::vector<vtkIdType> SourcePointIds;
   std::string OutputArrayName = "GeodesicDistance";
   int NumberOfFactorizations = 0;
   int NumberOfHeatSolves = 0;
   vtkIdType IntrinsicDelaunayFlips = 0;
+  vtkIdType NumberOfClampedPoints = 0;
 
 private:
   vtkDECGeodesicDistance(const vtkDECGeodesicDistance&) = delete;

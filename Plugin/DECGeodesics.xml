@@ -10,8 +10,11 @@
         flow (M + t K) u = M u0 from the sources, with t = Time Factor * h^2
         (h the mean edge length), then the unit field X = -grad u / |grad u|
         and the Poisson equation K phi = -div X. All sources are diffused at
-        once, so several sources give the distance to the nearest one. The
-        result is shifted so that its mean over the sources is 0. The heat
+        once (the same heat per unit of angle at each), so several sources
+        give the distance to the nearest one. The result is a distance: 0 at
+        every source (with several sources in a component the Poisson
+        equation holds them all at 0) and never negative. The operators are
+        built on the intrinsic Delaunay triangulation by default. The heat
         decays exponentially away from the sources and, on large meshes,
         falls below the smallest double (about 1e-308) far from them; with
         Avoid Underflow the heat is computed in exactly rescaled pieces (each
@@ -20,8 +23,11 @@
         Sources: the point ids of Source Point Ids, the points where the
         selected point array is non-zero, and the points (or cell points) of
         an id selection given as Selection. The sparse factorizations are
-        kept between updates when only the sources change. Output: point
-        array GeodesicDistance (NaN on components without a source).
+        kept between updates when only the sources change (several sources
+        in a component need one more, kept while they stay the same).
+        Output: point array GeodesicDistance (NaN on components without a
+        source); field data GeodesicClampedPoints counts the points whose
+        value was negative and set to 0.
       </Documentation>
       <InputProperty name="Input"
                      command="SetInputConnection">
@@ -83,10 +89,14 @@
                             number_of_elements="1"
                             default_values="1.0">
         <DoubleRangeDomain name="range"
-                           min="1e-12" />
+                           min="0.01" />
         <Documentation>
           m in the heat time t = m h^2, h the mean edge length. Default 1 (the
-          paper's choice). Larger values smooth the distance.
+          paper's choice). Larger values smooth the distance. Values that are
+          not positive are refused; below 0.01 the filter warns: the heat then
+          falls by a factor of about m per ring of triangles, its gradient
+          follows the mesh's edge paths rather than the surface, and the
+          distance is several times less accurate.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryCondition"
@@ -108,15 +118,19 @@
       <IntVectorProperty name="IntrinsicDelaunay"
                          command="SetIntrinsicDelaunay"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
           Build all operators on the intrinsic Delaunay triangulation (edge
           flips on the edge lengths; same surface and metric), so that cotan
           weights are non-negative and the heat positive on meshes with
-          obtuse triangles. Off by default: identical result on Delaunay
-          meshes, a different (usually better) one on bad meshes. The field
-          data array IntrinsicDelaunayFlips counts the flips.
+          obtuse triangles. On by default (unlike the other DEC filters): the
+          distance is a property of the surface, not of its triangulation, and
+          on meshes with slivers the plain cotan operator is far off (koala:
+          14.5 % mean error against exact geodesics, 0.67 % with this option).
+          Identical result on Delaunay meshes. Off, a mesh with negative
+          cotan weights gets a warning. The field data array
+          IntrinsicDelaunayFlips counts the flips.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AvoidUnderflow"

@@ -118,8 +118,9 @@ def test_obtuse_grid_with_and_without_intrinsic_delaunay():
     points, _ = meshes.to_arrays(pd)
     source = int(np.argmin(np.linalg.norm(points - [0.5, 0.5, 0.0], axis=1)))
     exact = np.linalg.norm(points - points[source], axis=1)
-    plain, f0, out0 = distance(pd, [source])
-    flipped, f1, out1 = distance(pd, [source], IntrinsicDelaunay=True)
+    plain, f0, out0 = distance(pd, [source], expect_warnings=True, IntrinsicDelaunay=False)
+    flipped, f1, out1 = distance(pd, [source])  # the default
+    assert f1.GetIntrinsicDelaunay()
     assert out0.GetFieldData().GetArray("IntrinsicDelaunayFlips") is None
     assert out1.GetFieldData().GetArray("IntrinsicDelaunayFlips").GetValue(0) > 0
     assert f1.GetIntrinsicDelaunayFlips() > 0
@@ -142,13 +143,18 @@ def test_factorizations_are_reused_when_only_the_sources_change():
     distance(pd, [0], filter=f)
     first = f.GetNumberOfFactorizations()
     assert first == 3  # Neumann heat, Dirichlet heat (average), Poisson
-    distance(pd, [7, 40], filter=f)
     distance(pd, [100], filter=f)
     assert f.GetNumberOfFactorizations() == first
+    # Several sources: one more factorization (K with the sources held), kept for that set.
+    distance(pd, [7, 40], filter=f)
+    assert f.GetNumberOfFactorizations() == first + 1
+    distance(pd, [40, 7], filter=f)
+    distance(pd, [100], filter=f)
+    assert f.GetNumberOfFactorizations() == first + 1
     distance(pd, [100], filter=f, TimeFactor=2.0)
-    assert f.GetNumberOfFactorizations() == first + 3
-    distance(pd, [100], filter=f, IntrinsicDelaunay=True)
-    assert f.GetNumberOfFactorizations() == first + 6
+    assert f.GetNumberOfFactorizations() == first + 4
+    distance(pd, [100], filter=f, IntrinsicDelaunay=False, expect_warnings=True)
+    assert f.GetNumberOfFactorizations() == first + 7
 
 
 def test_sources_from_ids_array_and_selection_agree():
@@ -225,9 +231,11 @@ def test_underflowing_heat_still_gives_the_distance():
     pd = meshes.icosphere(4)
     p = unit_points(pd)
     antipode = int(np.argmin(p @ p[0]))
-    reference, _, _ = distance(pd, [0], TimeFactor=1e-6)      # no underflow yet
-    plain, _, _ = distance(pd, [0], TimeFactor=1e-10, AvoidUnderflow=False)
-    rescaled, _, _ = distance(pd, [0], TimeFactor=1e-10)
+    # (Such a small TimeFactor is warned about: the heat step is near its t -> 0 limit.)
+    small = dict(expect_warnings=True)
+    reference, _, _ = distance(pd, [0], TimeFactor=1e-6, **small)      # no underflow yet
+    plain, _, _ = distance(pd, [0], TimeFactor=1e-10, AvoidUnderflow=False, **small)
+    rescaled, _, _ = distance(pd, [0], TimeFactor=1e-10, **small)
     assert plain[antipode] < 2.8                                # broken far away
     np.testing.assert_allclose(rescaled, reference, atol=1e-5)  # the t -> 0 limit
     assert rescaled[antipode] == pytest.approx(np.pi, rel=0.05)
@@ -276,4 +284,4 @@ def test_pvpython_proxy_with_ids_and_a_selection(plugin_path, tmp_path):
     assert lines.get("PROPS") == str(sorted([
         "AvoidUnderflow", "BoundaryCondition", "Input", "IntrinsicDelaunay", "OutputArrayName",
         "SelectInputArray", "Selection", "SourcePointIds", "TimeFactor"]))
-    assert lines.get("DEFAULTS") == "'Average' 1.0 0 1"
+    assert lines.get("DEFAULTS") == "'Average' 1.0 1 1"
