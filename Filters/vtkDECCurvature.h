@@ -84,7 +84,12 @@
  *
  * Points that no triangle uses get 0 everywhere. Meshes with a zero-area
  * triangle are refused (error). Where the mass is not positive (Circumcentric
- * on obtuse triangles) all values are set to 0 with a warning.
+ * on obtuse triangles) all values are set to 0 with a warning. A mesh with
+ * negative cotan weights (non-Delaunay edges) gets one warning with their
+ * count: the mean curvature normal is the standard cotan Laplacian of the
+ * coordinates all the same (the intrinsic Delaunay triangulation does not
+ * carry the embedding, so there is no IntrinsicDelaunay option here); only
+ * remeshing the input removes them.
  *
  * @sa vtkDECLaplacian vtkDECAngleDefect
  */

@@ -25,10 +25,10 @@
  * source, phi (defined up to a constant) is shifted to 0 at the source; on a
  * component with several, the Poisson equation is solved with phi = 0 held at
  * all of them (Dirichlet), which makes every source exactly 0 (a shift can
- * only make one of them 0; the Neumann phi differs between sources by up to
- * 5 % of the mesh's diameter on real meshes) and is as accurate as or more
- * accurate than the Neumann phi with the best shift (icosphere(5), 2-3
- * sources: 0.50-0.87 % mean error against the great-circle distance). Points
+ * make only one of them 0: the Neumann phi is not level over the sources)
+ * and is about as accurate as the Neumann phi with the best shift, often
+ * more (icosphere(5), 2-3 sources: 0.49-0.88 % mean error against the
+ * nearest great-circle distance; 0.77 % for one source). Points
  * where phi is still negative (next to a source, on bad meshes) get 0; the
  * field data "GeodesicClampedPoints" counts them.
  *

@@ -43,6 +43,8 @@
  * triangulation (see vtkDECLaplacian), so that heat stays non-negative on
  * meshes with obtuse triangles; the field data then holds
  * "IntrinsicDelaunayFlips". It is part of the factorization's key.
+ * With the plain cotan operator, a mesh with negative cotan weights gets
+ * one warning with their count and the remedy (turn on IntrinsicDelaunay).
  *
  * Output: point array (default "Heat"), a primal 0-form; points used by no
  * triangle keep their u0 value.

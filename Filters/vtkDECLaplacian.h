@@ -26,7 +26,9 @@
  * other libraries compute); turn it on for meshes with many obtuse triangles.
  * On a mesh that is Delaunay already (no flip) the result is identical. When on,
  * the output's field data holds "IntrinsicDelaunayFlips" (number of flips), so
- * a changed result can be traced to the mesh. Cotan formulation only.
+ * a changed result can be traced to the mesh. Cotan formulation only. With
+ * the plain cotan operator, a mesh with negative cotan weights gets one
+ * warning with their count and the remedy (turn on IntrinsicDelaunay).
  *
  * Mass (the lumped M, dual cell areas) is Barycentric (one third of each
  * triangle), Circumcentric (signed Voronoi areas) or Mixed (Voronoi, clamped on

@@ -56,6 +56,8 @@
  * Fisher et al. 2007), whose weights are non-negative, so the discrete maximum
  * principle holds on meshes with obtuse triangles. The number of intrinsic
  * edge flips is reported in the field array "IntrinsicDelaunayFlips".
+ * With the plain cotan operator, a mesh with negative cotan weights gets
+ * one warning with their count and the remedy (turn on IntrinsicDelaunay).
  *
  * Output: the point array OutputArrayName (default "Solution"), a primal
  * 0-form; points used by no triangle get 0. Field data: "DECSolver",

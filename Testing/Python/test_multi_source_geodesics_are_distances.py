@@ -75,7 +75,7 @@ def test_sphere_sources_are_zero_and_the_distance_is_to_the_nearest(directions):
     pd, sources, exact = sphere_case(5, directions)
     d = distance(pd, sources)
     assert_is_a_distance(d, sources)
-    # Measured: 0.50 % - 0.87 %; the single-source error on this mesh is 0.77 %.
+    # Measured: 0.49 % - 0.88 %; the single-source error on this mesh is 0.77 %.
     assert mean_relative_error(d, exact) < 0.01
     assert np.abs(d - exact).max() < 0.05
 
