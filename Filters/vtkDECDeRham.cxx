@@ -8,6 +8,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFunctionParser.h"
+#include "vtkSmartPointer.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -95,6 +96,18 @@ public:
   static DeRhamParser* New();
   vtkTypeMacro(DeRhamParser, vtkFunctionParser);
   int ParseFunction() { return this->Parse(); }
+  /// True when the parsed function divides a vector by a scalar somewhere.
+  bool DividesVectors() const
+  {
+    for (int i = 0; i < this->ByteCodeSize; ++i)
+    {
+      if (this->ByteCode[i] == VTK_PARSER_VECTOR_OVER_SCALAR)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
 
 protected:
   DeRhamParser() = default;
@@ -120,6 +133,101 @@ std::string StripVTKPrefix(const char* text)
     message.pop_back();
   }
   return message;
+}
+
+/// End of the operand of a '/' that starts at `i`: an optional sign, then a
+/// number, a name (with its call's parentheses) or a parenthesized group, then
+/// any '^' power (which binds tighter than '/').
+std::size_t OperandEnd(const std::string& text, std::size_t i)
+{
+  auto skipSpaces = [&]() {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
+    {
+      ++i;
+    }
+  };
+  auto skipGroup = [&]() { // text[i] == '('
+    int depth = 0;
+    for (; i < text.size(); ++i)
+    {
+      depth += text[i] == '(' ? 1 : (text[i] == ')' ? -1 : 0);
+      if (depth == 0)
+      {
+        ++i;
+        return;
+      }
+    }
+  };
+  skipSpaces();
+  if (i < text.size() && (text[i] == '-' || text[i] == '+'))
+  {
+    ++i;
+    skipSpaces();
+  }
+  if (i < text.size() && text[i] == '(')
+  {
+    skipGroup();
+  }
+  else if (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.'))
+  {
+    while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.'))
+    {
+      ++i;
+    }
+    if (i < text.size() && (text[i] == 'e' || text[i] == 'E'))
+    {
+      ++i;
+      if (i < text.size() && (text[i] == '-' || text[i] == '+'))
+      {
+        ++i;
+      }
+      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+      {
+        ++i;
+      }
+    }
+  }
+  else
+  {
+    while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_'))
+    {
+      ++i;
+    }
+    skipSpaces();
+    if (i < text.size() && text[i] == '(')
+    {
+      skipGroup();
+    }
+  }
+  skipSpaces();
+  if (i < text.size() && text[i] == '^')
+  {
+    return OperandEnd(text, i + 1);
+  }
+  return i;
+}
+
+/**
+ * The expression with every division a / b written a * (1 / (b)). VTK 9.2's
+ * parser divides a vector by a zero scalar without a word (x*iHat/0 gives
+ * x*iHat), but checks a scalar division; the rewritten expression divides only
+ * scalars, so evaluating it tells whether any divisor is 0.
+ */
+std::string ScalarDivisions(const std::string& text)
+{
+  std::string result;
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    if (text[i] != '/')
+    {
+      result += text[i];
+      continue;
+    }
+    const std::size_t end = OperandEnd(text, i + 1);
+    result += "*(1/(" + ScalarDivisions(text.substr(i + 1, end - i - 1)) + "))";
+    i = end - 1;
+  }
+  return result;
 }
 
 /// One parser for one thread: the expression with the point variables bound.
@@ -168,6 +276,24 @@ public:
     {
       this->Coords = -1;
     }
+    if (this->Parser->DividesVectors())
+    {
+      this->Divisors = vtkSmartPointer<DeRhamParser>::New();
+      this->Divisors->AddObserver(vtkCommand::ErrorEvent, this->Observer);
+      this->Divisors->AddObserver(vtkCommand::WarningEvent, this->Observer);
+      this->Divisors->SetReplaceInvalidValues(false);
+      for (int i = 0; i < 6; ++i)
+      {
+        this->Divisors->SetScalarVariableValue(scalars[i], 0.0);
+      }
+      this->Divisors->SetVectorVariableValue("coords", 0.0, 0.0, 0.0);
+      this->Divisors->SetFunction(ScalarDivisions(expression).c_str());
+      if (!this->Divisors->ParseFunction())
+      {
+        this->Divisors = nullptr; // cannot check (should not happen): evaluate as VTK does
+        this->Message.clear();
+      }
+    }
     return true;
   }
 
@@ -179,6 +305,28 @@ public:
   bool Evaluate(const double p[3], bool vector, double out[3])
   {
     this->SetPoint(p);
+    if (this->Divisors)
+    {
+      // Only to see that no divisor is 0; the values come from the expression as written.
+      for (int i = 0; i < 6; ++i)
+      {
+        this->Divisors->SetScalarVariableValue(i, p[i % 3]);
+      }
+      this->Divisors->SetVectorVariableValue(0, p[0], p[1], p[2]);
+      if (this->Divisors->IsVectorResult())
+      {
+        this->Divisors->GetVectorResult();
+      }
+      else
+      {
+        this->Divisors->GetScalarResult();
+      }
+      if (!this->Message.empty())
+      {
+        out[0] = out[1] = out[2] = 0.0;
+        return false;
+      }
+    }
     // One evaluation per point: Get*Result() evaluates (Is*Result() would do it again).
     if (vector)
     {
@@ -240,6 +388,7 @@ private:
   }
 
   vtkNew<DeRhamParser> Parser;
+  vtkSmartPointer<DeRhamParser> Divisors; // set when the expression divides a vector
   vtkNew<vtkCallbackCommand> Observer;
   std::string Message;
   int Scalar[6] = { -1, -1, -1, -1, -1, -1 };

@@ -46,7 +46,12 @@
  * on the triangles (primal 2-form; verts and lines get 0). Errors (return 0,
  * empty output): an expression that does not parse, a scalar expression where
  * a vector is needed or the reverse, an evaluation that fails or gives NaN or
- * infinity (naming the element), a missing or wrongly sized input array.
+ * infinity (naming the element), a missing or wrongly sized input array. A
+ * division by zero is an error wherever it happens, also when a vector is
+ * divided (VTK 9.2's parser then skips the division silently, so x*iHat/0
+ * would give x*iHat): an expression that divides a vector is also evaluated,
+ * at every point, with each a / b written a * (1 / (b)), only to check that
+ * no divisor is 0; the values come from the expression as written.
  *
  * @sa vtkDECComplex vtkDECExteriorDerivative vtkArrayCalculator vtkFunctionParser
  */
