@@ -30,6 +30,7 @@ set(private_headers
   vtkDECIntrinsicDelaunay.h
   vtkDECLinearSolver.h
   vtkDECParitySets.h
+  vtkDECPropertyRange.h
   vtkDECVectorFieldsPrivate.h)
 set(private_sources
   vtkDECFilterUtilities.cxx

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECAngleDefect.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECFilterUtilities.h"
 #include "vtkDoubleArray.h"
@@ -14,6 +15,8 @@
 #include "vtkUnsignedCharArray.h"
 
 vtkStandardNewMacro(vtkDECAngleDefect);
+
+vtkDECSetClampedPropertyMacro(vtkDECAngleDefect, DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
 
 namespace utils = vtkDECFilterUtilities;
 

@@ -45,7 +45,7 @@ public:
 
   ///@{
   /// Dual cells whose area divides the defect in GaussianCurvature. Default Barycentric.
-  vtkSetClampMacro(DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
+  virtual void SetDualType(int value); // clamped to [vtkDECComplex::Barycentric, vtkDECComplex::Incentric] with a warning
   vtkGetMacro(DualType, int);
   void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
   void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECCurl.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -11,6 +12,10 @@
 #include "vtkPolyData.h"
 
 vtkStandardNewMacro(vtkDECCurl);
+
+vtkDECSetClampedPropertyMacro(vtkDECCurl, Location, int, TRIANGLES, VERTICES);
+vtkDECSetClampedPropertyMacro(vtkDECCurl, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+vtkDECSetClampedPropertyMacro(vtkDECCurl, Formulation, int, COTAN, BARYCENTRIC_DEC);
 
 namespace utils = vtkDECFilterUtilities;
 namespace vf = vtkDECVectorFields;

@@ -72,7 +72,7 @@ public:
 
   ///@{
   /// Where the curl lives: per vertex (0-form) or per triangle (dual 0-form). Default VERTICES.
-  vtkSetClampMacro(Location, int, TRIANGLES, VERTICES);
+  virtual void SetLocation(int value); // clamped to [TRIANGLES, VERTICES] with a warning
   vtkGetMacro(Location, int);
   void SetLocationToTriangles() { this->SetLocation(TRIANGLES); }
   void SetLocationToVertices() { this->SetLocation(VERTICES); }
@@ -80,7 +80,7 @@ public:
 
   ///@{
   /// Lumped mass of the pointwise vertex curl. Default MASS_MIXED.
-  vtkSetClampMacro(Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
@@ -89,7 +89,7 @@ public:
 
   ///@{
   /// Which *1 for the vertex curl: COTAN (circumcentric, default) or BARYCENTRIC_DEC.
-  vtkSetClampMacro(Formulation, int, COTAN, BARYCENTRIC_DEC);
+  virtual void SetFormulation(int value); // clamped to [COTAN, BARYCENTRIC_DEC] with a warning
   vtkGetMacro(Formulation, int);
   void SetFormulationToCotan() { this->SetFormulation(COTAN); }
   void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }

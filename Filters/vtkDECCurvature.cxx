@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECCurvature.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -19,6 +20,10 @@
 #include <limits>
 
 vtkStandardNewMacro(vtkDECCurvature);
+
+vtkDECSetClampedPropertyMacro(vtkDECCurvature, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+vtkDECSetClampedPropertyMacro(vtkDECCurvature, BoundaryHandling, int, BOUNDARY_INTERIOR_AVERAGE, BOUNDARY_NAN);
+vtkDECSetClampedPropertyMacro(vtkDECCurvature, ClampWarningTolerance, double, 0.0, VTK_DOUBLE_MAX);
 
 namespace utils = vtkDECFilterUtilities;
 

@@ -124,7 +124,7 @@ public:
   ///@{
   /// Lumped mass (dual cell areas) dividing both the Laplacian of x and the
   /// angle defect. Default MASS_MIXED (Meyer et al. 2003; as vtkDECLaplacian).
-  vtkSetClampMacro(Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
@@ -134,7 +134,7 @@ public:
   ///@{
   /// What boundary vertices get (see the class documentation).
   /// Default BOUNDARY_INTERIOR_AVERAGE.
-  vtkSetClampMacro(BoundaryHandling, int, BOUNDARY_INTERIOR_AVERAGE, BOUNDARY_NAN);
+  virtual void SetBoundaryHandling(int value); // clamped to [BOUNDARY_INTERIOR_AVERAGE, BOUNDARY_NAN] with a warning
   vtkGetMacro(BoundaryHandling, int);
   void SetBoundaryHandlingToInteriorAverage() { this->SetBoundaryHandling(BOUNDARY_INTERIOR_AVERAGE); }
   void SetBoundaryHandlingToCompute() { this->SetBoundaryHandling(BOUNDARY_COMPUTE); }
@@ -145,7 +145,7 @@ public:
   ///@{
   /// Relative clamp (K - H^2) / max(H^2, |K|) above which the clamping of
   /// H^2 - K to 0 is reported as a warning. Default 0.1.
-  vtkSetClampMacro(ClampWarningTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetClampWarningTolerance(double value); // clamped to [0.0, VTK_DOUBLE_MAX] with a warning
   vtkGetMacro(ClampWarningTolerance, double);
   ///@}
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECDeRham.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -24,6 +25,9 @@
 #include <string>
 
 vtkStandardNewMacro(vtkDECDeRham);
+
+vtkDECSetClampedPropertyMacro(vtkDECDeRham, Degree, int, 0, 2);
+vtkDECSetClampedPropertyMacro(vtkDECDeRham, QuadraturePoints, int, 1, 6);
 
 namespace
 {

@@ -73,7 +73,7 @@ public:
 
   ///@{
   /// Degree of the form: 0 (point values), 1 (edge integrals), 2 (triangle fluxes). Default 1.
-  vtkSetClampMacro(Degree, int, 0, 2);
+  virtual void SetDegree(int value); // clamped to [0, 2] with a warning
   vtkGetMacro(Degree, int);
   ///@}
 
@@ -96,7 +96,7 @@ public:
 
   ///@{
   /// Gauss points per edge (n) and per triangle direction (n x n points). 1 to 6, default 4.
-  vtkSetClampMacro(QuadraturePoints, int, 1, 6);
+  virtual void SetQuadraturePoints(int value); // clamped to [1, 6] with a warning
   vtkGetMacro(QuadraturePoints, int);
   ///@}
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECDivergence.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -11,6 +12,9 @@
 #include "vtkPolyData.h"
 
 vtkStandardNewMacro(vtkDECDivergence);
+
+vtkDECSetClampedPropertyMacro(vtkDECDivergence, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+vtkDECSetClampedPropertyMacro(vtkDECDivergence, Formulation, int, COTAN, BARYCENTRIC_DEC);
 
 namespace utils = vtkDECFilterUtilities;
 namespace vf = vtkDECVectorFields;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECDualMesh.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -26,6 +27,8 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkDECDualMesh);
+
+vtkDECSetClampedPropertyMacro(vtkDECDualMesh, DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
 
 namespace
 {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECEdgeMesh.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
@@ -24,6 +25,8 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkDECEdgeMesh);
+
+vtkDECSetClampedPropertyMacro(vtkDECEdgeMesh, DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
 
 namespace
 {

@@ -117,12 +117,21 @@ bool ReadSelectedForm(vtkInformation* arrayInfo, vtkPolyData* input, vtkDECCompl
       first = complex->GetTriangleCellOffset();
       break;
   }
-  const vtkIdType available = form.Array->GetNumberOfTuples() - first;
-  if (available < expected || (form.Where == Element::Edge && available != expected))
+  // Exactly one tuple per element (cell arrays: per cell, verts and lines
+  // first): more tuples than elements is as wrong as fewer.
+  const vtkIdType needed = form.Where == Element::Triangle
+    ? first + expected + input->GetNumberOfStrips()
+    : expected;
+  if (form.Array->GetNumberOfTuples() != needed)
   {
     std::ostringstream msg;
     msg << "input array '" << name << "' has " << form.Array->GetNumberOfTuples()
-        << " tuples but a form on " << ElementName(form.Where) << " needs " << expected;
+        << " tuples but a form on " << ElementName(form.Where) << " needs exactly " << needed;
+    if (form.Where == Element::Triangle && first > 0)
+    {
+      msg << " (one per cell: " << first << " verts and lines, then " << expected
+          << " triangles)";
+    }
     error = msg.str();
     return false;
   }

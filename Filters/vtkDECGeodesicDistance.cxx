@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECGeodesicDistance.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkCellArray.h"
 #include "vtkDECComplex.h"
@@ -102,20 +103,7 @@ int vtkDECGeodesicDistance::FillInputPortInformation(int port, vtkInformation* i
   return this->Superclass::FillInputPortInformation(port, info);
 }
 
-void vtkDECGeodesicDistance::SetBoundaryCondition(int condition)
-{
-  const int clamped = std::min(std::max(condition, static_cast<int>(NEUMANN)), static_cast<int>(AVERAGE));
-  if (clamped != condition)
-  {
-    vtkWarningMacro("BoundaryCondition " << condition << " is not one of 0 (Neumann), 1 "
-                                         "(Dirichlet), 2 (Average); using " << clamped);
-  }
-  if (this->BoundaryCondition != clamped)
-  {
-    this->BoundaryCondition = clamped;
-    this->Modified();
-  }
-}
+vtkDECSetClampedPropertyMacro(vtkDECGeodesicDistance, BoundaryCondition, int, NEUMANN, AVERAGE);
 
 void vtkDECGeodesicDistance::SetSourcePointIds(vtkIdList* ids)
 {

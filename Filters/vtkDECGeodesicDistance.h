@@ -164,7 +164,7 @@ public:
    * Boundary condition of the heat step. Default AVERAGE. A value outside NEUMANN ..
    * AVERAGE is clamped into that range with a warning.
    */
-  virtual void SetBoundaryCondition(int condition);
+  virtual void SetBoundaryCondition(int value); // clamped to [NEUMANN, AVERAGE] with a warning
   vtkGetMacro(BoundaryCondition, int);
   void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(NEUMANN); }
   void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(DIRICHLET); }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECGradient.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -11,6 +12,8 @@
 #include "vtkPolyData.h"
 
 vtkStandardNewMacro(vtkDECGradient);
+
+vtkDECSetClampedPropertyMacro(vtkDECGradient, Location, int, TRIANGLES, BOTH);
 
 namespace utils = vtkDECFilterUtilities;
 namespace vf = vtkDECVectorFields;

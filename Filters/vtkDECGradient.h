@@ -50,7 +50,7 @@ public:
 
   ///@{
   /// Where the gradient goes: cell data, point data or both. Default TRIANGLES.
-  vtkSetClampMacro(Location, int, TRIANGLES, BOTH);
+  virtual void SetLocation(int value); // clamped to [TRIANGLES, BOTH] with a warning
   vtkGetMacro(Location, int);
   void SetLocationToTriangles() { this->SetLocation(TRIANGLES); }
   void SetLocationToVertices() { this->SetLocation(VERTICES); }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECHeatSolve.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -20,6 +21,13 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkDECHeatSolve);
+
+vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Time, double, 0.0, VTK_DOUBLE_MAX);
+vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, NumberOfSteps, int, 1, VTK_INT_MAX);
+vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, DiffusionCoefficient, double, 0.0, VTK_DOUBLE_MAX);
+vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Scheme, int, BACKWARD_EULER, CRANK_NICOLSON);
+vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
+vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;

@@ -106,25 +106,25 @@ public:
 
   ///@{
   /// Final time t (same units as alpha * t / length^2). Default 0.01. Time 0 returns u0.
-  vtkSetClampMacro(Time, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetTime(double value); // clamped to [0.0, VTK_DOUBLE_MAX] with a warning
   vtkGetMacro(Time, double);
   ///@}
 
   ///@{
   /// Number of equal time steps. Default 10.
-  vtkSetClampMacro(NumberOfSteps, int, 1, VTK_INT_MAX);
+  virtual void SetNumberOfSteps(int value); // clamped to [1, VTK_INT_MAX] with a warning
   vtkGetMacro(NumberOfSteps, int);
   ///@}
 
   ///@{
   /// Diffusion coefficient alpha (> 0). Default 1.
-  vtkSetClampMacro(DiffusionCoefficient, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetDiffusionCoefficient(double value); // clamped to [0.0, VTK_DOUBLE_MAX] with a warning
   vtkGetMacro(DiffusionCoefficient, double);
   ///@}
 
   ///@{
   /// Time integration scheme. Default BACKWARD_EULER.
-  vtkSetClampMacro(Scheme, int, BACKWARD_EULER, CRANK_NICOLSON);
+  virtual void SetScheme(int value); // clamped to [BACKWARD_EULER, CRANK_NICOLSON] with a warning
   vtkGetMacro(Scheme, int);
   void SetSchemeToBackwardEuler() { this->SetScheme(BACKWARD_EULER); }
   void SetSchemeToForwardEuler() { this->SetScheme(FORWARD_EULER); }
@@ -133,7 +133,7 @@ public:
 
   ///@{
   /// Boundary condition. Default NEUMANN.
-  vtkSetClampMacro(BoundaryCondition, int, NEUMANN, DIRICHLET);
+  virtual void SetBoundaryCondition(int value); // clamped to [NEUMANN, DIRICHLET] with a warning
   vtkGetMacro(BoundaryCondition, int);
   void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(NEUMANN); }
   void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(DIRICHLET); }
@@ -141,7 +141,7 @@ public:
 
   ///@{
   /// Lumped mass. Default MASS_MIXED (must be positive: signed circumcentric areas may fail).
-  vtkSetClampMacro(Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }

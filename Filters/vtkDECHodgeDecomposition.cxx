@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECHodgeDecomposition.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -22,6 +23,8 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkDECHodgeDecomposition);
+
+vtkDECSetClampedPropertyMacro(vtkDECHodgeDecomposition, DualType, int, BARYCENTRIC, INCENTRIC);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;

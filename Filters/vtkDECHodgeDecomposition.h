@@ -91,7 +91,7 @@ public:
 
   ///@{
   /// Dual of the Hodge star *1. Default CIRCUMCENTRIC (falls back to BARYCENTRIC when not positive).
-  vtkSetClampMacro(DualType, int, BARYCENTRIC, INCENTRIC);
+  virtual void SetDualType(int value); // clamped to [BARYCENTRIC, INCENTRIC] with a warning
   vtkGetMacro(DualType, int);
   void SetDualTypeToBarycentric() { this->SetDualType(BARYCENTRIC); }
   void SetDualTypeToCircumcentric() { this->SetDualType(CIRCUMCENTRIC); }

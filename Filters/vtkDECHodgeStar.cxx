@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECHodgeStar.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECFilterUtilities.h"
 #include "vtkDataArray.h"
@@ -11,6 +12,8 @@
 #include "vtkPolyData.h"
 
 vtkStandardNewMacro(vtkDECHodgeStar);
+
+vtkDECSetClampedPropertyMacro(vtkDECHodgeStar, DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
 
 namespace utils = vtkDECFilterUtilities;
 

@@ -51,7 +51,7 @@ public:
 
   ///@{
   /// Dual vertices at barycenters, circumcenters or incenters. Default Circumcentric.
-  vtkSetClampMacro(DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
+  virtual void SetDualType(int value); // clamped to [vtkDECComplex::Barycentric, vtkDECComplex::Incentric] with a warning
   vtkGetMacro(DualType, int);
   void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
   void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECLaplacian.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -13,6 +14,9 @@
 #include "vtkPolyData.h"
 
 vtkStandardNewMacro(vtkDECLaplacian);
+
+vtkDECSetClampedPropertyMacro(vtkDECLaplacian, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+vtkDECSetClampedPropertyMacro(vtkDECLaplacian, Formulation, int, COTAN, BARYCENTRIC_DEC);
 
 namespace utils = vtkDECFilterUtilities;
 

@@ -73,7 +73,7 @@ public:
 
   ///@{
   /// Lumped mass used for the pointwise Laplacian. Default MASS_MIXED.
-  vtkSetClampMacro(Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
@@ -82,7 +82,7 @@ public:
 
   ///@{
   /// Which *1 builds the stiffness. Default COTAN.
-  vtkSetClampMacro(Formulation, int, COTAN, BARYCENTRIC_DEC);
+  virtual void SetFormulation(int value); // clamped to [COTAN, BARYCENTRIC_DEC] with a warning
   vtkGetMacro(Formulation, int);
   void SetFormulationToCotan() { this->SetFormulation(COTAN); }
   void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }

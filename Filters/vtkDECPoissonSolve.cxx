@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECPoissonSolve.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -23,6 +24,10 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkDECPoissonSolve);
+
+vtkDECSetClampedPropertyMacro(vtkDECPoissonSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
+vtkDECSetClampedPropertyMacro(vtkDECPoissonSolve, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+vtkDECSetClampedPropertyMacro(vtkDECPoissonSolve, Formulation, int, COTAN, BARYCENTRIC_DEC);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
@@ -100,6 +105,13 @@ vtkDataArray* OptionalPointArray(
   if (!array)
   {
     error = std::string(role) + ": point array '" + name + "' not found (numeric point data)";
+  }
+  else if (array->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    error = std::string(role) + ": point array '" + name + "' has " +
+      std::to_string(array->GetNumberOfTuples()) + " tuples for " +
+      std::to_string(input->GetNumberOfPoints()) + " points";
+    return nullptr;
   }
   return array;
 }

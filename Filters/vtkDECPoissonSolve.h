@@ -110,7 +110,7 @@ public:
 
   ///@{
   /// Boundary condition. Default DIRICHLET (held values on the fixed set).
-  vtkSetClampMacro(BoundaryCondition, int, NEUMANN, DIRICHLET);
+  virtual void SetBoundaryCondition(int value); // clamped to [NEUMANN, DIRICHLET] with a warning
   vtkGetMacro(BoundaryCondition, int);
   void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(NEUMANN); }
   void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(DIRICHLET); }
@@ -118,7 +118,7 @@ public:
 
   ///@{
   /// Lumped mass M. Default MASS_MIXED (always positive).
-  vtkSetClampMacro(Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
@@ -127,7 +127,7 @@ public:
 
   ///@{
   /// Stiffness formulation, as vtkDECLaplacian. Default COTAN.
-  vtkSetClampMacro(Formulation, int, COTAN, BARYCENTRIC_DEC);
+  virtual void SetFormulation(int value); // clamped to [COTAN, BARYCENTRIC_DEC] with a warning
   vtkGetMacro(Formulation, int);
   void SetFormulationToCotan() { this->SetFormulation(COTAN); }
   void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }

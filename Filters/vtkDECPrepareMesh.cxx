@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECPrepareMesh.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -31,6 +32,8 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkDECPrepareMesh);
+
+vtkDECSetClampedPropertyMacro(vtkDECPrepareMesh, Tolerance, double, 0.0, 1.0);
 
 namespace
 {

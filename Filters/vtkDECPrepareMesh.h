@@ -186,7 +186,7 @@ public:
    * Merge distance for step 2, relative to the diagonal of the input's bounding
    * box. Default 0: only points with exactly equal coordinates are merged.
    */
-  vtkSetClampMacro(Tolerance, double, 0.0, 1.0);
+  virtual void SetTolerance(double value); // clamped to [0.0, 1.0] with a warning
   vtkGetMacro(Tolerance, double);
   ///@}
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECSharp.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
@@ -10,6 +11,8 @@
 #include "vtkPolyData.h"
 
 vtkStandardNewMacro(vtkDECSharp);
+
+vtkDECSetClampedPropertyMacro(vtkDECSharp, Location, int, TRIANGLES, BOTH);
 
 namespace utils = vtkDECFilterUtilities;
 namespace vf = vtkDECVectorFields;

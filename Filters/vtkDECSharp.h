@@ -65,7 +65,7 @@ public:
 
   ///@{
   /// Where the vectors go: cell data, point data or both. Default TRIANGLES.
-  vtkSetClampMacro(Location, int, TRIANGLES, BOTH);
+  virtual void SetLocation(int value); // clamped to [TRIANGLES, BOTH] with a warning
   vtkGetMacro(Location, int);
   void SetLocationToTriangles() { this->SetLocation(TRIANGLES); }
   void SetLocationToVertices() { this->SetLocation(VERTICES); }

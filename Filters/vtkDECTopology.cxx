@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECTopology.h"
+#include "vtkDECPropertyRange.h"
 
 #include "vtkCellData.h"
 #include "vtkDECComplex.h"
@@ -33,6 +34,8 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkDECTopology);
+
+vtkDECSetClampedPropertyMacro(vtkDECTopology, MaximumRankWork, vtkIdType, 0, VTK_ID_MAX);
 
 namespace
 {

@@ -150,7 +150,7 @@ public:
    * When it is exceeded b1 and b2 are reported as -1 with a warning. Surfaces
    * need no work. Default 100000000 (about a second).
    */
-  vtkSetClampMacro(MaximumRankWork, vtkIdType, 0, VTK_ID_MAX);
+  virtual void SetMaximumRankWork(vtkIdType value); // clamped to [0, VTK_ID_MAX] with a warning
   vtkGetMacro(MaximumRankWork, vtkIdType);
   ///@}
 

@@ -125,4 +125,5 @@ def test_dirichlet_heat_at_huge_time_tends_to_the_harmonic_extension():
     harmonic[interior] = scipy.sparse.linalg.spsolve(
         K[interior][:, interior].tocsc(), -K[interior][:, boundary] @ u0[boundary])
     np.testing.assert_allclose(u, harmonic, rtol=0, atol=1e-10)
-    assert not warnings, warnings
+    # Held vertices keep M + s K well conditioned: no long-time warning.
+    assert not dectest.unexpected_warnings(warnings), warnings

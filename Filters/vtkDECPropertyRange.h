@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkDECPropertyRange.h
+ * @brief  private: setters that clamp a property to its range and say so
+ *
+ * vtkSetClampMacro clamps without a word, so Time -1 silently became 0 and
+ * QuadraturePoints 100 became 6. The DEC filters declare such setters as plain
+ * `virtual void SetX(type)` in their public headers (the wrappers see an
+ * ordinary setter) and define them in the .cxx with this macro: a value outside
+ * [lo, hi] is clamped with a warning that names the property, the value and
+ * the range; NaN is refused with a warning and the property keeps its value.
+ */
+
+#ifndef vtkDECPropertyRange_h
+#define vtkDECPropertyRange_h
+
+#include "vtkSetGet.h"
+
+#define vtkDECSetClampedPropertyMacro(cls, name, type, lo, hi)                                    \
+  void cls::Set##name(type value)                                                                  \
+  {                                                                                                \
+    if (!(value == value))                                                                         \
+    {                                                                                              \
+      vtkWarningMacro(<< #name " cannot be NaN; it stays " << this->name);                         \
+      return;                                                                                      \
+    }                                                                                              \
+    type clamped = value;                                                                          \
+    if (value < static_cast<type>(lo) || value > static_cast<type>(hi))                            \
+    {                                                                                              \
+      clamped = value < static_cast<type>(lo) ? static_cast<type>(lo) : static_cast<type>(hi);     \
+      vtkWarningMacro(<< #name " " << value << " is outside its range [" << static_cast<type>(lo)  \
+                      << ", " << static_cast<type>(hi) << "]; using " << clamped);                 \
+    }                                                                                              \
+    if (this->name != clamped)                                                                     \
+    {                                                                                              \
+      this->name = clamped;                                                                        \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDECPropertyRange.h
