@@ -41,6 +41,7 @@ int vtkDECAngleDefect::RequestData(
   Eigen::VectorXd defect = Eigen::Map<const Eigen::VectorXd>(defects.data(), nv);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   this->UpdateProgress(0.6);

@@ -50,6 +50,7 @@ int vtkDECCurl::RequestData(
   }
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   this->UpdateProgress(0.5);

@@ -60,6 +60,7 @@ int vtkDECCurvature::RequestData(
   this->UpdateProgress(0.2);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -74,6 +75,7 @@ int vtkDECCurvature::RequestData(
   this->UpdateProgress(0.5);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -205,6 +207,7 @@ int vtkDECCurvature::RequestData(
   }
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   this->UpdateProgress(0.9);

@@ -749,6 +749,7 @@ int vtkDECDeRham::RequestData(
       }
       if (this->CheckAbort())
       {
+        vtkDECFilterUtilities::ReportAbort(this);
         return 1;
       }
       this->UpdateProgress(0.05 + 0.9 * static_cast<double>(end) / static_cast<double>(count));

@@ -48,6 +48,7 @@ int vtkDECDivergence::RequestData(
   }
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   this->UpdateProgress(0.5);

@@ -277,6 +277,7 @@ int vtkDECDualMesh::RequestData(
   this->UpdateProgress(0.1);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
@@ -293,7 +294,8 @@ int vtkDECDualMesh::RequestData(
       utils::DualEdgeLines(this, core, /*centerOffset=*/0, /*midpointOffset=*/nf, extraEdges);
     if (!lines)
     {
-      return 1; // aborted
+      vtkDECFilterUtilities::ReportAbort(this);
+      return 1;
     }
     const vtkIdType nlines = lines->GetNumberOfCells();
     output->SetLines(lines);
@@ -411,6 +413,7 @@ int vtkDECDualMesh::RequestData(
       this->UpdateProgress(0.2 + 0.5 * block / nv);
       if (this->CheckAbort())
       {
+        vtkDECFilterUtilities::ReportAbort(this);
         return 1;
       }
     }
@@ -454,6 +457,7 @@ int vtkDECDualMesh::RequestData(
   this->UpdateProgress(0.75);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 

@@ -213,7 +213,8 @@ int vtkDECEdgeMesh::RequestData(
       utils::DualEdgeLines(this, core, nv, nv + nf, extraEdges);
     if (!dualLines)
     {
-      return 1; // aborted
+      vtkDECFilterUtilities::ReportAbort(this);
+      return 1;
     }
     lines->Append(dualLines);
     output->SetPoints(PointsWithDualVertices(core, centers));
@@ -231,6 +232,7 @@ int vtkDECEdgeMesh::RequestData(
   this->UpdateProgress(0.7);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 

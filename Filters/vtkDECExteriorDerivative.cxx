@@ -84,6 +84,7 @@ int vtkDECExteriorDerivative::RequestData(
   }
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   utils::StoreForm(output, complex, where, result, this->OutputArrayName, degree, this->Dual);

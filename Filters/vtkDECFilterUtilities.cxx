@@ -391,6 +391,13 @@ void ReportIntrinsicFlips(vtkPolyData* output, bool used, vtkIdType flips)
   }
 }
 
+void ReportAbort(vtkAlgorithm* self)
+{
+  vtkWarningWithObjectMacro(self, "execution aborted before the output was complete: the "
+                                  "output is empty and has none of this filter's arrays; "
+                                  "update the filter again to compute them");
+}
+
 std::string NonPositiveMassAdvice(int mass)
 {
   if (mass == 1)

@@ -144,6 +144,14 @@ void ReportIntrinsicFlips(vtkPolyData* output, bool used, vtkIdType flips);
  */
 std::string NonPositiveMassAdvice(int mass);
 
+/**
+ * Say that `self` stopped because its execution was aborted (AbortExecute, or
+ * ParaView's abort button): the executive then empties the output and marks
+ * it ABORTED, so without this nothing tells a user why the DEC arrays are
+ * missing. A warning through `self`.
+ */
+void ReportAbort(vtkAlgorithm* self);
+
 /// Add the DECEdges table to the output's field data unless it is there already.
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);
 

@@ -385,6 +385,7 @@ int vtkDECGeodesicDistance::RequestData(
   this->UpdateProgress(0.1);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -552,6 +553,7 @@ int vtkDECGeodesicDistance::RequestData(
   this->UpdateProgress(0.6);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 

@@ -49,6 +49,7 @@ int vtkDECGradient::RequestData(
   const vf::Field cells = vf::GradientTriangles(core, form.Values.col(0));
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   this->UpdateProgress(0.6);

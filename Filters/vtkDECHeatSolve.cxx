@@ -363,6 +363,7 @@ int vtkDECHeatSolve::RequestData(
         this->UpdateProgress(static_cast<double>(step + 1) / steps);
         if (this->CheckAbort())
         {
+          vtkDECFilterUtilities::ReportAbort(this);
           return 1;
         }
       }
@@ -474,6 +475,7 @@ int vtkDECHeatSolve::RequestData(
           this->UpdateProgress(0.2 + 0.8 * (step + 1) / steps);
           if (this->CheckAbort())
           {
+            vtkDECFilterUtilities::ReportAbort(this);
             return 1;
           }
         }
@@ -554,6 +556,7 @@ int vtkDECHeatSolve::RequestData(
           this->UpdateProgress(0.2 + 0.8 * (step + 1) / steps);
           if (this->CheckAbort())
           {
+            vtkDECFilterUtilities::ReportAbort(this);
             return 1;
           }
         }

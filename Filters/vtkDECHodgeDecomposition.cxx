@@ -308,6 +308,7 @@ int vtkDECHodgeDecomposition::RequestData(
   }
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   this->UpdateProgress(0.6);

@@ -981,6 +981,10 @@ int vtkDECOFFReader::RequestData(
         vtkErrorMacro("OFF " << source << ": " << parser.Error);
       }
     }
+    if (aborted)
+    {
+      vtkWarningMacro("reading aborted: the output is empty");
+    }
     return aborted ? 1 : 0;
   }
   fileContents.clear();

@@ -1314,6 +1314,10 @@ int vtkDECPLYReader::RequestData(
         vtkErrorMacro(<< source << ": " << error);
       }
       output->Initialize();
+      if (aborted)
+      {
+        vtkWarningMacro("reading aborted: the output is empty");
+      }
       return aborted ? 1 : 0;
     }
     fileContents = std::string();

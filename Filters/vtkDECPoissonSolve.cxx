@@ -369,6 +369,7 @@ int vtkDECPoissonSolve::RequestData(
   }
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   this->UpdateProgress(0.7);

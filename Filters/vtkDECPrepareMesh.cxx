@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECPrepareMesh.h"
+#include "vtkDECFilterUtilities.h"
 #include "vtkDECPropertyRange.h"
 
 #include "vtkCellArray.h"
@@ -1057,6 +1058,7 @@ int vtkDECPrepareMesh::RequestData(
       }
       if ((source & 0xffff) == 0 && this->CheckAbort())
       {
+        vtkDECFilterUtilities::ReportAbort(this);
         return 1;
       }
     }
@@ -1121,6 +1123,7 @@ int vtkDECPrepareMesh::RequestData(
   this->UpdateProgress(0.25);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -1197,6 +1200,7 @@ int vtkDECPrepareMesh::RequestData(
   this->UpdateProgress(0.4);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -1208,6 +1212,7 @@ int vtkDECPrepareMesh::RequestData(
   this->UpdateProgress(0.5);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -1218,6 +1223,7 @@ int vtkDECPrepareMesh::RequestData(
   this->UpdateProgress(0.6);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -1233,6 +1239,7 @@ int vtkDECPrepareMesh::RequestData(
   this->UpdateProgress(0.65);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -1243,6 +1250,7 @@ int vtkDECPrepareMesh::RequestData(
   this->UpdateProgress(0.75);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 

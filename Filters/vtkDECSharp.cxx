@@ -44,6 +44,7 @@ int vtkDECSharp::RequestData(
   const vf::Field cells = vf::SharpTriangles(core, form.Values.col(0));
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
   this->UpdateProgress(0.6);

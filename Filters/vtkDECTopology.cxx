@@ -408,6 +408,7 @@ int vtkDECTopology::RequestData(
   this->UpdateProgress(0.1);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -440,6 +441,7 @@ int vtkDECTopology::RequestData(
   this->UpdateProgress(0.25);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -477,6 +479,7 @@ int vtkDECTopology::RequestData(
   this->UpdateProgress(0.35);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -493,6 +496,7 @@ int vtkDECTopology::RequestData(
   this->UpdateProgress(0.5);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
@@ -563,6 +567,7 @@ int vtkDECTopology::RequestData(
   this->UpdateProgress(0.7);
   if (this->CheckAbort())
   {
+    vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
 
