@@ -322,11 +322,11 @@ int vtkDECHodgeDecomposition::RequestData(
     const std::vector<double>& area = core.VertexDualAreas(vtkDECComplex::Barycentric);
     Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(ncomponents, ncomp);
     Eigen::VectorXd total = Eigen::VectorXd::Zero(ncomponents);
+    // Weights area / total <= 1: area * alpha itself scales as length^4 and can overflow.
     for (vtkIdType v = 0; v < nv; ++v)
     {
       if (core.VertexIsReferenced[v])
       {
-        sum.row(component[v]) += area[v] * alpha.row(v);
         total[component[v]] += area[v];
       }
     }
@@ -334,7 +334,14 @@ int vtkDECHodgeDecomposition::RequestData(
     {
       if (core.VertexIsReferenced[v])
       {
-        alpha.row(v) -= sum.row(component[v]) / total[component[v]];
+        sum.row(component[v]) += (area[v] / total[component[v]]) * alpha.row(v);
+      }
+    }
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (core.VertexIsReferenced[v])
+      {
+        alpha.row(v) -= sum.row(component[v]);
       }
     }
   }
@@ -349,16 +356,19 @@ int vtkDECHodgeDecomposition::RequestData(
     Eigen::VectorXd total = Eigen::VectorXd::Zero(ncomponents);
     for (vtkIdType t = 0; t < nf; ++t)
     {
+      total[component[core.Triangles[t][0]]] += triangleArea[t];
+    }
+    for (vtkIdType t = 0; t < nf; ++t)
+    {
       const vtkIdType c = component[core.Triangles[t][0]];
-      sum.row(c) += triangleArea[t] * gamma.row(t);
-      total[c] += triangleArea[t];
+      sum.row(c) += (triangleArea[t] / total[c]) * gamma.row(t);
     }
     for (vtkIdType t = 0; t < nf; ++t)
     {
       const vtkIdType c = component[core.Triangles[t][0]];
       if (!componentHasBoundary[c])
       {
-        gamma.row(t) -= sum.row(c) / total[c];
+        gamma.row(t) -= sum.row(c);
       }
     }
   }

@@ -420,12 +420,9 @@ int vtkDECPoissonSolve::RequestData(
       const vtkIdType k = status[v] == Unused ? -1 : floatingIndex[component[v]];
       if (k >= 0)
       {
-        mean.row(k) += mass[v] * u.row(v);
+        // Weights m_v / total <= 1: m_v u_v itself can overflow (it scales as length^4).
+        mean.row(k) += (mass[v] / totalMass[k]) * u.row(v);
       }
-    }
-    for (vtkIdType k = 0; k < nfloating; ++k)
-    {
-      mean.row(k) /= totalMass[k];
     }
     for (vtkIdType v = 0; v < nv; ++v)
     {

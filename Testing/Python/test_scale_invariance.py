@@ -173,3 +173,44 @@ def test_all_three_corners_coincident_split_evenly():
     # One triangle, chi = 1: each corner pi/3, boundary vertices: pi - pi/3.
     np.testing.assert_allclose(defect, 2 * math.pi / 3, atol=1e-14)
     assert defect.sum() == pytest.approx(2 * math.pi, abs=1e-13)
+
+
+@pytest.mark.parametrize("s", [1e-80, 1e80])
+def test_poisson_solution_scales_as_the_square(s):
+    # Closed torus: the gauge (mass-weighted mean zero) must not overflow at
+    # 1e80, where m_v u_v ~ s^4 is not representable but u ~ s^2 is.
+    def solve(mesh):
+        f = vtkdec.vtkDECPoissonSolve()
+        f.SetInputData(with_z(mesh))
+        f.SetInputArrayToProcess(0, 0, 0, 0, "z")
+        f.SetBoundaryConditionToNeumann()
+        output, errors, _ = dectest.run_filter(f)
+        assert not errors, errors
+        name = f.GetOutputArrayName() if hasattr(f, "GetOutputArrayName") else "Solution"
+        return vtk_to_numpy(output.GetPointData().GetArray(name)).astype(float)
+
+    # f = z scales as s, so u (Laplacian(u) = f) scales as s^3.
+    unit = solve(meshes.torus(n_major=24, n_minor=12))
+    big = solve(scaled(meshes.torus(n_major=24, n_minor=12), s))
+    np.testing.assert_allclose(big / s ** 3, unit, rtol=1e-9, atol=1e-12 * np.abs(unit).max())
+
+
+@pytest.mark.parametrize("s", [1e-80, 1e80])
+def test_hodge_decomposition_parts_scale_with_the_form(s):
+    def parts(mesh):
+        d = vtkdec.vtkDECDeRham()
+        d.SetInputData(mesh)
+        d.SetExpression("iHat + 2*jHat - kHat")  # constant field: the 1-form scales as s
+        h = vtkdec.vtkDECHodgeDecomposition()
+        h.SetInputConnection(d.GetOutputPort())
+        h.SetInputArrayToProcess(0, 0, 0, 2, "DeRham")
+        output, errors, _ = dectest.run_filter(h)
+        assert not errors, errors
+        fd = output.GetFieldData()
+        return {k: vtk_to_numpy(fd.GetArray(k)).astype(float) for k in ("Exact", "Coexact", "Harmonic")}
+
+    unit = parts(meshes.torus(n_major=24, n_minor=12))
+    big = parts(scaled(meshes.torus(n_major=24, n_minor=12), s))
+    for key in unit:
+        np.testing.assert_allclose(big[key] / s, unit[key], rtol=1e-8,
+                                   atol=1e-10 * np.abs(unit["Exact"]).max())
