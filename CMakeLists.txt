@@ -17,6 +17,14 @@ option(VTKDEC_ENABLE_SANITIZERS
   "Build with AddressSanitizer and UndefinedBehaviorSanitizer (see scripts/run-sanitizers.sh)" OFF)
 option(VTKDEC_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
+if (VTKDEC_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # The fuzz build instruments the modules themselves (coverage, ASan, UBSan);
+  # the fuzz targets link them (Testing/Fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
 if (VTKDEC_ENABLE_SANITIZERS)
   # Everything we compile gets the sanitizers; VTK/ParaView themselves do not,
   # so the runtime is preloaded when Python loads the module.
@@ -35,9 +43,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
+# Three modules, each a folder of Filters/: DEC::Core (the complex and the
+# solvers, no pipeline code), DEC::IO (readers), DEC::Filters (the filters).
 vtk_module_scan(
-  MODULE_FILES      "${CMAKE_SOURCE_DIR}/Filters/vtk.module"
-  REQUEST_MODULES   DEC::Filters
+  MODULE_FILES      "${CMAKE_SOURCE_DIR}/Filters/Core/vtk.module"
+                    "${CMAKE_SOURCE_DIR}/Filters/IO/vtk.module"
+                    "${CMAKE_SOURCE_DIR}/Filters/Algorithms/vtk.module"
+  REQUEST_MODULES   DEC::Core DEC::IO DEC::Filters
   PROVIDES_MODULES  vtkdec_modules
   ENABLE_TESTS      OFF)
 vtk_module_build(

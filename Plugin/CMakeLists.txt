@@ -16,7 +16,7 @@ list(TRANSFORM vtkdec_plugin_xmls PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/"
 
 paraview_add_plugin(DECPlugin
   VERSION "0.1"
-  MODULES DEC::Filters
+  MODULES DEC::Core DEC::IO DEC::Filters
   SERVER_MANAGER_XML ${vtkdec_plugin_xmls})
 
 # ParaView 5.11's paraview_client_documentation() lists an undefined variable

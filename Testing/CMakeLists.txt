@@ -85,9 +85,9 @@ elseif (vtkdec_paraview_tests)
 endif ()
 
 # --- C++ ---------------------------------------------------------------------
-# A C++ consumer of DEC::Filters, as a user would link it.
+# A C++ consumer of DEC::Core and DEC::Filters, as a user would link them.
 add_executable(TestDECComplexCxx Cxx/TestDECComplexCxx.cxx)
-target_link_libraries(TestDECComplexCxx PRIVATE DEC::Filters)
+target_link_libraries(TestDECComplexCxx PRIVATE DEC::Core DEC::Filters)
 add_test(NAME cxx.TestDECComplexCxx COMMAND TestDECComplexCxx)
 set_tests_properties(cxx.TestDECComplexCxx PROPERTIES LABELS "cxx")
 

@@ -16,6 +16,7 @@ if [[ ! -f "$build_dir/build.ninja" ]]; then
   CC=clang CXX=clang++ cmake -S "$repo" -B "$build_dir" -G Ninja \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF \
     -DVTKDEC_BUILD_FUZZERS=ON -DVTKDEC_BUILD_PLUGIN=OFF -DVTKDEC_WRAP_PYTHON=OFF \
+    -DVTKDEC_USE_CHOLMOD=OFF \
     -DPython3_EXECUTABLE=/usr/bin/python3
 fi
 ninja -C "$build_dir" -j"${VTKDEC_JOBS:-2}" FuzzDECOFFReader FuzzDECPLYReader FuzzDECFilters

@@ -41,7 +41,7 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
-from .DECFilters import vtkDECComplex
+from .DECCore import vtkDECComplex
 
 __all__ = ["Operators", "operators", "get_form", "set_form", "form_info"]
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A C++ user of DEC::Filters: builds the complex of an octahedron and checks
+// A C++ user of DEC::Core and DEC::Filters: builds the complex of an octahedron and checks
 // exact identities (d1 d0 = 0, Gauss-Bonnet, partition of area) and one filter.
 #include "vtkCellArray.h"
 #include "vtkDECAngleDefect.h"

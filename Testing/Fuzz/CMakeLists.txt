@@ -1,9 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets. Added by the top level only when VTKDEC_BUILD_FUZZERS is
-# ON; they need clang (libFuzzer ships with it). The sources under test are
-# compiled into the fuzzer itself, instrumented for coverage with AddressSanitizer
-# and UndefinedBehaviorSanitizer, rather than linked from the (uninstrumented)
-# DECFilters library.
+# ON; they need clang (libFuzzer ships with it). In that build the modules
+# themselves are compiled with coverage instrumentation, AddressSanitizer and
+# UndefinedBehaviorSanitizer, and the targets link them.
 #
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
 #         -DCMAKE_C_COMPILER=clang -DVTKDEC_BUILD_FUZZERS=ON
@@ -22,53 +21,22 @@ if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return ()
 endif ()
 
+# The modules are built instrumented (see the top-level CMakeLists.txt); each
+# target only adds libFuzzer's driver and links the module it exercises.
 set(vtkdec_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
   -fno-sanitize-recover=undefined)
-
-set(vtkdec_filters_dir "${CMAKE_SOURCE_DIR}/Filters")
-add_executable(FuzzDECOFFReader
-  FuzzDECOFFReader.cxx
-  "${vtkdec_filters_dir}/vtkDECOFFReader.cxx"
-  "${vtkdec_filters_dir}/vtkDECComplex.cxx"
-  "${vtkdec_filters_dir}/vtkDECIntrinsicDelaunay.cxx")
-# DECFiltersModule.h is generated into the module's binary folder.
-target_include_directories(FuzzDECOFFReader PRIVATE
-  "${vtkdec_filters_dir}"
-  "${CMAKE_BINARY_DIR}/Filters")
-target_compile_definitions(FuzzDECOFFReader PRIVATE DECFILTERS_STATIC_DEFINE)
-target_compile_options(FuzzDECOFFReader PRIVATE ${vtkdec_fuzz_flags})
-target_link_options(FuzzDECOFFReader PRIVATE ${vtkdec_fuzz_flags})
-target_link_libraries(FuzzDECOFFReader PRIVATE
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel Eigen3::Eigen)
-
-# The PLY reader, the same way (its own parser: no VTK::IOPLY).
-add_executable(FuzzDECPLYReader
-  FuzzDECPLYReader.cxx
-  "${vtkdec_filters_dir}/vtkDECPLYReader.cxx"
-  "${vtkdec_filters_dir}/vtkDECComplex.cxx"
-  "${vtkdec_filters_dir}/vtkDECIntrinsicDelaunay.cxx")
-target_include_directories(FuzzDECPLYReader PRIVATE
-  "${vtkdec_filters_dir}"
-  "${CMAKE_BINARY_DIR}/Filters")
-target_compile_definitions(FuzzDECPLYReader PRIVATE DECFILTERS_STATIC_DEFINE)
-target_compile_options(FuzzDECPLYReader PRIVATE ${vtkdec_fuzz_flags})
-target_link_options(FuzzDECPLYReader PRIVATE ${vtkdec_fuzz_flags})
-target_link_libraries(FuzzDECPLYReader PRIVATE
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel Eigen3::Eigen)
-
-# Every filter and the core on arbitrary points, cells and arrays. The module's
-# sources are compiled in (Eigen's Cholesky: CHOLMOD is not instrumented).
-file(GLOB vtkdec_filter_sources "${vtkdec_filters_dir}/*.cxx")
-add_executable(FuzzDECFilters FuzzDECFilters.cxx ${vtkdec_filter_sources})
-target_include_directories(FuzzDECFilters PRIVATE
-  "${vtkdec_filters_dir}"
-  "${CMAKE_BINARY_DIR}/Filters")
-target_compile_definitions(FuzzDECFilters PRIVATE DECFILTERS_STATIC_DEFINE)
-target_compile_options(FuzzDECFilters PRIVATE ${vtkdec_fuzz_flags})
-target_link_options(FuzzDECFilters PRIVATE ${vtkdec_fuzz_flags})
-target_link_libraries(FuzzDECFilters PRIVATE
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMisc
-  Eigen3::Eigen)
+foreach (target_and_module IN ITEMS FuzzDECOFFReader=DEC::IO FuzzDECPLYReader=DEC::IO
+    FuzzDECFilters=DEC::Filters)
+  string(REPLACE "=" ";" pair "${target_and_module}")
+  list(GET pair 0 target)
+  list(GET pair 1 module)
+  add_executable("${target}" "${target}.cxx")
+  target_compile_options("${target}" PRIVATE ${vtkdec_fuzz_flags})
+  target_link_options("${target}" PRIVATE ${vtkdec_fuzz_flags})
+  # Every target also builds the complex of what it read (DEC::Core).
+  target_link_libraries("${target}" PRIVATE "${module}" DEC::Core VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel)
+endforeach ()
 
 if (BUILD_TESTING)
   # Regression runs: every seed and former crash, once (no new inputs).

@@ -1,0 +1,672 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECFilterUtilities.h"
+#include "vtkDECIntrinsicTriangulation.h"
+#include "vtkDECLinearSolver.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDECComplex.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vtkDECFilterUtilities
+{
+const char* ElementName(Element element)
+{
+  switch (element)
+  {
+    case Element::Vertex:
+      return "vertices (point data)";
+    case Element::Edge:
+      return "edges (field data in DECEdges order)";
+    default:
+      return "triangles (cell data)";
+  }
+}
+
+bool ReadSelectedForm(vtkInformation* arrayInfo, vtkPolyData* input, vtkDECComplex* complex,
+  InputForm& form, std::string& error)
+{
+  const char* name =
+    arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME()) ? arrayInfo->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  if ((!name || !*name) && arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
+  {
+    // Selected by attribute type (the default: active point scalars).
+    const int type = arrayInfo->Get(vtkDataObject::FIELD_ATTRIBUTE_TYPE());
+    const int assoc = arrayInfo->Has(vtkDataObject::FIELD_ASSOCIATION())
+      ? arrayInfo->Get(vtkDataObject::FIELD_ASSOCIATION())
+      : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataSetAttributes* attributes = assoc == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? static_cast<vtkDataSetAttributes*>(input->GetCellData())
+      : static_cast<vtkDataSetAttributes*>(input->GetPointData());
+    vtkAbstractArray* active = attributes->GetAbstractAttribute(type);
+    name = active ? active->GetName() : nullptr;
+  }
+  if (!name || !*name)
+  {
+    error = "no input array selected: call SetInputArrayToProcess(0, 0, 0, association, name)";
+    return false;
+  }
+  const int association = arrayInfo->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? arrayInfo->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkAbstractArray* abstract = nullptr;
+  switch (association)
+  {
+    case vtkDataObject::FIELD_ASSOCIATION_POINTS:
+      abstract = input->GetPointData()->GetAbstractArray(name);
+      form.Where = Element::Vertex;
+      break;
+    case vtkDataObject::FIELD_ASSOCIATION_CELLS:
+      abstract = input->GetCellData()->GetAbstractArray(name);
+      form.Where = Element::Triangle;
+      break;
+    case vtkDataObject::FIELD_ASSOCIATION_NONE:
+      abstract = input->GetFieldData()->GetAbstractArray(name);
+      form.Where = Element::Edge;
+      break;
+    case vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS:
+      abstract = input->GetPointData()->GetAbstractArray(name);
+      form.Where = Element::Vertex;
+      if (!abstract)
+      {
+        abstract = input->GetCellData()->GetAbstractArray(name);
+        form.Where = Element::Triangle;
+      }
+      break;
+    default:
+      error = "input array '" + std::string(name) +
+        "': association must be points, cells or none (field data)";
+      return false;
+  }
+  if (!abstract)
+  {
+    error = "input array '" + std::string(name) + "' not found on " + ElementName(form.Where);
+    return false;
+  }
+  form.Array = vtkDataArray::SafeDownCast(abstract);
+  if (!form.Array)
+  {
+    error = "input array '" + std::string(name) + "' is not numeric";
+    return false;
+  }
+  const int ncomp = form.Array->GetNumberOfComponents();
+  vtkIdType expected = 0, first = 0;
+  switch (form.Where)
+  {
+    case Element::Vertex:
+      expected = complex->GetNumberOfVertices();
+      break;
+    case Element::Edge:
+      expected = complex->GetNumberOfEdges();
+      break;
+    case Element::Triangle:
+      expected = complex->GetNumberOfTriangles();
+      first = complex->GetTriangleCellOffset();
+      break;
+  }
+  // Exactly one tuple per element (cell arrays: per cell, verts and lines
+  // first): more tuples than elements is as wrong as fewer.
+  const vtkIdType needed = form.Where == Element::Triangle
+    ? first + expected + input->GetNumberOfStrips()
+    : expected;
+  if (form.Array->GetNumberOfTuples() != needed)
+  {
+    std::ostringstream msg;
+    msg << "input array '" << name << "' has " << form.Array->GetNumberOfTuples()
+        << " tuples but a form on " << ElementName(form.Where) << " needs exactly " << needed;
+    if (form.Where == Element::Triangle && first > 0)
+    {
+      msg << " (one per cell: " << first << " verts and lines, then " << expected
+          << " triangles)";
+    }
+    error = msg.str();
+    return false;
+  }
+  form.Values.resize(expected, ncomp);
+  for (vtkIdType i = 0; i < expected; ++i)
+  {
+    for (int c = 0; c < ncomp; ++c)
+    {
+      form.Values(i, c) = form.Array->GetComponent(first + i, c);
+    }
+  }
+  if (!form.Values.allFinite())
+  {
+    error = "input array '" + std::string(name) + "' contains NaN or Inf values";
+    return false;
+  }
+  return true;
+}
+
+InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input)
+{
+  if (input->GetNumberOfStrips() > 0)
+  {
+    vtkErrorWithObjectMacro(self, "the mesh has " << input->GetNumberOfStrips()
+                                                  << " triangle strips; DEC filters need "
+                                                     "triangles: apply DECPrepareMesh or "
+                                                     "Triangulate first");
+    return InputStatus::Invalid;
+  }
+  if (input->GetNumberOfPolys() == 0)
+  {
+    vtkWarningWithObjectMacro(self, "input has no triangles (verts and lines are ignored); "
+                                    "nothing to compute");
+    return InputStatus::Empty;
+  }
+  return InputStatus::Proceed;
+}
+
+vtkSmartPointer<vtkDECComplex> AcquireComplex(
+  vtkAlgorithm* self, vtkPolyData* input, bool needMetric, std::string& error)
+{
+  vtkSmartPointer<vtkDECComplex> complex = vtkDECComplex::Acquire(input, error);
+  if (!complex)
+  {
+    return nullptr;
+  }
+  if (auto* edges = vtkIdTypeArray::SafeDownCast(
+        input->GetFieldData()->GetAbstractArray(vtkDECComplex::EdgesArrayName())))
+  {
+    // A DECEdges table from upstream must be this mesh's, or its 1-forms are meaningless.
+    bool same = edges->GetNumberOfComponents() == 2 &&
+      edges->GetNumberOfTuples() == complex->GetNumberOfEdges();
+    const auto& table = complex->GetPrivate().Edges;
+    for (vtkIdType e = 0; same && e < complex->GetNumberOfEdges(); ++e)
+    {
+      same = edges->GetTypedComponent(e, 0) == table[e][0] &&
+        edges->GetTypedComponent(e, 1) == table[e][1];
+    }
+    if (!same)
+    {
+      error = "the input's DECEdges field array does not match the mesh's edges (was the "
+              "mesh changed after a DEC filter?); remove it or recompute the 1-forms";
+      return nullptr;
+    }
+  }
+  if (needMetric && !complex->IsMetricValid())
+  {
+    const vtkIdType t = complex->GetFirstDegenerateTriangle();
+    error = "triangle " + std::to_string(t) + " (cell " +
+      std::to_string(t + complex->GetTriangleCellOffset()) + ") has zero area (" +
+      std::to_string(complex->GetNumberOfDegenerateTriangles()) +
+      " such triangles): the Hodge star needs a metric; remove them first with "
+      "DECPrepareMesh (RemoveDegenerateTriangles)";
+    return nullptr;
+  }
+  const std::string warnings = DescribeMeshWarnings(complex);
+  if (self && !warnings.empty())
+  {
+    vtkWarningWithObjectMacro(self, << warnings);
+  }
+  return complex;
+}
+
+Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, bool needMetric, bool readForm, Execution& execution,
+  bool copyInput)
+{
+  execution.Input = vtkPolyData::GetData(inputVector[0], 0);
+  execution.Output = vtkPolyData::GetData(outputVector, 0);
+  if (!execution.Input || !execution.Output)
+  {
+    vtkErrorWithObjectMacro(self, "input and output must be vtkPolyData");
+    return Start::Failed;
+  }
+  if (copyInput)
+  {
+    execution.Output->ShallowCopy(execution.Input);
+  }
+  const InputStatus status = CheckInput(self, execution.Input);
+  if (status != InputStatus::Proceed)
+  {
+    return status == InputStatus::Empty ? Start::Finished : Start::Failed;
+  }
+  std::string error;
+  execution.Complex = AcquireComplex(self, execution.Input, needMetric, error);
+  if (!execution.Complex ||
+    (readForm &&
+      !ReadSelectedForm(self->GetInputArrayInformation(0), execution.Input, execution.Complex,
+        execution.Form, error)))
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    return Start::Failed;
+  }
+  return Start::Proceed;
+}
+
+bool RequireElement(vtkAlgorithm* self, const InputForm& form, Element where, const char* operation)
+{
+  if (form.Where != where)
+  {
+    vtkErrorWithObjectMacro(self, << operation << ": select an array on " << ElementName(where)
+                                  << ", not one on " << ElementName(form.Where));
+    return false;
+  }
+  return true;
+}
+
+std::string DescribeMeshWarnings(vtkDECComplex* complex)
+{
+  auto& core = complex->GetPrivate();
+  const vtkDECComplexPrivate::Defects& defects = core.MeshDefects();
+  std::ostringstream msg;
+  // What DECPrepareMesh would repair of what was found, named by its step.
+  std::vector<std::string> repairs;
+  if (complex->GetNumberOfIsolatedVertices() > 0)
+  {
+    msg << complex->GetNumberOfIsolatedVertices()
+        << " points are used by no triangle; they are not part of the complex and get 0 (NaN for geodesic distance, u0 in heat flow). ";
+    repairs.emplace_back("removes unused points (RemoveUnusedPoints)");
+  }
+  if (complex->GetNumberOfNonManifoldEdges() > 0 || defects.NonManifoldVertices > 0)
+  {
+    repairs.emplace_back("splits non-manifold edges and vertices (SplitNonManifold)");
+  }
+  if (complex->GetNumberOfNonManifoldEdges() > 0)
+  {
+    const auto& edge = core.Edges[complex->GetFirstNonManifoldEdge()];
+    msg << complex->GetNumberOfNonManifoldEdges()
+        << " edges have more than two triangles (first: edge " << complex->GetFirstNonManifoldEdge()
+        << " = (" << edge[0] << ", " << edge[1]
+        << ")); operators there sum over all incident triangles. ";
+  }
+  if (defects.NonManifoldVertices > 0)
+  {
+    msg << defects.NonManifoldVertices << " vertices are non-manifold (first: vertex "
+        << defects.FirstNonManifoldVertex
+        << ", more than one fan of triangles). ";
+  }
+  if (defects.DuplicateTriangles > 0)
+  {
+    msg << defects.DuplicateTriangles << " triangles repeat the vertices of another (first: "
+        << "triangle " << defects.FirstDuplicateTriangle
+        << "); each copy counts, so areas and weights there are doubled. ";
+    repairs.emplace_back("removes duplicate triangles (RemoveDuplicateTriangles)");
+  }
+  if (defects.NonOrientableComponents > 0)
+  {
+    msg << defects.NonOrientableComponents << " components are not orientable (first triangle: "
+        << defects.FirstNonOrientableTriangle
+        << "); no orientation of them exists, so 2-forms follow each triangle's own orientation. ";
+  }
+  else if (defects.OrientationConflicts > 0)
+  {
+    const auto& edge = core.Edges[defects.FirstOrientationConflict];
+    msg << "the triangles are not consistently oriented (" << defects.OrientationConflicts
+        << " edges crossed twice the same way, first: edge " << defects.FirstOrientationConflict
+        << " = (" << edge[0] << ", " << edge[1] << ")); 2-forms follow each triangle's own "
+        << "orientation. ";
+    repairs.emplace_back("orients every component consistently (OrientConsistently)");
+  }
+  if (!repairs.empty())
+  {
+    msg << "DECPrepareMesh";
+    for (std::size_t i = 0; i < repairs.size(); ++i)
+    {
+      msg << (i == 0 ? " " : (i + 1 == repairs.size() ? " and " : ", ")) << repairs[i];
+    }
+    msg << ".";
+  }
+  return msg.str();
+}
+
+vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element where,
+  const Eigen::MatrixXd& values, const std::string& name, int degree, bool dual)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name.c_str());
+  const int ncomp = static_cast<int>(values.cols());
+  array->SetNumberOfComponents(ncomp);
+  vtkIdType first = 0;
+  vtkIdType total = values.rows();
+  if (where == Element::Triangle)
+  {
+    first = complex->GetTriangleCellOffset();
+    total = output->GetNumberOfCells();
+  }
+  array->SetNumberOfTuples(total);
+  array->Fill(0.0);
+  for (vtkIdType i = 0; i < values.rows(); ++i)
+  {
+    for (int c = 0; c < ncomp; ++c)
+    {
+      array->SetTypedComponent(first + i, c, values(i, c));
+    }
+  }
+  vtkDECComplex::MarkForm(array, degree, dual);
+  switch (where)
+  {
+    case Element::Vertex:
+      output->GetPointData()->AddArray(array);
+      if (ncomp == 3)
+      {
+        output->GetPointData()->SetActiveVectors(name.c_str());
+      }
+      else
+      {
+        output->GetPointData()->SetActiveScalars(name.c_str());
+      }
+      break;
+    case Element::Triangle:
+      output->GetCellData()->AddArray(array);
+      if (ncomp == 3)
+      {
+        output->GetCellData()->SetActiveVectors(name.c_str());
+      }
+      else
+      {
+        output->GetCellData()->SetActiveScalars(name.c_str());
+      }
+      break;
+    case Element::Edge:
+      output->GetFieldData()->AddArray(array);
+      break;
+  }
+  return array;
+}
+
+void ReportIntrinsicFlips(vtkPolyData* output, bool used, vtkIdType flips)
+{
+  if (used)
+  {
+    SetFieldValue<vtkIdTypeArray>(output, "IntrinsicDelaunayFlips", flips);
+  }
+  else
+  {
+    output->GetFieldData()->RemoveArray("IntrinsicDelaunayFlips");
+  }
+}
+
+void ReportAbort(vtkAlgorithm* self)
+{
+  vtkWarningWithObjectMacro(self, "execution aborted before the output was complete: the "
+                                  "output is empty and has none of this filter's arrays; "
+                                  "update the filter again to compute them");
+}
+
+std::string NonPositiveMassAdvice(int mass)
+{
+  if (mass == 1)
+  {
+    return "have a non-positive circumcentric dual area (obtuse triangles); use the Mixed mass "
+           "(the default), which is positive on every triangle of non-zero area";
+  }
+  return std::string("have a non-positive ") + (mass == 0 ? "barycentric" : "mixed") +
+    " mass, which happens only next to zero-area triangles; remove them with DECPrepareMesh";
+}
+
+void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)
+{
+  // An input table passed through was checked by AcquireComplex; share it.
+  if (!output->GetFieldData()->GetAbstractArray(vtkDECComplex::EdgesArrayName()))
+  {
+    output->GetFieldData()->AddArray(complex->NewEdgesArray());
+  }
+}
+
+vtkDECComplexPrivate::SparseMatrix RestrictSystem(const vtkDECComplexPrivate::SparseMatrix& k,
+  double shift, const Eigen::VectorXd& mass, const std::vector<int>& index, int n)
+{
+  std::vector<vtkDECComplexPrivate::Triplet> triplets;
+  triplets.reserve(k.nonZeros() + n);
+  for (int c = 0; c < k.outerSize(); ++c)
+  {
+    for (vtkDECComplexPrivate::SparseMatrix::InnerIterator it(k, c); it; ++it)
+    {
+      const int i = index[it.row()], j = index[it.col()];
+      if (i >= 0 && j >= 0)
+      {
+        triplets.emplace_back(i, j, shift * it.value());
+      }
+    }
+  }
+  if (mass.size() > 0)
+  {
+    for (std::size_t v = 0; v < index.size(); ++v)
+    {
+      if (index[v] >= 0)
+      {
+        triplets.emplace_back(index[v], index[v], mass[v]);
+      }
+    }
+  }
+  vtkDECComplexPrivate::SparseMatrix system(n, n);
+  system.setFromTriplets(triplets.begin(), triplets.end());
+  return system;
+}
+
+Eigen::MatrixXd SolveOnUnknowns(const vtkDECLinearSolver& solver, const Eigen::MatrixXd& rhs,
+  const std::vector<int>& index, int n)
+{
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(rhs.rows(), rhs.cols());
+  if (n == 0)
+  {
+    return x;
+  }
+  Eigen::MatrixXd reduced(n, rhs.cols());
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+  {
+    if (index[i] >= 0)
+    {
+      reduced.row(index[i]) = rhs.row(i);
+    }
+  }
+  const Eigen::MatrixXd solution = solver.Solve(reduced);
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+  {
+    if (index[i] >= 0)
+    {
+      x.row(i) = solution.row(index[i]);
+    }
+  }
+  return x;
+}
+
+vtkIdType CountNegativeWeights(const vtkDECComplexPrivate::SparseMatrix& k)
+{
+  const Eigen::VectorXd diagonal = k.diagonal();
+  vtkIdType count = 0;
+  for (int col = 0; col < k.outerSize(); ++col)
+  {
+    for (vtkDECComplexPrivate::SparseMatrix::InnerIterator it(k, col); it; ++it)
+    {
+      if (it.row() < col &&
+        it.value() > 1e-12 * std::sqrt(std::abs(diagonal[it.row()] * diagonal[col])))
+      {
+        ++count;
+      }
+    }
+  }
+  return count;
+}
+
+void WarnNegativeWeights(vtkAlgorithm* self, vtkIdType count, vtkIdType edges, const char* remedy)
+{
+  if (count > 0 && self)
+  {
+    vtkWarningWithObjectMacro(self, << count << " of " << edges
+                                    << " edges have a negative cotan weight (non-Delaunay edges: "
+                                       "obtuse opposite angles), so the cotan operator has no "
+                                       "maximum principle; "
+                                    << remedy);
+  }
+}
+
+bool BuildLaplaceSystem(vtkAlgorithm* self, vtkDECComplexPrivate& core,
+  const LaplaceOptions& options, LaplaceSystem& system, std::string& error)
+{
+  if (options.Formulation < 0 || options.Formulation > 1 || options.Mass < 0 || options.Mass > 2)
+  {
+    error = "unknown Laplacian formulation or mass";
+    return false;
+  }
+  if (options.IntrinsicDelaunay)
+  {
+    // Cotan weights of the intrinsic Delaunay triangulation (vtkDECIntrinsicTriangulation.h).
+    if (options.Formulation != 0)
+    {
+      error = "IntrinsicDelaunay applies to the cotan formulation only (Formulation Cotan)";
+      return false;
+    }
+    const auto intrinsic = core.IntrinsicDelaunayTriangulation(); // flipped once per mesh
+    system.Flips = intrinsic->Flips;
+    if (intrinsic->Flips > 0)
+    {
+      system.Stiffness = intrinsic->Stiffness();
+      system.Mass = intrinsic->Mass(options.Mass);
+      return true;
+    }
+    // No flip: the mesh is intrinsic Delaunay already, the operator is the plain one below.
+  }
+  const int starType =
+    options.Formulation == 0 ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;
+  system.Stiffness = core.Stiffness(core.Star1(starType));
+  const std::vector<double>& mass = options.Mass == 2
+    ? core.VertexMixedAreas()
+    : core.VertexDualAreas(
+        options.Mass == 0 ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
+  system.Mass = Eigen::Map<const Eigen::VectorXd>(mass.data(), static_cast<Eigen::Index>(mass.size()));
+  system.NegativeWeights = 0;
+  if (options.Formulation == 0 && !options.IntrinsicDelaunay)
+  {
+    system.NegativeWeights = CountNegativeWeights(system.Stiffness);
+    WarnNegativeWeights(self, system.NegativeWeights, core.NumberOfEdges(), options.NegativeWeightsRemedy);
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkCellArray> DualEdgeLines(vtkAlgorithm* self, const vtkDECComplexPrivate& core,
+  vtkIdType centerOffset, vtkIdType midpointOffset, std::vector<vtkIdType>& extraEdges)
+{
+  const vtkIdType ne = core.NumberOfEdges();
+  vtkIdType extra = 0;
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    extra += std::max<vtkIdType>(0, core.EdgeDegree(e) - 2);
+  }
+  const vtkIdType nlines = ne + extra;
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfTuples(nlines + 1);
+  connectivity->SetNumberOfTuples(3 * ne - core.NumberOfBoundaryEdges + 2 * extra);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  vtkIdType pos = 0;
+  extraEdges.clear();
+  extraEdges.reserve(extra);
+  std::vector<vtkIdType> extraConn;
+  extraConn.reserve(2 * extra);
+  // Sign of e in triangle t: +1 where it runs i -> j.
+  auto sign = [&core](vtkIdType e, vtkIdType t) {
+    const auto& te = core.TriangleEdges[t];
+    const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
+    return core.TriangleEdgeSigns[t][k];
+  };
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    if (self && e % 131072 == 0 && e > 0 && self->CheckAbort())
+    {
+      return nullptr;
+    }
+    const vtkIdType h0 = core.EdgeTriangleOffsets[e];
+    const vtkIdType degree = core.EdgeDegree(e);
+    const vtkIdType mid = midpointOffset + e;
+    off[e] = pos;
+    if (degree == 1)
+    {
+      const vtkIdType t = core.EdgeTriangles[h0];
+      const bool forward = sign(e, t) > 0;
+      conn[pos++] = forward ? mid : centerOffset + t;
+      conn[pos++] = forward ? centerOffset + t : mid;
+      continue;
+    }
+    vtkIdType minus = -1, plus = -1;
+    for (vtkIdType h = h0; h < h0 + degree; ++h)
+    {
+      const vtkIdType t = core.EdgeTriangles[h];
+      if (sign(e, t) < 0 && minus < 0)
+      {
+        minus = h;
+      }
+      else if (sign(e, t) > 0 && plus < 0)
+      {
+        plus = h;
+      }
+    }
+    if (minus < 0 || plus < 0)
+    {
+      minus = h0;
+      plus = h0 + 1;
+    }
+    conn[pos++] = centerOffset + core.EdgeTriangles[minus];
+    conn[pos++] = mid;
+    conn[pos++] = centerOffset + core.EdgeTriangles[plus];
+    for (vtkIdType h = h0; h < h0 + degree; ++h)
+    {
+      if (h == minus || h == plus)
+      {
+        continue;
+      }
+      const vtkIdType t = core.EdgeTriangles[h];
+      const bool forward = sign(e, t) > 0;
+      extraEdges.push_back(e);
+      extraConn.push_back(forward ? mid : centerOffset + t);
+      extraConn.push_back(forward ? centerOffset + t : mid);
+    }
+  }
+  for (vtkIdType x = 0; x < extra; ++x)
+  {
+    off[ne + x] = pos + 2 * x;
+  }
+  std::copy(extraConn.begin(), extraConn.end(), conn + pos);
+  off[nlines] = pos + static_cast<vtkIdType>(extraConn.size());
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  lines->SetData(offsets, connectivity);
+  return lines;
+}
+
+vtkSmartPointer<vtkAbstractArray> EdgeArrayToCells(vtkAbstractArray* source, vtkIdType ncells,
+  int repeat, const std::vector<vtkIdType>* extraEdges)
+{
+  const vtkIdType ne = source->GetNumberOfTuples();
+  auto array = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
+  array->SetName(source->GetName());
+  array->SetNumberOfComponents(source->GetNumberOfComponents());
+  array->CopyComponentNames(source);
+  array->SetNumberOfTuples(ncells);
+  if (auto* data = vtkDataArray::SafeDownCast(array))
+  {
+    data->Fill(0.0); // for the cells no tuple is copied to
+  }
+  vtkIdType cell = 0;
+  for (int r = 0; r < repeat && cell + ne <= ncells; ++r, cell += ne)
+  {
+    array->InsertTuples(cell, ne, 0, source);
+  }
+  if (extraEdges)
+  {
+    for (std::size_t x = 0; x < extraEdges->size() && cell < ncells; ++x, ++cell)
+    {
+      array->SetTuple(cell, (*extraEdges)[x], source);
+    }
+  }
+  if (source->HasInformation())
+  {
+    array->CopyInformation(source->GetInformation(), /*deep=*/1);
+  }
+  return array;
+}
+}

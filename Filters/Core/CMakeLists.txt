@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# DEC::Core: the complex and the solvers. No pipeline code (no vtkAlgorithm).
+set(classes
+  vtkDECComplex)
+
+# Eigen stays in these private headers: wrapped headers never see templates.
+# They are used by DEC::Filters in the build tree (they are not installed).
+set(private_headers
+  vtkDECComplexPrivate.h
+  vtkDECIntrinsicTriangulation.h
+  vtkDECLinearSolver.h
+  vtkDECParitySets.h)
+set(private_sources
+  vtkDECIntrinsicTriangulation.cxx
+  vtkDECLinearSolver.cxx)
+
+vtk_module_add_module(DEC::Core
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(DEC::Core PRIVATE Eigen3::Eigen)
+
+if (VTKDEC_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  if (CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    message(STATUS "vtkDEC: using CHOLMOD from ${CHOLMOD_LIBRARY}")
+    vtk_module_include(DEC::Core PRIVATE "${CHOLMOD_INCLUDE_DIR}")
+    vtk_module_link(DEC::Core PRIVATE "${CHOLMOD_LIBRARY}")
+    vtk_module_definitions(DEC::Core PRIVATE VTKDEC_HAS_CHOLMOD=1)
+  else ()
+    message(STATUS "vtkDEC: CHOLMOD not found, using Eigen's SimplicialLDLT")
+  endif ()
+endif ()

@@ -1,0 +1,1421 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECComplex.h"
+#include "vtkDECComplexPrivate.h"
+#include "vtkDECIntrinsicTriangulation.h"
+#include "vtkDECParitySets.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkWeakPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numeric>
+#include <sstream>
+
+vtkStandardNewMacro(vtkDECComplex);
+vtkInformationKeyMacro(vtkDECComplex, FORM_DEGREE, Integer);
+vtkInformationKeyMacro(vtkDECComplex, FORM_IS_DUAL, Integer);
+
+namespace
+{
+inline void Sub(const double* a, const double* b, double* r)
+{
+  r[0] = a[0] - b[0];
+  r[1] = a[1] - b[1];
+  r[2] = a[2] - b[2];
+}
+inline double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline void Cross(const double* a, const double* b, double* r)
+{
+  r[0] = a[1] * b[2] - a[2] * b[1];
+  r[1] = a[2] * b[0] - a[0] * b[2];
+  r[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double Norm(const double* a)
+{
+  return std::sqrt(Dot(a, a));
+}
+struct HalfEdge
+{
+  std::uint64_t Key;  // min * V + max
+  vtkIdType Corner;   // 3t + k: the edge opposite corner k of triangle t
+  bool operator<(const HalfEdge& o) const
+  {
+    return this->Key < o.Key || (this->Key == o.Key && this->Corner < o.Corner);
+  }
+};
+
+}
+
+//------------------------------------------------------------------------------
+// vtkDECComplexPrivate
+//------------------------------------------------------------------------------
+bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  this->Reset();
+  if (!mesh)
+  {
+    error = "no input mesh";
+    return false;
+  }
+  if (mesh->GetNumberOfStrips() > 0)
+  {
+    error = "the mesh has " + std::to_string(mesh->GetNumberOfStrips()) +
+      " triangle strips; DEC filters need triangles: apply DECPrepareMesh or Triangulate first";
+    return false;
+  }
+  vtkPoints* points = mesh->GetPoints();
+  const vtkIdType nv = points ? points->GetNumberOfPoints() : 0;
+  this->NumberOfVertices = nv;
+  this->CellOffset = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+
+  this->Points.resize(3 * nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    double* p = this->Points.data() + 3 * v;
+    points->GetPoint(v, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      std::ostringstream msg;
+      msg << "point " << v << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ", "
+          << p[2] << "); if no triangle uses it, DECPrepareMesh (RemoveUnusedPoints) removes it";
+      error = msg.str();
+      return false;
+    }
+  }
+
+  double extent = 0.0;
+  if (nv > 0)
+  {
+    double low[3] = { this->Points[0], this->Points[1], this->Points[2] };
+    double high[3] = { low[0], low[1], low[2] };
+    for (vtkIdType v = 1; v < nv; ++v)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        low[i] = std::min(low[i], this->Points[3 * v + i]);
+        high[i] = std::max(high[i], this->Points[3 * v + i]);
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      // Halved first: the difference of two representable numbers may overflow.
+      extent = std::max(extent, 0.5 * high[i] - 0.5 * low[i]);
+    }
+  }
+  if (extent > 0.0 && std::isfinite(extent))
+  {
+    int exponent = 0;
+    std::frexp(extent, &exponent); // extent = f 2^exponent, f in [0.5, 1)
+    this->LengthScale = std::ldexp(1.0, exponent);
+    this->InverseLengthScale = std::ldexp(1.0, -exponent);
+  }
+
+  vtkCellArray* polys = mesh->GetPolys();
+  const vtkIdType nf = polys ? polys->GetNumberOfCells() : 0;
+  this->Triangles.resize(nf);
+  if (nf > 0)
+  {
+    auto iter = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
+    vtkIdType t = 0;
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++t)
+    {
+      vtkIdType npts;
+      const vtkIdType* ids;
+      iter->GetCurrentCell(npts, ids);
+      if (npts != 3)
+      {
+        error = "cell " + std::to_string(this->CellOffset + t) + " (polygon " + std::to_string(t) +
+          ") has " + std::to_string(npts) +
+          " points; DEC filters need triangles: apply DECPrepareMesh or Triangulate first";
+        return false;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= nv)
+        {
+          error = "triangle " + std::to_string(t) + " uses point id " + std::to_string(ids[k]) +
+            " out of range [0, " + std::to_string(nv) + ")";
+          return false;
+        }
+      }
+      if (ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+      {
+        error = "triangle " + std::to_string(t) + " (cell " + std::to_string(this->CellOffset + t) +
+          ") repeats a point id (" + std::to_string(ids[0]) + ", " + std::to_string(ids[1]) + ", " +
+          std::to_string(ids[2]) + "); remove collapsed triangles with DECPrepareMesh first";
+        return false;
+      }
+      this->Triangles[t] = { ids[0], ids[1], ids[2] };
+    }
+  }
+
+  // Edges: sort the 3F half-edges by their undirected key; runs are edges.
+  std::vector<HalfEdge> halfEdges(3 * nf);
+  const std::uint64_t unv = static_cast<std::uint64_t>(nv);
+  vtkSMPTools::For(0, nf, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const auto& tri = this->Triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint64_t a = static_cast<std::uint64_t>(tri[(k + 1) % 3]);
+        const std::uint64_t b = static_cast<std::uint64_t>(tri[(k + 2) % 3]);
+        halfEdges[3 * t + k] = { std::min(a, b) * unv + std::max(a, b), 3 * t + k };
+      }
+    }
+  });
+  vtkSMPTools::Sort(halfEdges.begin(), halfEdges.end());
+
+  this->TriangleEdges.resize(nf);
+  this->TriangleEdgeSigns.resize(nf);
+  this->EdgeTriangles.resize(3 * nf);
+  this->EdgeTriangleOffsets.clear();
+  this->EdgeTriangleOffsets.reserve(3 * nf / 2 + 2);
+  for (std::size_t h = 0; h < halfEdges.size(); ++h)
+  {
+    if (h == 0 || halfEdges[h].Key != halfEdges[h - 1].Key)
+    {
+      this->EdgeTriangleOffsets.push_back(static_cast<vtkIdType>(h));
+      const vtkIdType i = static_cast<vtkIdType>(halfEdges[h].Key / unv);
+      const vtkIdType j = static_cast<vtkIdType>(halfEdges[h].Key % unv);
+      this->Edges.push_back({ i, j });
+    }
+    const vtkIdType e = static_cast<vtkIdType>(this->Edges.size()) - 1;
+    const vtkIdType corner = halfEdges[h].Corner;
+    const vtkIdType t = corner / 3;
+    const int k = static_cast<int>(corner % 3);
+    this->TriangleEdges[t][k] = e;
+    const auto& tri = this->Triangles[t];
+    this->TriangleEdgeSigns[t][k] = tri[(k + 1) % 3] < tri[(k + 2) % 3] ? 1 : -1;
+    this->EdgeTriangles[h] = t;
+  }
+  this->EdgeTriangleOffsets.push_back(static_cast<vtkIdType>(halfEdges.size()));
+
+  this->VertexIsReferenced.assign(nv, 0);
+  this->VertexIsBoundary.assign(nv, 0);
+  for (const auto& tri : this->Triangles)
+  {
+    this->VertexIsReferenced[tri[0]] = this->VertexIsReferenced[tri[1]] =
+      this->VertexIsReferenced[tri[2]] = 1;
+  }
+  this->NumberOfReferencedVertices =
+    std::count(this->VertexIsReferenced.begin(), this->VertexIsReferenced.end(), 1);
+  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  {
+    const vtkIdType degree = this->EdgeDegree(e);
+    if (degree == 1)
+    {
+      ++this->NumberOfBoundaryEdges;
+      this->VertexIsBoundary[this->Edges[e][0]] = this->VertexIsBoundary[this->Edges[e][1]] = 1;
+    }
+    else if (degree > 2)
+    {
+      if (this->NumberOfNonManifoldEdges++ == 0)
+      {
+        this->FirstNonManifoldEdge = e;
+      }
+    }
+  }
+  return true;
+}
+
+void vtkDECComplexPrivate::Reset()
+{
+  this->NumberOfVertices = 0;
+  this->CellOffset = 0;
+  this->LengthScale = 1.0;
+  this->InverseLengthScale = 1.0;
+  this->Triangles.clear();
+  this->Edges.clear();
+  this->TriangleEdges.clear();
+  this->TriangleEdgeSigns.clear();
+  this->EdgeTriangleOffsets.assign(1, 0);
+  this->EdgeTriangles.clear();
+  this->Points.clear();
+  this->VertexIsReferenced.clear();
+  this->VertexIsBoundary.clear();
+  this->NumberOfReferencedVertices = 0;
+  this->NumberOfBoundaryEdges = 0;
+  this->NumberOfNonManifoldEdges = 0;
+  this->FirstNonManifoldEdge = -1;
+  this->EdgeLengthsCache.clear();
+  this->TriangleAreasCache.clear();
+  this->CornerAnglesCache.clear();
+  this->CornerCotangentsCache.clear();
+  this->MixedAreasCache.clear();
+  for (int i = 0; i < 3; ++i)
+  {
+    this->DualPointsCache[i].clear();
+    this->DualLengthsCache[i].clear();
+    this->DualAreasCache[i].clear();
+  }
+  this->D0Cache.reset();
+  this->D1Cache.reset();
+  this->DegenerateCount = -1;
+  this->FirstDegenerate = -1;
+  this->BoundaryLoops = -1;
+  this->ComponentsCache.clear();
+  this->ComponentCount = -1;
+  this->DegenerateFlagsCache.clear();
+  this->DefectsCache.reset();
+  this->AngleDefectsCache.clear();
+  this->IntrinsicCache.reset();
+}
+
+vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->BoundaryLoops < 0)
+  {
+    // Components of the graph of boundary edges (a loop through a bow-tie
+    // vertex counts once, as in SOURCES.md of the shared test meshes).
+    vtkDECParitySets sets(this->NumberOfVertices);
+    vtkIdType loops = 0;
+    std::vector<unsigned char> onBoundary(this->NumberOfVertices, 0);
+    for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+    {
+      if (this->EdgeDegree(e) == 1)
+      {
+        for (vtkIdType v : this->Edges[e])
+        {
+          if (!onBoundary[v])
+          {
+            onBoundary[v] = 1;
+            ++loops;
+          }
+        }
+        if (sets.Union(this->Edges[e][0], this->Edges[e][1], 0) == 1)
+        {
+          --loops;
+        }
+      }
+    }
+    this->BoundaryLoops = loops;
+  }
+  return this->BoundaryLoops;
+}
+
+const std::vector<vtkIdType>& vtkDECComplexPrivate::VertexComponents()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->ComponentCount < 0)
+  {
+    vtkDECParitySets sets(this->NumberOfVertices);
+    for (const auto& edge : this->Edges)
+    {
+      sets.Union(edge[0], edge[1], 0);
+    }
+    // Number components in the order of their smallest vertex.
+    auto& component = this->ComponentsCache;
+    component.assign(this->NumberOfVertices, -1);
+    std::vector<vtkIdType> label(this->NumberOfVertices, -1);
+    vtkIdType count = 0;
+    for (vtkIdType v = 0; v < this->NumberOfVertices; ++v)
+    {
+      if (this->VertexIsReferenced[v])
+      {
+        vtkIdType& rootLabel = label[sets.Find(v)];
+        if (rootLabel < 0)
+        {
+          rootLabel = count++;
+        }
+        component[v] = rootLabel;
+      }
+    }
+    this->ComponentCount = count;
+  }
+  return this->ComponentsCache;
+}
+
+vtkIdType vtkDECComplexPrivate::NumberOfComponents()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  this->VertexComponents();
+  return this->ComponentCount;
+}
+
+const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->DefectsCache)
+  {
+    return *this->DefectsCache;
+  }
+  auto defects = std::unique_ptr<Defects>(new Defects);
+  const vtkIdType nv = this->NumberOfVertices;
+  const vtkIdType nf = this->NumberOfTriangles();
+  auto cornerOf = [&](vtkIdType t, vtkIdType v) {
+    const auto& tri = this->Triangles[t];
+    return 3 * t + (tri[0] == v ? 0 : (tri[1] == v ? 1 : 2));
+  };
+  auto signOf = [&](vtkIdType t, vtkIdType e) {
+    const auto& te = this->TriangleEdges[t];
+    return this->TriangleEdgeSigns[t][te[0] == e ? 0 : (te[1] == e ? 1 : 2)];
+  };
+  // Fans: the corners of v in triangles sharing an edge at v are one fan; a
+  // vertex with more corners than joins + 1 has several fans (a bow tie).
+  // Flips: parity(t1) xor parity(t2) = (s1 == s2) across an edge with two
+  // triangles; a contradiction makes the component non-orientable.
+  vtkDECParitySets fans(3 * nf), flips(nf);
+  std::vector<vtkIdType> corners(nv, 0), joins(nv, 0);
+  for (const auto& tri : this->Triangles)
+  {
+    ++corners[tri[0]];
+    ++corners[tri[1]];
+    ++corners[tri[2]];
+  }
+  defects->EdgeHasOrientationConflict.assign(this->NumberOfEdges(), 0);
+  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  {
+    const vtkIdType h0 = this->EdgeTriangleOffsets[e];
+    const vtkIdType degree = this->EdgeDegree(e);
+    int forward = 0, backward = 0;
+    for (vtkIdType h = h0; h < h0 + degree; ++h)
+    {
+      (signOf(this->EdgeTriangles[h], e) > 0 ? forward : backward)++;
+    }
+    if (forward > 1 || backward > 1)
+    {
+      defects->EdgeHasOrientationConflict[e] = 1;
+      if (defects->OrientationConflicts++ == 0)
+      {
+        defects->FirstOrientationConflict = e;
+      }
+    }
+    const vtkIdType first = this->EdgeTriangles[h0];
+    for (vtkIdType h = h0 + 1; h < h0 + degree; ++h)
+    {
+      const vtkIdType t = this->EdgeTriangles[h];
+      for (vtkIdType v : this->Edges[e])
+      {
+        if (fans.Union(cornerOf(first, v), cornerOf(t, v), 0) == 1)
+        {
+          ++joins[v];
+        }
+      }
+    }
+    if (degree == 2)
+    {
+      const vtkIdType t = this->EdgeTriangles[h0 + 1];
+      flips.Union(first, t, signOf(first, e) == signOf(t, e) ? 1 : 0);
+    }
+  }
+  defects->VertexIsNonManifold.assign(nv, 0);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (corners[v] - joins[v] > 1)
+    {
+      defects->VertexIsNonManifold[v] = 1;
+      if (defects->NonManifoldVertices++ == 0)
+      {
+        defects->FirstNonManifoldVertex = v;
+      }
+    }
+  }
+  const std::vector<vtkIdType>& component = this->VertexComponents();
+  defects->ComponentIsOrientable.assign(this->NumberOfComponents(), 1);
+  for (vtkIdType t = 0; t < nf; ++t)
+  {
+    unsigned char& orientable = defects->ComponentIsOrientable[component[this->Triangles[t][0]]];
+    if (orientable && flips.IsOdd(t))
+    {
+      orientable = 0;
+      if (defects->NonOrientableComponents++ == 0)
+      {
+        defects->FirstNonOrientableTriangle = t;
+      }
+    }
+  }
+  // Duplicates: the same vertex set, whatever the order (sort, then compare runs).
+  std::vector<std::pair<std::array<vtkIdType, 3>, vtkIdType>> keys(nf);
+  for (vtkIdType t = 0; t < nf; ++t)
+  {
+    auto key = this->Triangles[t];
+    std::sort(key.begin(), key.end());
+    keys[t] = { key, t };
+  }
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+  for (std::size_t k = 1; k < keys.size(); ++k)
+  {
+    if (keys[k].first == keys[k - 1].first)
+    {
+      ++defects->DuplicateTriangles;
+      if (defects->FirstDuplicateTriangle < 0 || keys[k].second < defects->FirstDuplicateTriangle)
+      {
+        defects->FirstDuplicateTriangle = keys[k].second;
+      }
+    }
+  }
+  this->DefectsCache = std::move(defects);
+  return *this->DefectsCache;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::EdgeLengths()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  auto& lengths = this->EdgeLengthsCache;
+  if (lengths.size() != this->Edges.size())
+  {
+    lengths.resize(this->Edges.size());
+    vtkSMPTools::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType e = begin; e < end; ++e)
+      {
+        lengths[e] = this->Distance(this->Point(this->Edges[e][0]), this->Point(this->Edges[e][1]));
+      }
+    });
+  }
+  return lengths;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::TriangleAreas()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  auto& areas = this->TriangleAreasCache;
+  if (areas.size() != this->Triangles.size())
+  {
+    areas.resize(this->Triangles.size());
+    vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const auto& tri = this->Triangles[t];
+        areas[t] =
+          this->TriangleArea(this->Point(tri[0]), this->Point(tri[1]), this->Point(tri[2]));
+      }
+    });
+  }
+  return areas;
+}
+
+double vtkDECComplexPrivate::Distance(const double* a, const double* b) const
+{
+  double d[3];
+  this->UnitDifference(a, b, d);
+  return Norm(d) * this->LengthScale;
+}
+
+double vtkDECComplexPrivate::TriangleArea(const double* a, const double* b, const double* c) const
+{
+  double u[3], w[3], n[3];
+  this->UnitDifference(a, b, u);
+  this->UnitDifference(a, c, w);
+  Cross(u, w, n);
+  return 0.5 * Norm(n) * this->LengthScale * this->LengthScale;
+}
+
+namespace
+{
+/// Fill values[3t + k] = f(u . w, |u x w|) for every corner k of every triangle t,
+/// where u and w are the two edges leaving the corner (at unit scale: angles
+/// and cotangents do not depend on the scale).
+template <typename Function>
+void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& values, Function f)
+{
+  values.resize(3 * core.Triangles.size());
+  vtkSMPTools::For(0, core.NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const auto& tri = core.Triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        double u[3], w[3], n[3];
+        core.UnitDifference(core.Point(tri[k]), core.Point(tri[(k + 1) % 3]), u);
+        core.UnitDifference(core.Point(tri[k]), core.Point(tri[(k + 2) % 3]), w);
+        Cross(u, w, n);
+        values[3 * t + k] = f(Dot(u, w), Norm(n));
+      }
+    }
+  });
+}
+}
+
+const std::vector<double>& vtkDECComplexPrivate::CornerAngles()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->CornerAnglesCache.size() != 3 * this->Triangles.size())
+  {
+    // atan2 is accurate for needles and for angles near pi.
+    FillCornerValues(*this, this->CornerAnglesCache,
+      [](double cosine, double sine) { return std::atan2(sine, cosine); });
+    // Coincident corners (distinct ids, one point) have no angle: give the
+    // triangle the limit of a needle, pi/2 at each of the two coincident
+    // corners and 0 at the third (pi/3 each when all three coincide), so every
+    // triangle's angles sum to pi and Gauss-Bonnet stays exact.
+    const double pi = 3.14159265358979323846;
+    auto& angles = this->CornerAnglesCache;
+    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+    {
+      const auto& tri = this->Triangles[t];
+      bool coincident[3]; // edge k, opposite corner k, has zero length
+      int count = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* p = this->Point(tri[(k + 1) % 3]);
+        const double* q = this->Point(tri[(k + 2) % 3]);
+        coincident[k] = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+        count += coincident[k] ? 1 : 0;
+      }
+      if (count == 0)
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        angles[3 * t + k] = count == 3 ? pi / 3.0 : (coincident[k] ? 0.0 : 0.5 * pi);
+      }
+    }
+  }
+  return this->CornerAnglesCache;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::CornerCotangents()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->CornerCotangentsCache.size() != 3 * this->Triangles.size())
+  {
+    FillCornerValues(*this, this->CornerCotangentsCache,
+      [](double cosine, double sine) { return cosine / sine; });
+  }
+  return this->CornerCotangentsCache;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::VertexAngleDefects()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  auto& defect = this->AngleDefectsCache;
+  if (defect.size() == static_cast<std::size_t>(this->NumberOfVertices))
+  {
+    return defect;
+  }
+  const auto& angles = this->CornerAngles();
+  const double pi = 3.14159265358979323846;
+  defect.assign(this->NumberOfVertices, 0.0);
+  for (vtkIdType v = 0; v < this->NumberOfVertices; ++v)
+  {
+    defect[v] = this->VertexIsReferenced[v] ? 2.0 * pi : 0.0;
+  }
+  for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      defect[this->Triangles[t][k]] -= angles[3 * t + k];
+    }
+  }
+  // (pi/2)(2 - m_e) per incident edge with m_e triangles: pi at ordinary
+  // boundary vertices, 0 inside, and Gauss-Bonnet exact everywhere.
+  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  {
+    const double correction = 0.5 * pi * (2.0 - static_cast<double>(this->EdgeDegree(e)));
+    if (correction != 0.0)
+    {
+      defect[this->Edges[e][0]] -= correction;
+      defect[this->Edges[e][1]] -= correction;
+    }
+  }
+  return defect;
+}
+
+std::shared_ptr<const vtkDECIntrinsicTriangulation>
+vtkDECComplexPrivate::IntrinsicDelaunayTriangulation()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (!this->IntrinsicCache)
+  {
+    auto triangulation = std::make_shared<vtkDECIntrinsicTriangulation>();
+    triangulation->Build(*this, /*flip=*/true);
+    this->IntrinsicCache = std::move(triangulation);
+  }
+  return this->IntrinsicCache;
+}
+
+vtkIdType vtkDECComplexPrivate::NumberOfDegenerateTriangles()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->DegenerateCount < 0)
+  {
+    const auto& areas = this->TriangleAreas();
+    const auto& lengths = this->EdgeLengths();
+    this->DegenerateCount = 0;
+    this->FirstDegenerate = -1;
+    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+    {
+      const auto& te = this->TriangleEdges[t];
+      const double longest = std::max({ lengths[te[0]], lengths[te[1]], lengths[te[2]] });
+      // Zero area relative to the triangle's own size, so the test is scale free.
+      if (!(2.0 * areas[t] > 1e-12 * longest * longest))
+      {
+        if (this->DegenerateCount++ == 0)
+        {
+          this->FirstDegenerate = t;
+        }
+      }
+    }
+  }
+  return this->DegenerateCount;
+}
+
+vtkIdType vtkDECComplexPrivate::FirstDegenerateTriangle()
+{
+  this->NumberOfDegenerateTriangles();
+  return this->FirstDegenerate;
+}
+
+const std::vector<unsigned char>& vtkDECComplexPrivate::TriangleIsDegenerate()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  auto& flags = this->DegenerateFlagsCache;
+  if (flags.size() != this->Triangles.size())
+  {
+    const auto& areas = this->TriangleAreas();
+    const auto& lengths = this->EdgeLengths();
+    flags.resize(this->Triangles.size());
+    vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const auto& te = this->TriangleEdges[t];
+        const double longest = std::max({ lengths[te[0]], lengths[te[1]], lengths[te[2]] });
+        // The test of NumberOfDegenerateTriangles(), triangle by triangle.
+        flags[t] = !(2.0 * areas[t] > 1e-12 * longest * longest) ? 1 : 0;
+      }
+    });
+  }
+  return flags;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType)
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  dualType = std::min(std::max(dualType, 0), 2);
+  auto& centers = this->DualPointsCache[dualType];
+  if (centers.size() == 3 * this->Triangles.size())
+  {
+    return centers;
+  }
+  const auto& lengths = this->EdgeLengths();
+  centers.resize(3 * this->Triangles.size());
+  vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const auto& tri = this->Triangles[t];
+      const double* a = this->Point(tri[0]);
+      const double* b = this->Point(tri[1]);
+      const double* c = this->Point(tri[2]);
+      double* center = centers.data() + 3 * t;
+      if (dualType == vtkDECComplex::Circumcentric)
+      {
+        // At unit scale: n2 is a fourth power of the lengths.
+        double ab[3], ac[3], n[3], t1[3], t2[3];
+        this->UnitDifference(a, b, ab);
+        this->UnitDifference(a, c, ac);
+        Cross(ab, ac, n);
+        const double n2 = Dot(n, n);
+        Cross(n, ab, t1); // points into the triangle from ab
+        Cross(ac, n, t2);
+        const double sab = Dot(ab, ab), sac = Dot(ac, ac);
+        for (int i = 0; i < 3; ++i)
+        {
+          center[i] = a[i] + (sac * t1[i] + sab * t2[i]) / (2.0 * n2) * this->LengthScale;
+        }
+      }
+      else if (dualType == vtkDECComplex::Incentric)
+      {
+        const auto& te = this->TriangleEdges[t];
+        const double w0 = lengths[te[0]], w1 = lengths[te[1]], w2 = lengths[te[2]];
+        const double sum = w0 + w1 + w2;
+        for (int i = 0; i < 3; ++i)
+        {
+          // Three coincident points: the incenter is that point (the barycenter).
+          center[i] = sum > 0.0 ? (w0 / sum) * a[i] + (w1 / sum) * b[i] + (w2 / sum) * c[i]
+                                : (a[i] + b[i] + c[i]) / 3.0;
+        }
+      }
+      else
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          center[i] = (a[i] + b[i] + c[i]) / 3.0;
+        }
+      }
+    }
+  });
+  return centers;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::EdgeDualLengths(int dualType)
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  dualType = std::min(std::max(dualType, 0), 2);
+  auto& dual = this->DualLengthsCache[dualType];
+  if (dual.size() == this->Edges.size())
+  {
+    return dual;
+  }
+  const auto& lengths = this->EdgeLengths();
+  const std::vector<double>* cots =
+    dualType == vtkDECComplex::Circumcentric ? &this->CornerCotangents() : nullptr;
+  const std::vector<double>* centers =
+    dualType == vtkDECComplex::Circumcentric ? nullptr : &this->TriangleDualPoints(dualType);
+  dual.resize(this->Edges.size());
+  // Gather per edge over its incident triangles (CSR), so the loop is parallel.
+  vtkSMPTools::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType e = begin; e < end; ++e)
+    {
+      double sum = 0.0;
+      double mid[3];
+      const double* p = this->Point(this->Edges[e][0]);
+      const double* q = this->Point(this->Edges[e][1]);
+      for (int i = 0; i < 3; ++i)
+      {
+        mid[i] = 0.5 * (p[i] + q[i]);
+      }
+      for (vtkIdType h = this->EdgeTriangleOffsets[e]; h < this->EdgeTriangleOffsets[e + 1]; ++h)
+      {
+        const vtkIdType t = this->EdgeTriangles[h];
+        if (cots)
+        {
+          const auto& te = this->TriangleEdges[t];
+          const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
+          sum += 0.5 * lengths[e] * (*cots)[3 * t + k];
+        }
+        else
+        {
+          sum += this->Distance(centers->data() + 3 * t, mid);
+        }
+      }
+      dual[e] = sum;
+    }
+  });
+  return dual;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  dualType = std::min(std::max(dualType, 0), 2);
+  auto& areas = this->DualAreasCache[dualType];
+  if (areas.size() == static_cast<std::size_t>(this->NumberOfVertices))
+  {
+    return areas;
+  }
+  const auto& triangleAreas = this->TriangleAreas();
+  const auto& lengths = this->EdgeLengths();
+  const std::vector<double>* cots =
+    dualType == vtkDECComplex::Circumcentric ? &this->CornerCotangents() : nullptr;
+  const std::vector<double>* centers =
+    dualType == vtkDECComplex::Incentric ? &this->TriangleDualPoints(dualType) : nullptr;
+  // Per-corner areas in parallel, then a serial scatter (no atomics needed).
+  std::vector<double> corner(3 * this->Triangles.size());
+  vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const auto& tri = this->Triangles[t];
+      const auto& te = this->TriangleEdges[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        double value;
+        if (cots)
+        {
+          // Voronoi area: edges (k,k1) and (k,k2) are opposite corners k2 and k1.
+          const double l2 = lengths[te[k2]], l1 = lengths[te[k1]];
+          value = (l2 * l2 * (*cots)[3 * t + k2] + l1 * l1 * (*cots)[3 * t + k1]) / 8.0;
+        }
+        else if (centers)
+        {
+          const double* v = this->Point(tri[k]);
+          const double* c = centers->data() + 3 * t;
+          double m1[3], m2[3];
+          for (int i = 0; i < 3; ++i)
+          {
+            m1[i] = 0.5 * (v[i] + this->Point(tri[k1])[i]);
+            m2[i] = 0.5 * (v[i] + this->Point(tri[k2])[i]);
+          }
+          value = this->TriangleArea(v, m1, c) + this->TriangleArea(v, c, m2);
+        }
+        else
+        {
+          value = triangleAreas[t] / 3.0;
+        }
+        corner[3 * t + k] = value;
+      }
+    }
+  });
+  areas.assign(this->NumberOfVertices, 0.0);
+  for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      areas[this->Triangles[t][k]] += corner[3 * t + k];
+    }
+  }
+  return areas;
+}
+
+const std::vector<double>& vtkDECComplexPrivate::VertexMixedAreas()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  auto& areas = this->MixedAreasCache;
+  if (areas.size() == static_cast<std::size_t>(this->NumberOfVertices))
+  {
+    return areas;
+  }
+  const auto& triangleAreas = this->TriangleAreas();
+  const auto& lengths = this->EdgeLengths();
+  const auto& cots = this->CornerCotangents();
+  areas.assign(this->NumberOfVertices, 0.0);
+  for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+  {
+    const auto& tri = this->Triangles[t];
+    const auto& te = this->TriangleEdges[t];
+    const bool obtuse = cots[3 * t] < 0 || cots[3 * t + 1] < 0 || cots[3 * t + 2] < 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      double value;
+      if (!obtuse)
+      {
+        const double l2 = lengths[te[k2]], l1 = lengths[te[k1]];
+        value = (l2 * l2 * cots[3 * t + k2] + l1 * l1 * cots[3 * t + k1]) / 8.0;
+      }
+      else
+      {
+        value = triangleAreas[t] * (cots[3 * t + k] < 0 ? 0.5 : 0.25);
+      }
+      areas[tri[k]] += value;
+    }
+  }
+  return areas;
+}
+
+vtkDECComplexPrivate::Vector vtkDECComplexPrivate::Star0(int dualType)
+{
+  const auto& areas = this->VertexDualAreas(dualType);
+  return Eigen::Map<const Vector>(areas.data(), static_cast<Eigen::Index>(areas.size()));
+}
+
+vtkDECComplexPrivate::Vector vtkDECComplexPrivate::Star1(int dualType)
+{
+  const auto& dual = this->EdgeDualLengths(dualType);
+  const auto& primal = this->EdgeLengths();
+  Vector star(static_cast<Eigen::Index>(dual.size()));
+  for (std::size_t e = 0; e < dual.size(); ++e)
+  {
+    star[e] = dual[e] / primal[e];
+  }
+  return star;
+}
+
+vtkDECComplexPrivate::Vector vtkDECComplexPrivate::Star2()
+{
+  const auto& areas = this->TriangleAreas();
+  Vector star(static_cast<Eigen::Index>(areas.size()));
+  for (std::size_t t = 0; t < areas.size(); ++t)
+  {
+    star[t] = 1.0 / areas[t];
+  }
+  return star;
+}
+
+const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D0()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (!this->D0Cache)
+  {
+    std::vector<Triplet> triplets;
+    triplets.reserve(2 * this->Edges.size());
+    for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+    {
+      triplets.emplace_back(static_cast<int>(e), static_cast<int>(this->Edges[e][0]), -1.0);
+      triplets.emplace_back(static_cast<int>(e), static_cast<int>(this->Edges[e][1]), 1.0);
+    }
+    this->D0Cache.reset(new SparseMatrix(this->NumberOfEdges(), this->NumberOfVertices));
+    this->D0Cache->setFromTriplets(triplets.begin(), triplets.end());
+  }
+  return *this->D0Cache;
+}
+
+const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D1()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (!this->D1Cache)
+  {
+    std::vector<Triplet> triplets;
+    triplets.reserve(3 * this->Triangles.size());
+    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        triplets.emplace_back(static_cast<int>(t), static_cast<int>(this->TriangleEdges[t][k]),
+          static_cast<double>(this->TriangleEdgeSigns[t][k]));
+      }
+    }
+    this->D1Cache.reset(new SparseMatrix(this->NumberOfTriangles(), this->NumberOfEdges()));
+    this->D1Cache->setFromTriplets(triplets.begin(), triplets.end());
+  }
+  return *this->D1Cache;
+}
+
+vtkDECComplexPrivate::SparseMatrix vtkDECComplexPrivate::Stiffness(const Vector& w) const
+{
+  std::vector<Triplet> triplets;
+  triplets.reserve(4 * this->Edges.size());
+  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  {
+    const int i = static_cast<int>(this->Edges[e][0]);
+    const int j = static_cast<int>(this->Edges[e][1]);
+    triplets.emplace_back(i, i, w[e]);
+    triplets.emplace_back(j, j, w[e]);
+    triplets.emplace_back(i, j, -w[e]);
+    triplets.emplace_back(j, i, -w[e]);
+  }
+  SparseMatrix k(this->NumberOfVertices, this->NumberOfVertices);
+  k.setFromTriplets(triplets.begin(), triplets.end());
+  return k;
+}
+
+//------------------------------------------------------------------------------
+// Shared cache of complexes, keyed on the identity and modification time of
+// the mesh's points and polys and on a fingerprint of their contents.
+//------------------------------------------------------------------------------
+namespace
+{
+/// Mixes 64-bit words into four independent lanes (the xxHash64 round), so a
+/// fingerprint of a large array runs at memory speed.
+class Fingerprinter
+{
+public:
+  void Add(std::uint64_t word)
+  {
+    std::uint64_t& lane = this->Lanes[this->Next];
+    lane = Rotate(lane + word * Prime2, 31) * Prime1;
+    this->Next = (this->Next + 1) & 3;
+    ++this->Count;
+  }
+  void AddBytes(const unsigned char* bytes, std::size_t size)
+  {
+    std::size_t i = 0;
+    for (; i + 8 <= size; i += 8)
+    {
+      std::uint64_t word;
+      std::memcpy(&word, bytes + i, 8);
+      this->Add(word);
+    }
+    std::uint64_t tail = 0;
+    if (size > i)
+    {
+      std::memcpy(&tail, bytes + i, size - i);
+    }
+    this->Add(tail ^ (static_cast<std::uint64_t>(size) << 56));
+  }
+  /// Values of any array: its bytes when contiguous, its tuples otherwise.
+  void AddArray(vtkDataArray* array)
+  {
+    if (!array)
+    {
+      this->Add(0);
+      return;
+    }
+    const vtkIdType values = array->GetNumberOfValues();
+    this->Add(static_cast<std::uint64_t>(array->GetDataType()));
+    this->Add(static_cast<std::uint64_t>(values));
+    if (array->HasStandardMemoryLayout())
+    {
+      this->AddBytes(static_cast<const unsigned char*>(array->GetVoidPointer(0)),
+        static_cast<std::size_t>(values) * static_cast<std::size_t>(array->GetDataTypeSize()));
+      return;
+    }
+    std::vector<double> tuple(static_cast<std::size_t>(std::max(array->GetNumberOfComponents(), 1)));
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      array->GetTuple(i, tuple.data());
+      this->AddBytes(reinterpret_cast<const unsigned char*>(tuple.data()), 8 * tuple.size());
+    }
+  }
+  std::uint64_t Value() const
+  {
+    std::uint64_t h = this->Count * Prime1;
+    for (int k = 0; k < 4; ++k)
+    {
+      h = Rotate(h ^ (Rotate(this->Lanes[k] * Prime2, 31) * Prime1), 27) * Prime1 + Prime2;
+    }
+    return h ^ (h >> 33);
+  }
+
+private:
+  static constexpr std::uint64_t Prime1 = 0x9E3779B185EBCA87ULL;
+  static constexpr std::uint64_t Prime2 = 0xC2B2AE3D27D4EB4FULL;
+  static std::uint64_t Rotate(std::uint64_t x, int r) { return (x << r) | (x >> (64 - r)); }
+  std::uint64_t Lanes[4] = { Prime1 + Prime2, Prime2, 0, 0 - Prime1 };
+  int Next = 0;
+  std::uint64_t Count = 0;
+};
+
+/// What the complex of `mesh` is built from: coordinates and cells. Catches
+/// in-place edits that a user announced only with the data set's Modified()
+/// (vtkPoints::SetPoint and writes into the arrays do not touch the MTimes of
+/// the points or the cells).
+std::uint64_t MeshFingerprint(vtkPolyData* mesh)
+{
+  Fingerprinter fingerprint;
+  vtkPoints* points = mesh->GetPoints();
+  fingerprint.AddArray(points ? points->GetData() : nullptr);
+  vtkCellArray* polys = mesh->GetPolys();
+  fingerprint.AddArray(polys ? polys->GetOffsetsArray() : nullptr);
+  fingerprint.AddArray(polys ? polys->GetConnectivityArray() : nullptr);
+  fingerprint.Add(static_cast<std::uint64_t>(mesh->GetNumberOfVerts()));
+  fingerprint.Add(static_cast<std::uint64_t>(mesh->GetNumberOfLines()));
+  return fingerprint.Value();
+}
+
+struct CacheEntry
+{
+  vtkWeakPointer<vtkPoints> Points;
+  vtkWeakPointer<vtkCellArray> Polys;
+  vtkMTimeType PointsTime = 0;
+  vtkMTimeType PolysTime = 0;
+  vtkIdType CellOffset = 0;
+  std::uint64_t Fingerprint = 0;
+  vtkSmartPointer<vtkDECComplex> Complex;
+};
+constexpr std::size_t MaximumCachedComplexes = 4;
+std::mutex CacheMutex;
+std::vector<CacheEntry>& Cache()
+{
+  static std::vector<CacheEntry> cache;
+  return cache;
+}
+}
+
+vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::string& error)
+{
+  if (!mesh)
+  {
+    error = "no input mesh";
+    return nullptr;
+  }
+  vtkPoints* points = mesh->GetPoints();
+  vtkCellArray* polys = mesh->GetPolys();
+  const vtkMTimeType pointsTime = points ? points->GetMTime() : 0;
+  const vtkMTimeType polysTime = polys ? polys->GetMTime() : 0;
+  const vtkIdType offset = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  const std::uint64_t fingerprint = MeshFingerprint(mesh);
+  std::lock_guard<std::mutex> lock(CacheMutex);
+  auto& cache = Cache();
+  cache.erase(std::remove_if(cache.begin(), cache.end(),
+                [](const CacheEntry& entry) { return !entry.Points || !entry.Polys; }),
+    cache.end());
+  if (points && polys && mesh->GetNumberOfStrips() == 0)
+  {
+    for (std::size_t i = 0; i < cache.size(); ++i)
+    {
+      const CacheEntry& entry = cache[i];
+      if (entry.Points == points && entry.Polys == polys)
+      {
+        if (entry.PointsTime == pointsTime && entry.PolysTime == polysTime &&
+          entry.CellOffset == offset && entry.Fingerprint == fingerprint)
+        {
+          CacheEntry hit = entry;
+          cache.erase(cache.begin() + i);
+          cache.push_back(hit); // most recently used last
+          return hit.Complex;
+        }
+        cache.erase(cache.begin() + i); // the same objects, edited: stale
+        break;
+      }
+    }
+  }
+  auto complex = vtkSmartPointer<vtkDECComplex>::New();
+  if (!complex->Build(mesh))
+  {
+    error = complex->GetErrorMessage();
+    return nullptr;
+  }
+  if (points && polys)
+  {
+    if (cache.size() >= MaximumCachedComplexes)
+    {
+      cache.erase(cache.begin());
+    }
+    cache.push_back({ points, polys, pointsTime, polysTime, offset, fingerprint, complex });
+  }
+  return complex;
+}
+
+vtkDECComplex* vtkDECComplex::GetSharedComplex(vtkPolyData* mesh)
+{
+  if (!mesh || !mesh->GetPoints() || !mesh->GetPolys())
+  {
+    return nullptr; // not cacheable: nothing would keep the complex alive
+  }
+  std::string error;
+  vtkSmartPointer<vtkDECComplex> complex = vtkDECComplex::Acquire(mesh, error);
+  // The cache keeps a reference, so the raw pointer stays valid while cached.
+  return complex;
+}
+
+void vtkDECComplex::ClearCache()
+{
+  std::lock_guard<std::mutex> lock(CacheMutex);
+  Cache().clear();
+}
+
+//------------------------------------------------------------------------------
+// vtkDECComplex
+//------------------------------------------------------------------------------
+vtkDECComplex::vtkDECComplex()
+  : Private(new vtkDECComplexPrivate)
+{
+}
+
+vtkDECComplex::~vtkDECComplex() = default;
+
+bool vtkDECComplex::Build(vtkPolyData* mesh)
+{
+  this->ErrorMessage.clear();
+  const bool ok = this->Private->Build(mesh, this->ErrorMessage);
+  this->Modified();
+  return ok;
+}
+
+vtkIdType vtkDECComplex::GetNumberOfVertices()
+{
+  return this->Private->NumberOfVertices;
+}
+vtkIdType vtkDECComplex::GetNumberOfEdges()
+{
+  return this->Private->NumberOfEdges();
+}
+vtkIdType vtkDECComplex::GetNumberOfTriangles()
+{
+  return this->Private->NumberOfTriangles();
+}
+vtkIdType vtkDECComplex::GetNumberOfReferencedVertices()
+{
+  return this->Private->NumberOfReferencedVertices;
+}
+vtkIdType vtkDECComplex::GetNumberOfIsolatedVertices()
+{
+  return this->Private->NumberOfVertices - this->Private->NumberOfReferencedVertices;
+}
+vtkIdType vtkDECComplex::GetNumberOfBoundaryEdges()
+{
+  return this->Private->NumberOfBoundaryEdges;
+}
+vtkIdType vtkDECComplex::GetNumberOfNonManifoldEdges()
+{
+  return this->Private->NumberOfNonManifoldEdges;
+}
+vtkIdType vtkDECComplex::GetNumberOfDegenerateTriangles()
+{
+  return this->Private->NumberOfDegenerateTriangles();
+}
+vtkIdType vtkDECComplex::GetFirstDegenerateTriangle()
+{
+  return this->Private->FirstDegenerateTriangle();
+}
+vtkIdType vtkDECComplex::GetFirstNonManifoldEdge()
+{
+  return this->Private->FirstNonManifoldEdge;
+}
+vtkIdType vtkDECComplex::GetTriangleCellOffset()
+{
+  return this->Private->CellOffset;
+}
+vtkIdType vtkDECComplex::GetEulerCharacteristic()
+{
+  return this->Private->NumberOfReferencedVertices - this->Private->NumberOfEdges() +
+    this->Private->NumberOfTriangles();
+}
+vtkIdType vtkDECComplex::GetNumberOfBoundaryLoops()
+{
+  return this->Private->NumberOfBoundaryLoops();
+}
+bool vtkDECComplex::IsBoundaryVertex(vtkIdType v)
+{
+  return v >= 0 && v < this->Private->NumberOfVertices && this->Private->VertexIsBoundary[v];
+}
+
+void vtkDECComplex::GetEdges(vtkIdTypeArray* edges)
+{
+  if (!edges)
+  {
+    return;
+  }
+  edges->SetNumberOfComponents(2);
+  edges->SetNumberOfTuples(this->Private->NumberOfEdges());
+  vtkIdType* out = edges->GetPointer(0);
+  for (const auto& e : this->Private->Edges)
+  {
+    *out++ = e[0];
+    *out++ = e[1];
+  }
+}
+
+vtkSmartPointer<vtkIdTypeArray> vtkDECComplex::NewEdgesArray()
+{
+  auto edges = vtkSmartPointer<vtkIdTypeArray>::New();
+  edges->SetName(vtkDECComplex::EdgesArrayName());
+  this->GetEdges(edges);
+  return edges;
+}
+
+vtkIdType vtkDECComplex::GetOperatorRows(int op)
+{
+  switch (op)
+  {
+    case D0:
+    case Star1:
+      return this->GetNumberOfEdges();
+    case D1:
+    case Star2:
+      return this->GetNumberOfTriangles();
+    default:
+      return this->GetNumberOfVertices();
+  }
+}
+
+vtkIdType vtkDECComplex::GetOperatorColumns(int op)
+{
+  switch (op)
+  {
+    case D0:
+      return this->GetNumberOfVertices();
+    case D1:
+    case Star1:
+      return this->GetNumberOfEdges();
+    case Star2:
+      return this->GetNumberOfTriangles();
+    default:
+      return this->GetNumberOfVertices();
+  }
+}
+
+bool vtkDECComplex::GetOperator(
+  int op, int dualType, vtkIdTypeArray* rows, vtkIdTypeArray* cols, vtkDoubleArray* values)
+{
+  if (!rows || !cols || !values || op < D0 || op > MixedMass)
+  {
+    vtkErrorMacro("GetOperator: unknown operator " << op << " or null output arrays");
+    return false;
+  }
+  if (dualType < Barycentric || dualType > Incentric)
+  {
+    vtkErrorMacro("GetOperator: unknown dual type " << dualType);
+    return false;
+  }
+  auto& p = *this->Private;
+  if (op != D0 && op != D1 && !this->IsMetricValid())
+  {
+    vtkErrorMacro("GetOperator: triangle " << this->GetFirstDegenerateTriangle()
+                                           << " has zero area; the mesh has no metric");
+    return false;
+  }
+  vtkDECComplexPrivate::SparseMatrix matrix;
+  auto diagonal = [](const vtkDECComplexPrivate::Vector& d) {
+    vtkDECComplexPrivate::SparseMatrix m(d.size(), d.size());
+    std::vector<vtkDECComplexPrivate::Triplet> triplets;
+    triplets.reserve(d.size());
+    for (Eigen::Index i = 0; i < d.size(); ++i)
+    {
+      triplets.emplace_back(static_cast<int>(i), static_cast<int>(i), d[i]);
+    }
+    m.setFromTriplets(triplets.begin(), triplets.end());
+    return m;
+  };
+  switch (op)
+  {
+    case D0:
+      matrix = p.D0();
+      break;
+    case D1:
+      matrix = p.D1();
+      break;
+    case Star0:
+    case Mass:
+      matrix = diagonal(p.Star0(dualType));
+      break;
+    case Star1:
+      matrix = diagonal(p.Star1(dualType));
+      break;
+    case Star2:
+      matrix = diagonal(p.Star2());
+      break;
+    case Laplacian:
+      matrix = -p.Stiffness(p.Star1(dualType));
+      break;
+    case MixedMass:
+    {
+      const auto& mixed = p.VertexMixedAreas();
+      matrix = diagonal(
+        Eigen::Map<const vtkDECComplexPrivate::Vector>(mixed.data(), mixed.size()));
+      break;
+    }
+    default:
+      return false;
+  }
+  const vtkIdType nnz = matrix.nonZeros();
+  rows->SetNumberOfValues(nnz);
+  cols->SetNumberOfValues(nnz);
+  values->SetNumberOfValues(nnz);
+  vtkIdType n = 0;
+  for (int c = 0; c < matrix.outerSize(); ++c)
+  {
+    for (vtkDECComplexPrivate::SparseMatrix::InnerIterator it(matrix, c); it; ++it, ++n)
+    {
+      rows->SetValue(n, it.row());
+      cols->SetValue(n, it.col());
+      values->SetValue(n, it.value());
+    }
+  }
+  return true;
+}
+
+void vtkDECComplex::MarkForm(vtkDataArray* array, int degree, bool dual)
+{
+  if (array)
+  {
+    array->GetInformation()->Set(vtkDECComplex::FORM_DEGREE(), degree);
+    array->GetInformation()->Set(vtkDECComplex::FORM_IS_DUAL(), dual ? 1 : 0);
+  }
+}
+
+const char* vtkDECComplex::GetDualTypeName(int dualType)
+{
+  switch (dualType)
+  {
+    case Barycentric:
+      return "Barycentric";
+    case Circumcentric:
+      return "Circumcentric";
+    case Incentric:
+      return "Incentric";
+    default:
+      return "Unknown";
+  }
+}
+
+void vtkDECComplex::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfVertices: " << this->GetNumberOfVertices() << "\n";
+  os << indent << "NumberOfEdges: " << this->GetNumberOfEdges() << "\n";
+  os << indent << "NumberOfTriangles: " << this->GetNumberOfTriangles() << "\n";
+  os << indent << "NumberOfBoundaryEdges: " << this->GetNumberOfBoundaryEdges() << "\n";
+  os << indent << "ErrorMessage: " << this->ErrorMessage << "\n";
+}

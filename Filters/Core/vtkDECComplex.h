@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDECComplex
+ * @brief   the simplicial complex of a triangle mesh with its dual geometry and DEC operators
+ *
+ * vtkDECComplex is the single core object that every DEC filter asks for what it
+ * needs. It is not a filter. Build() reads the triangles of a vtkPolyData once;
+ * everything else (edge lengths, areas, cotangents, dual vertices, dual edge
+ * lengths, dual areas, Hodge stars, exterior derivatives, Laplacians) is
+ * computed on first request and cached. Acquire() shares one complex between
+ * all filters of a pipeline: outputs are shallow copies of their input, so the
+ * vtkPoints and polygon vtkCellArray objects, and hence the complex, are the same
+ * all the way down the chain. A cached complex is reused only while those
+ * objects, their modification times and a 64-bit fingerprint of their contents
+ * (coordinates, offsets and connectivity) are unchanged, so coordinates or
+ * cells edited in place (vtkPoints::SetPoint, writes into the arrays through
+ * numpy) are seen as soon as the pipeline re-executes (the data set's
+ * Modified()); the fingerprint costs one pass over the arrays per request
+ * (8 ms at 327k triangles, 3 % of a build).
+ *
+ * Building is O(V + E + F) in memory and O(F log F) in time (one sort of the
+ * 3F half-edges); there is no per-element search.
+ *
+ * Conventions (the contract; the README states the same):
+ * - Vertices are the input points (ids unchanged). Points that no triangle
+ *   uses are "isolated": they are not part of the complex (excluded from V in
+ *   the Euler characteristic, zero dual area, zero rows in every operator).
+ * - Triangles are the input polys, in order; triangle t is cell
+ *   GetTriangleCellOffset() + t of the polydata (verts and lines come first in
+ *   vtkPolyData cell order and are ignored). Each triangle (a, b, c) is oriented
+ *   by its vertex order.
+ * - Edges: every undirected edge once as (i, j) with i < j, oriented i -> j,
+ *   sorted lexicographically. This table is published as the 2-component
+ *   field-data array "DECEdges" (see EdgesArrayName()).
+ * - Boundary operators: boundary1 (V x E) maps edge (i, j) to j - i;
+ *   boundary2 (E x F) maps triangle (a, b, c) to [a,b] + [b,c] + [c,a] with the
+ *   sign +1 where the canonical edge orientation agrees with the triangle's.
+ *   Exterior derivatives are their transposes: d0 = boundary1^T (E x V),
+ *   d1 = boundary2^T (F x E), so d1 d0 = 0 exactly (integer arithmetic).
+ * - Dual complex: the dual vertex of a triangle is its barycenter,
+ *   circumcenter or incenter (DualType). The dual edge of edge e is the
+ *   polyline center(t1) -> midpoint(e) -> center(t2) (one half at a boundary
+ *   edge). Its length is the sum of the two half lengths; for Circumcentric
+ *   each half is signed, (|e|/2) cot(opposite angle), negative where the
+ *   circumcenter lies across the edge, so |*e|/|e| = (cot a + cot b)/2 exactly.
+ *   The dual cell of vertex v is the union over its triangles of the quad
+ *   (v, midpoint, center, midpoint); its area is *0's diagonal (signed Voronoi
+ *   area for Circumcentric, one third of each triangle for Barycentric).
+ * - Hodge stars are diagonal: *0 = dual area, *1 = |*e| / |e|, *2 = 1 / area.
+ * - Laplacian: GetOperator(Laplacian) is the weak cotan Laplacian with the
+ *   analyst's sign, L = -d0^T *1 d0 (negative semi-definite, symmetric,
+ *   L 1 = 0). The pointwise Laplace-Beltrami operator is M^-1 L with a lumped
+ *   mass M; for u = z on the unit sphere it tends to -2 z.
+ * - Form storage on vtkPolyData: primal 0-forms are point data, primal 1-forms
+ *   are field-data arrays with E tuples in DECEdges order, primal 2-forms are
+ *   cell data of the triangles. A dual form is stored on the primal element it
+ *   is dual to: dual 0-form on triangles (cell data), dual 1-form on edges
+ *   (field data, E tuples), dual 2-form on vertices (point data). Every array a
+ *   DEC filter writes carries the information keys FORM_DEGREE() (0, 1 or 2)
+ *   and FORM_IS_DUAL() (0 or 1).
+ *
+ * @warning Non-manifold edges (more than two triangles) are accepted: every
+ * local operator is the sum over incident triangles, which is well defined.
+ * Degenerate (zero-area) triangles have no metric: IsMetricValid() is false and
+ * the metric-dependent filters refuse the mesh, naming the first one.
+ *
+ * @sa vtkDECLaplacian vtkDECHodgeStar vtkDECExteriorDerivative
+ */
+
+#ifndef vtkDECComplex_h
+#define vtkDECComplex_h
+
+#include "DECCoreModule.h" // For export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // For Acquire
+
+#include <memory> // For std::unique_ptr
+#include <string> // For error text
+
+class vtkDataArray;
+class vtkDoubleArray;
+class vtkIdTypeArray;
+class vtkInformationIntegerKey;
+class vtkPolyData;
+class vtkDECComplexPrivate;
+
+class DECCORE_EXPORT vtkDECComplex : public vtkObject
+{
+public:
+  static vtkDECComplex* New();
+  vtkTypeMacro(vtkDECComplex, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Where dual vertices sit in each triangle.
+  enum DualTypes
+  {
+    Barycentric = 0,
+    Circumcentric = 1,
+    Incentric = 2
+  };
+
+  /// Operators GetOperator() can return.
+  enum Operators
+  {
+    D0 = 0,        ///< E x V exterior derivative on 0-forms
+    D1 = 1,        ///< F x E exterior derivative on 1-forms
+    Star0 = 2,     ///< V x V diagonal, dual areas
+    Star1 = 3,     ///< E x E diagonal, dual/primal edge length ratio
+    Star2 = 4,     ///< F x F diagonal, 1 / triangle area
+    Laplacian = 5, ///< V x V, -d0^T *1 d0 (weak, analyst's sign)
+    Mass = 6,      ///< V x V diagonal lumped mass (same as Star0 for the dual type)
+    MixedMass = 7  ///< V x V diagonal Voronoi area clamped on obtuse triangles (Meyer 2003)
+  };
+
+  /**
+   * Build the complex from the triangles of a mesh. Returns false (and keeps
+   * the reason in GetErrorMessage()) when a poly is not a triangle, the mesh has
+   * triangle strips, a triangle uses a point id out of range, or a point is NaN/Inf.
+   */
+  bool Build(vtkPolyData* mesh);
+
+#ifndef __VTK_WRAP__
+  /**
+   * A complex for this mesh, shared with every other filter that asked for the
+   * same points and polys objects, unchanged since (same MTimes, same contents). Builds it if needed. Returns
+   * nullptr and fills `error` when Build() fails.
+   */
+  static vtkSmartPointer<vtkDECComplex> Acquire(vtkPolyData* mesh, std::string& error);
+#endif
+
+  /// Shared complex for Python users; nullptr when the mesh is not valid.
+  static vtkDECComplex* GetSharedComplex(vtkPolyData* mesh);
+
+  /// Forget every cached complex (tests and memory-conscious callers).
+  static void ClearCache();
+
+  /// The reason the last Build() failed, "" after success.
+  const char* GetErrorMessage() { return this->ErrorMessage.c_str(); }
+
+  ///@{
+  /// Counts. V is the number of input points (including isolated ones).
+  vtkIdType GetNumberOfVertices();
+  vtkIdType GetNumberOfEdges();
+  vtkIdType GetNumberOfTriangles();
+  vtkIdType GetNumberOfReferencedVertices();
+  vtkIdType GetNumberOfIsolatedVertices();
+  vtkIdType GetNumberOfBoundaryEdges();
+  vtkIdType GetNumberOfNonManifoldEdges();
+  vtkIdType GetNumberOfDegenerateTriangles();
+  ///@}
+
+  /// First triangle with zero area (-1 if none); first non-manifold edge (-1).
+  vtkIdType GetFirstDegenerateTriangle();
+  vtkIdType GetFirstNonManifoldEdge();
+
+  /// True when every triangle has a positive area (a metric exists).
+  bool IsMetricValid() { return this->GetNumberOfDegenerateTriangles() == 0; }
+
+  /// Cell id of triangle 0 in the polydata (number of verts plus lines).
+  vtkIdType GetTriangleCellOffset();
+
+  /// V - E + F over the referenced vertices, the edges and the triangles.
+  vtkIdType GetEulerCharacteristic();
+
+  /// Number of closed loops formed by boundary edges.
+  vtkIdType GetNumberOfBoundaryLoops();
+
+  /// The edge table (E tuples, 2 components, i < j, sorted).
+  void GetEdges(vtkIdTypeArray* edges);
+
+  /// A new "DECEdges" array for field data.
+  vtkSmartPointer<vtkIdTypeArray> NewEdgesArray();
+
+  /// Per vertex: 1 where the vertex lies on a boundary edge.
+  bool IsBoundaryVertex(vtkIdType v);
+
+  /**
+   * An operator as COO triplets (rows, cols, values; duplicates already summed).
+   * dualType selects the dual for stars, Laplacian and Mass. Returns false for an
+   * unknown operator or a metric operator on a mesh without metric.
+   */
+  bool GetOperator(int op, int dualType, vtkIdTypeArray* rows, vtkIdTypeArray* cols,
+    vtkDoubleArray* values);
+
+  /// Number of rows/columns of an operator.
+  vtkIdType GetOperatorRows(int op);
+  vtkIdType GetOperatorColumns(int op);
+
+  /// The name of the edge-table field array: "DECEdges".
+  static const char* EdgesArrayName() { return "DECEdges"; }
+
+  ///@{
+  /// Information keys on every array a DEC filter writes.
+  static vtkInformationIntegerKey* FORM_DEGREE();
+  static vtkInformationIntegerKey* FORM_IS_DUAL();
+  ///@}
+
+  /// Mark an array as a k-form (primal or dual).
+  static void MarkForm(vtkDataArray* array, int degree, bool dual);
+
+  /// Human-readable name of a dual type ("Barycentric", ...).
+  static const char* GetDualTypeName(int dualType);
+
+#ifndef __VTK_WRAP__
+  /// The C++ core with Eigen types, for the filters of this module.
+  vtkDECComplexPrivate& GetPrivate() { return *this->Private; }
+#endif
+
+protected:
+  vtkDECComplex();
+  ~vtkDECComplex() override;
+
+  std::unique_ptr<vtkDECComplexPrivate> Private;
+  std::string ErrorMessage;
+
+private:
+  vtkDECComplex(const vtkDECComplex&) = delete;
+  void operator=(const vtkDECComplex&) = delete;
+};
+
+#endif

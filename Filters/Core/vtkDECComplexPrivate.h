@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDECComplexPrivate
+ * @brief   C++ core of vtkDECComplex: tables, lazily cached geometry, Eigen operators
+ *
+ * Private to the DEC::Filters module (not wrapped). Every quantity is computed
+ * on first request and cached; each accessor asks for what it depends on.
+ * Element-first plural names follow geometry-central (EdgeLengths,
+ * VertexDualAreas). Conventions are those of vtkDECComplex.h.
+ */
+
+#ifndef vtkDECComplexPrivate_h
+#define vtkDECComplexPrivate_h
+
+#include "DECCoreModule.h" // For export macro
+
+#include "vtkType.h"
+
+#include <Eigen/Sparse>
+
+#include <array>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+class vtkDECIntrinsicTriangulation;
+
+class DECCORE_EXPORT vtkDECComplexPrivate
+{
+public:
+  using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  using Vector = Eigen::VectorXd;
+  using Triplet = Eigen::Triplet<double, int>;
+
+  /// Read triangles and points; false with `error` set on invalid input.
+  bool Build(vtkPolyData* mesh, std::string& error);
+  /// Forget everything (an empty complex).
+  void Reset();
+
+  // ---- topology (filled by Build) -------------------------------------
+  vtkIdType NumberOfVertices = 0;
+  vtkIdType CellOffset = 0; ///< cell id of triangle 0 (verts + lines)
+  std::vector<std::array<vtkIdType, 3>> Triangles;
+  std::vector<std::array<vtkIdType, 2>> Edges;         ///< (i < j), sorted
+  std::vector<std::array<vtkIdType, 3>> TriangleEdges; ///< edge k is opposite corner k
+  std::vector<std::array<signed char, 3>> TriangleEdgeSigns;
+  std::vector<vtkIdType> EdgeTriangleOffsets{ 0 }; ///< CSR: triangles of edge e
+  std::vector<vtkIdType> EdgeTriangles;       ///< triangle ids
+  std::vector<double> Points;                 ///< 3V coordinates
+  std::vector<unsigned char> VertexIsReferenced;
+  std::vector<unsigned char> VertexIsBoundary;
+  vtkIdType NumberOfReferencedVertices = 0;
+  vtkIdType NumberOfBoundaryEdges = 0;
+  vtkIdType NumberOfNonManifoldEdges = 0;
+  vtkIdType FirstNonManifoldEdge = -1;
+
+  vtkIdType NumberOfEdges() const { return static_cast<vtkIdType>(this->Edges.size()); }
+  vtkIdType NumberOfTriangles() const { return static_cast<vtkIdType>(this->Triangles.size()); }
+  vtkIdType EdgeDegree(vtkIdType e) const
+  {
+    return this->EdgeTriangleOffsets[e + 1] - this->EdgeTriangleOffsets[e];
+  }
+  const double* Point(vtkIdType v) const { return this->Points.data() + 3 * v; }
+
+  /**
+   * The mesh scale: a power of two within a factor 2 of the largest extent of
+   * the points' bounding box (1 for an empty or one-point mesh), and its
+   * inverse. Metric quantities are computed from coordinate differences
+   * divided by it (exact, a power of two), so no square, cross product or
+   * product of lengths under- or overflows at any scale, and the results are
+   * the same, bit for bit, as at unit scale, multiplied by the right power of
+   * the scale. See UnitDifference().
+   */
+  double LengthScale = 1.0;
+  double InverseLengthScale = 1.0;
+
+  /// (b - a) / LengthScale for two points given by their coordinates (exact).
+  void UnitDifference(const double* a, const double* b, double r[3]) const
+  {
+    r[0] = (b[0] - a[0]) * this->InverseLengthScale;
+    r[1] = (b[1] - a[1]) * this->InverseLengthScale;
+    r[2] = (b[2] - a[2]) * this->InverseLengthScale;
+  }
+  /// Distance between two positions, computed at unit scale (no overflow).
+  double Distance(const double* a, const double* b) const;
+  /// Area of the triangle (a, b, c) of positions, computed at unit scale.
+  double TriangleArea(const double* a, const double* b, const double* c) const;
+
+  /// Number of boundary loops (components of the boundary-edge graph).
+  vtkIdType NumberOfBoundaryLoops();
+
+  /**
+   * Connected component of each vertex, connected through edges (so a bow-tie
+   * vertex joins its pieces), numbered 0, 1, ... in the order of their smallest
+   * vertex id; -1 for isolated points. Union-find, near-linear.
+   */
+  const std::vector<vtkIdType>& VertexComponents();
+  /// Number of connected components (isolated points are not components).
+  vtkIdType NumberOfComponents();
+
+  /// What makes a mesh less than a clean oriented 2-manifold (one lazy pass).
+  struct Defects
+  {
+    vtkIdType NonManifoldVertices = 0; ///< bow ties: more than one fan of triangles
+    vtkIdType FirstNonManifoldVertex = -1;
+    vtkIdType OrientationConflicts = 0; ///< edges two triangles cross the same way
+    vtkIdType FirstOrientationConflict = -1;
+    vtkIdType NonOrientableComponents = 0; ///< no choice of orientation is consistent
+    vtkIdType FirstNonOrientableTriangle = -1;
+    vtkIdType DuplicateTriangles = 0; ///< same vertex set as another triangle
+    vtkIdType FirstDuplicateTriangle = -1;
+    std::vector<unsigned char> VertexIsNonManifold;
+    std::vector<unsigned char> EdgeHasOrientationConflict;
+    std::vector<unsigned char> ComponentIsOrientable; ///< by VertexComponents() id
+  };
+  const Defects& MeshDefects();
+
+  // ---- geometry (lazy) ------------------------------------------------
+  const std::vector<double>& EdgeLengths();
+  const std::vector<double>& TriangleAreas();
+  /// Interior angle at corner k of triangle t: index 3t + k.
+  const std::vector<double>& CornerAngles();
+  /// Cotangent of the angle at corner k (opposite edge k): index 3t + k.
+  const std::vector<double>& CornerCotangents();
+  /**
+   * Angle defect of each vertex: 2 pi - sum of its angles - (pi/2) sum over its
+   * edges of (2 - triangles at the edge), i.e. 2 pi - sum at interior vertices
+   * and pi - sum at ordinary boundary vertices; its sum is exactly 2 pi chi on
+   * every triangle mesh. 0 at isolated points.
+   */
+  const std::vector<double>& VertexAngleDefects();
+  /**
+   * The intrinsic Delaunay triangulation of the mesh (vtkDECIntrinsicTriangulation.h),
+   * flipped once on first request and shared by every filter that asks
+   * (Laplacian, heat, Poisson, geodesics).
+   */
+  std::shared_ptr<const vtkDECIntrinsicTriangulation> IntrinsicDelaunayTriangulation();
+  /// Triangles whose area is zero relative to their longest edge.
+  vtkIdType NumberOfDegenerateTriangles();
+  vtkIdType FirstDegenerateTriangle();
+  /// Per triangle: 1 where NumberOfDegenerateTriangles() counts it (zero area).
+  const std::vector<unsigned char>& TriangleIsDegenerate();
+
+  /// 3F coordinates of the dual vertex of each triangle.
+  const std::vector<double>& TriangleDualPoints(int dualType);
+  /// Length of the dual edge (signed for Circumcentric).
+  const std::vector<double>& EdgeDualLengths(int dualType);
+  /// Area of the dual cell of each vertex (signed for Circumcentric).
+  const std::vector<double>& VertexDualAreas(int dualType);
+  /// Meyer et al. 2003 mixed area: Voronoi, clamped on obtuse triangles.
+  const std::vector<double>& VertexMixedAreas();
+
+  /// Diagonals of the Hodge stars.
+  Vector Star0(int dualType);
+  Vector Star1(int dualType);
+  Vector Star2();
+
+  // ---- operators (lazy) -----------------------------------------------
+  const SparseMatrix& D0();
+  const SparseMatrix& D1();
+  /// K = d0^T diag(w) d0 assembled from edge weights w (positive semi-definite
+  /// when w >= 0). The analyst's-sign Laplacian is -K.
+  SparseMatrix Stiffness(const Vector& edgeWeights) const;
+
+private:
+  std::recursive_mutex Mutex; // lazy caches may be filled from several filters
+  std::vector<double> EdgeLengthsCache, TriangleAreasCache, CornerAnglesCache,
+    CornerCotangentsCache, MixedAreasCache;
+  std::array<std::vector<double>, 3> DualPointsCache, DualLengthsCache, DualAreasCache;
+  std::unique_ptr<SparseMatrix> D0Cache, D1Cache;
+  std::unique_ptr<Defects> DefectsCache;
+  std::vector<double> AngleDefectsCache;
+  std::shared_ptr<const vtkDECIntrinsicTriangulation> IntrinsicCache;
+  vtkIdType DegenerateCount = -1;
+  vtkIdType FirstDegenerate = -1;
+  vtkIdType BoundaryLoops = -1;
+  std::vector<vtkIdType> ComponentsCache;
+  vtkIdType ComponentCount = -1;
+  std::vector<unsigned char> DegenerateFlagsCache;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDECComplexPrivate.h
