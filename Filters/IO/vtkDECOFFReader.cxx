@@ -835,86 +835,22 @@ vtkSmartPointer<vtkUnsignedCharArray> MakeColors(
   }
   return array;
 }
-
-bool ReadWholeFile(const char* fileName, std::string& contents, std::string& error)
-{
-  std::error_code status;
-  if (!std::filesystem::is_regular_file(fileName, status))
-  {
-    error = std::filesystem::exists(fileName, status) ? "not a regular file"
-                                                       : "cannot open the file (it does not exist)";
-    return false;
-  }
-  std::ifstream file(fileName, std::ios::in | std::ios::binary);
-  if (!file)
-  {
-    error = "cannot open the file";
-    return false;
-  }
-  file.seekg(0, std::ios::end);
-  const std::streamoff size = file.tellg();
-  if (size < 0)
-  {
-    error = "cannot determine the size of the file (is it a directory?)";
-    return false;
-  }
-  file.seekg(0, std::ios::beg);
-  contents.resize(static_cast<size_t>(size));
-  if (size > 0 && !file.read(&contents[0], size))
-  {
-    error = "cannot read the file";
-    return false;
-  }
-  return true;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkDECOFFReader::vtkDECOFFReader()
-{
-  this->SetNumberOfInputPorts(0);
-}
+vtkDECOFFReader::vtkDECOFFReader() = default;
 
 //------------------------------------------------------------------------------
-vtkDECOFFReader::~vtkDECOFFReader()
-{
-  this->SetFileName(nullptr);
-}
-
-//------------------------------------------------------------------------------
-void vtkDECOFFReader::SetInputString(const std::string& input)
-{
-  if (this->InputString != input)
-  {
-    this->InputString = input;
-    this->Modified();
-  }
-}
+vtkDECOFFReader::~vtkDECOFFReader() = default;
 
 //------------------------------------------------------------------------------
 int vtkDECOFFReader::CanReadFile(const char* filename)
 {
-  if (!filename || !*filename)
-  {
-    return 0;
-  }
-  std::error_code status;
-  if (!std::filesystem::is_regular_file(filename, status))
-  {
-    return 0;
-  }
-  std::ifstream file(filename, std::ios::in | std::ios::binary);
-  if (!file)
-  {
-    return 0;
-  }
-  std::string head(1 << 16, '\0');
-  file.read(&head[0], static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(std::max<std::streamsize>(file.gcount(), 0)));
+  const std::string head = ReadFileHead(filename, 1 << 16);
   LineScanner scanner(head.data(), head.data() + head.size());
   std::vector<Token> tokens;
   int flags;
-  return scanner.NextLine(tokens) && ParseKeyword(tokens[0], flags) ? 1 : 0;
+  return !head.empty() && scanner.NextLine(tokens) && ParseKeyword(tokens[0], flags) ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -929,36 +865,23 @@ int vtkDECOFFReader::RequestData(
     return 0;
   }
   output->Initialize();
-  // The whole mesh goes to piece 0; other pieces stay empty.
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  if (IsOtherPiece(outInfo))
   {
-    return 1;
+    return 1; // the whole mesh goes to piece 0
   }
 
-  std::string source;
+  const std::string source = this->ReadFromInputString
+    ? std::string("input string")
+    : std::string("'") + (this->FileName ? this->FileName : "") + "'";
   std::string fileContents;
   const std::string* text = nullptr;
-  if (this->ReadFromInputString)
   {
-    source = "input string";
-    text = &this->InputString;
-  }
-  else
-  {
-    if (!this->FileName || !*this->FileName)
-    {
-      vtkErrorMacro("no FileName is set");
-      return 0;
-    }
-    source = std::string("'") + this->FileName + "'";
     std::string error;
-    if (!ReadWholeFile(this->FileName, fileContents, error))
+    if (!this->LoadBytes(fileContents, text, error))
     {
       vtkErrorMacro("OFF file " << source << ": " << error);
       return 0;
     }
-    text = &fileContents;
   }
 
   OFFData data;
@@ -1052,7 +975,4 @@ int vtkDECOFFReader::RequestData(
 void vtkDECOFFReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "ReadFromInputString: " << this->ReadFromInputString << "\n";
-  os << indent << "InputString: " << this->InputString.size() << " bytes\n";
 }

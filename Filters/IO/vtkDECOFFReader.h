@@ -67,35 +67,16 @@
 #define vtkDECOFFReader_h
 
 #include "DECIOModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECMeshReader.h"
 
-#include <string> // For InputString
-
-class DECIO_EXPORT vtkDECOFFReader : public vtkPolyDataAlgorithm
+class DECIO_EXPORT vtkDECOFFReader : public vtkDECMeshReader
 {
 public:
   static vtkDECOFFReader* New();
-  vtkTypeMacro(vtkDECOFFReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECOFFReader, vtkDECMeshReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  ///@{
-  /// Name of the file to read. Default nullptr.
-  vtkSetFilePathMacro(FileName);
-  vtkGetFilePathMacro(FileName);
-  ///@}
-
-  ///@{
-  /// Parse InputString instead of the file. Default off.
-  vtkSetMacro(ReadFromInputString, bool);
-  vtkGetMacro(ReadFromInputString, bool);
-  vtkBooleanMacro(ReadFromInputString, bool);
-  ///@}
-
-  ///@{
-  /// The OFF text parsed when ReadFromInputString is on. Default "".
-  void SetInputString(const std::string& input);
-  std::string GetInputString() const { return this->InputString; }
-  ///@}
+  // FileName, ReadFromInputString and InputString: see vtkDECMeshReader.
 
   /**
    * Return 1 when the file starts (after blank lines and comments) with an
@@ -110,9 +91,6 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  char* FileName = nullptr;
-  bool ReadFromInputString = false;
-  std::string InputString;
 
 private:
   vtkDECOFFReader(const vtkDECOFFReader&) = delete;

@@ -1157,42 +1157,11 @@ bool CheckElements(const Header& header, Mesh& mesh, std::string& error)
   mesh.NumberOfPoints = static_cast<vtkIdType>(vertex->Count);
   return true;
 }
-
-bool ReadWholeFile(const char* fileName, std::string& contents, std::string& error)
-{
-  std::error_code status;
-  if (!std::filesystem::is_regular_file(fileName, status))
-  {
-    error = std::filesystem::exists(fileName, status) ? "not a regular file"
-                                                       : "cannot open the file (it does not exist)";
-    return false;
-  }
-  const std::uintmax_t size = std::filesystem::file_size(fileName, status);
-  if (status || size > contents.max_size())
-  {
-    error = "cannot determine the size of the file, or it is too large";
-    return false;
-  }
-  std::ifstream file(fileName, std::ios::in | std::ios::binary);
-  if (!file)
-  {
-    error = "cannot open the file";
-    return false;
-  }
-  contents.resize(static_cast<size_t>(size));
-  if (size > 0 && !file.read(&contents[0], static_cast<std::streamsize>(size)))
-  {
-    error = "cannot read the file";
-    return false;
-  }
-  return true;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
 vtkDECPLYReader::vtkDECPLYReader()
 {
-  this->SetNumberOfInputPorts(0);
   this->Comments = vtkStringArray::New();
   this->Comments->SetName("Comments");
 }
@@ -1200,36 +1169,14 @@ vtkDECPLYReader::vtkDECPLYReader()
 //------------------------------------------------------------------------------
 vtkDECPLYReader::~vtkDECPLYReader()
 {
-  this->SetFileName(nullptr);
   this->Comments->Delete();
-}
-
-//------------------------------------------------------------------------------
-void vtkDECPLYReader::SetInputString(const std::string& input)
-{
-  if (this->InputString != input)
-  {
-    this->InputString = input;
-    this->Modified();
-  }
 }
 
 //------------------------------------------------------------------------------
 int vtkDECPLYReader::CanReadFile(const char* filename)
 {
-  if (!filename || !*filename)
-  {
-    return 0;
-  }
-  std::error_code status;
-  if (!std::filesystem::is_regular_file(filename, status))
-  {
-    return 0;
-  }
-  std::ifstream file(filename, std::ios::in | std::ios::binary);
-  char head[64] = {};
-  file.read(head, sizeof(head));
-  const std::string_view text(head, static_cast<size_t>(std::max<std::streamsize>(file.gcount(), 0)));
+  const std::string head = ReadFileHead(filename, 64);
+  const std::string_view text(head);
   const std::vector<std::string_view> words = SplitWords(text.substr(0, text.find('\n')));
   return words.size() == 1 && words[0] == "ply" ? 1 : 0;
 }
@@ -1247,11 +1194,9 @@ int vtkDECPLYReader::RequestData(
   }
   output->Initialize();
   this->Comments->Initialize();
-  // The whole mesh goes to piece 0; other pieces stay empty.
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  if (IsOtherPiece(outInfo))
   {
-    return 1;
+    return 1; // the whole mesh goes to piece 0
   }
 
   std::string source;
@@ -1260,25 +1205,14 @@ int vtkDECPLYReader::RequestData(
   try
   {
     std::string fileContents;
-    const std::string* bytes = &this->InputString;
-    if (this->ReadFromInputString)
+    const std::string* bytes = nullptr;
+    source = this->ReadFromInputString
+      ? std::string("PLY input string")
+      : std::string("PLY file '") + (this->FileName ? this->FileName : "") + "'";
+    if (!this->LoadBytes(fileContents, bytes, error))
     {
-      source = "PLY input string";
-    }
-    else
-    {
-      if (!this->FileName || !*this->FileName)
-      {
-        vtkErrorMacro("no FileName is set");
-        return 0;
-      }
-      source = std::string("PLY file '") + this->FileName + "'";
-      if (!ReadWholeFile(this->FileName, fileContents, error))
-      {
-        vtkErrorMacro(<< source << ": " << error);
-        return 0;
-      }
-      bytes = &fileContents;
+      vtkErrorMacro(<< source << ": " << error);
+      return 0;
     }
 
     Header header;
@@ -1353,8 +1287,5 @@ int vtkDECPLYReader::RequestData(
 void vtkDECPLYReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "ReadFromInputString: " << this->ReadFromInputString << "\n";
-  os << indent << "InputString: " << this->InputString.size() << " bytes\n";
   os << indent << "Comments: " << this->Comments->GetNumberOfValues() << "\n";
 }

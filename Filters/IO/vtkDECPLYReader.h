@@ -83,38 +83,18 @@
 #define vtkDECPLYReader_h
 
 #include "DECIOModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
-
-#include <string> // For InputString
+#include "vtkDECMeshReader.h"
 
 class vtkStringArray;
 
-class DECIO_EXPORT vtkDECPLYReader : public vtkPolyDataAlgorithm
+class DECIO_EXPORT vtkDECPLYReader : public vtkDECMeshReader
 {
 public:
   static vtkDECPLYReader* New();
-  vtkTypeMacro(vtkDECPLYReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECPLYReader, vtkDECMeshReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  ///@{
-  /// Name of the file to read. Default nullptr.
-  vtkSetFilePathMacro(FileName);
-  vtkGetFilePathMacro(FileName);
-  ///@}
-
-  ///@{
-  /// Parse InputString instead of the file. Default off.
-  vtkSetMacro(ReadFromInputString, bool);
-  vtkGetMacro(ReadFromInputString, bool);
-  vtkBooleanMacro(ReadFromInputString, bool);
-  ///@}
-
-  ///@{
-  /// The PLY bytes parsed when ReadFromInputString is on (binary bodies
-  /// included). Default "".
-  void SetInputString(const std::string& input);
-  std::string GetInputString() const { return this->InputString; }
-  ///@}
+  // FileName, ReadFromInputString and InputString: see vtkDECMeshReader.
 
   /// The header's comment lines (and obj_info lines, prefixed "obj_info ")
   /// of the last read, without the keyword.
@@ -131,9 +111,6 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  char* FileName = nullptr;
-  bool ReadFromInputString = false;
-  std::string InputString;
   vtkStringArray* Comments = nullptr;
 
 private:
