@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECPrepareMesh.h"
+#include "vtkMath.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECPropertyRange.h"
 
@@ -38,40 +39,13 @@ vtkDECSetClampedPropertyMacro(vtkDECPrepareMesh, Tolerance, double, 0.0, 1.0);
 
 namespace
 {
-// ---- small vector helpers ---------------------------------------------------
-inline void Sub(const double* a, const double* b, double* d)
-{
-  d[0] = a[0] - b[0];
-  d[1] = a[1] - b[1];
-  d[2] = a[2] - b[2];
-}
-inline void Cross(const double* u, const double* w, double* n)
-{
-  n[0] = u[1] * w[2] - u[2] * w[1];
-  n[1] = u[2] * w[0] - u[0] * w[2];
-  n[2] = u[0] * w[1] - u[1] * w[0];
-}
-inline double Dot(const double* a, const double* b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline double Norm(const double* a)
-{
-  return std::sqrt(Dot(a, a));
-}
-inline double Distance2(const double* a, const double* b)
-{
-  double d[3];
-  Sub(a, b, d);
-  return Dot(d, d);
-}
 /// Normal (b - a) x (c - a) of triangle (a, b, c), not normalised.
 inline void TriangleNormal(const double* a, const double* b, const double* c, double* n)
 {
   double u[3], w[3];
-  Sub(b, a, u);
-  Sub(c, a, w);
-  Cross(u, w, n);
+  vtkMath::Subtract(b, a, u);
+  vtkMath::Subtract(c, a, w);
+  vtkMath::Cross(u, w, n);
 }
 
 /**
@@ -161,8 +135,8 @@ public:
     TriangleNormal(p1, p2, p3, b2);
     // A split is "folded" when its two triangles face opposite ways: the
     // diagonal lies outside a non-convex quad.
-    const bool validA = Dot(a1, a2) > 0.0, validB = Dot(b1, b2) > 0.0;
-    bool useA = Distance2(p0, p2) <= Distance2(p1, p3);
+    const bool validA = vtkMath::Dot(a1, a2) > 0.0, validB = vtkMath::Dot(b1, b2) > 0.0;
+    bool useA = vtkMath::Distance2BetweenPoints(p0, p2) <= vtkMath::Distance2BetweenPoints(p1, p3);
     if (validA != validB)
     {
       useA = validA;
@@ -203,7 +177,7 @@ public:
       normal[1] += tn[1];
       normal[2] += tn[2];
     }
-    const double length = Norm(normal);
+    const double length = vtkMath::Norm(normal);
     bool ok = length > 0.0;
     if (ok)
     {
@@ -212,20 +186,20 @@ public:
       double u[3];
       const double helper[3] = { std::abs(w[0]) < 0.9 ? 1.0 : 0.0, std::abs(w[0]) < 0.9 ? 0.0 : 1.0,
         0.0 };
-      Cross(helper, w, u);
-      const double ul = Norm(u);
+      vtkMath::Cross(helper, w, u);
+      const double ul = vtkMath::Norm(u);
       u[0] /= ul;
       u[1] /= ul;
       u[2] /= ul;
       double v[3];
-      Cross(w, u, v);
+      vtkMath::Cross(w, u, v);
       this->Q.resize(2 * n);
       for (vtkIdType i = 0; i < n; ++i)
       {
         double d[3];
-        Sub(this->X(ids[i]), this->X(ids[0]), d);
-        this->Q[2 * i] = Dot(d, u);
-        this->Q[2 * i + 1] = Dot(d, v);
+        vtkMath::Subtract(this->X(ids[i]), this->X(ids[0]), d);
+        this->Q[2 * i] = vtkMath::Dot(d, u);
+        this->Q[2 * i + 1] = vtkMath::Dot(d, v);
       }
       this->Next.resize(n);
       this->Prev.resize(n);
@@ -484,7 +458,7 @@ void MergeWithTolerance(const std::vector<double>& P, vtkIdType n, const double 
           for (vtkIdType k = found->second.first; k < found->second.second; ++k)
           {
             const vtkIdType j = order[k];
-            if (rep[j] < 0 && Distance2(x, P.data() + 3 * j) <= tol2)
+            if (rep[j] < 0 && vtkMath::Distance2BetweenPoints(x, P.data() + 3 * j) <= tol2)
             {
               rep[j] = i;
             }
@@ -528,8 +502,8 @@ vtkIdType RemoveDegenerate(Faces& faces, const std::vector<double>& P)
         double normal[3];
         TriangleNormal(a, b, c, normal);
         const double longest =
-          std::sqrt(std::max({ Distance2(a, b), Distance2(b, c), Distance2(c, a) }));
-        bad = !(Norm(normal) > 1e-12 * longest * longest);
+          std::sqrt(std::max({ vtkMath::Distance2BetweenPoints(a, b), vtkMath::Distance2BetweenPoints(b, c), vtkMath::Distance2BetweenPoints(c, a) }));
+        bad = !(vtkMath::Norm(normal) > 1e-12 * longest * longest);
       }
     }
     if (bad)

@@ -9,6 +9,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMath.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerKey.h"
 #include "vtkObjectFactory.h"
@@ -30,26 +31,6 @@ vtkInformationKeyMacro(vtkDECComplex, FORM_IS_DUAL, Integer);
 
 namespace
 {
-inline void Sub(const double* a, const double* b, double* r)
-{
-  r[0] = a[0] - b[0];
-  r[1] = a[1] - b[1];
-  r[2] = a[2] - b[2];
-}
-inline double Dot(const double* a, const double* b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline void Cross(const double* a, const double* b, double* r)
-{
-  r[0] = a[1] * b[2] - a[2] * b[1];
-  r[1] = a[2] * b[0] - a[0] * b[2];
-  r[2] = a[0] * b[1] - a[1] * b[0];
-}
-inline double Norm(const double* a)
-{
-  return std::sqrt(Dot(a, a));
-}
 struct HalfEdge
 {
   std::uint64_t Key;  // min * V + max
@@ -507,7 +488,7 @@ double vtkDECComplexPrivate::Distance(const double* a, const double* b) const
 {
   double d[3];
   this->UnitDifference(a, b, d);
-  return Norm(d) * this->LengthScale;
+  return vtkMath::Norm(d) * this->LengthScale;
 }
 
 double vtkDECComplexPrivate::TriangleArea(const double* a, const double* b, const double* c) const
@@ -515,8 +496,8 @@ double vtkDECComplexPrivate::TriangleArea(const double* a, const double* b, cons
   double u[3], w[3], n[3];
   this->UnitDifference(a, b, u);
   this->UnitDifference(a, c, w);
-  Cross(u, w, n);
-  return 0.5 * Norm(n) * this->LengthScale * this->LengthScale;
+  vtkMath::Cross(u, w, n);
+  return 0.5 * vtkMath::Norm(n) * this->LengthScale * this->LengthScale;
 }
 
 namespace
@@ -537,8 +518,8 @@ void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& val
         double u[3], w[3], n[3];
         core.UnitDifference(core.Point(tri[k]), core.Point(tri[(k + 1) % 3]), u);
         core.UnitDifference(core.Point(tri[k]), core.Point(tri[(k + 2) % 3]), w);
-        Cross(u, w, n);
-        values[3 * t + k] = f(Dot(u, w), Norm(n));
+        vtkMath::Cross(u, w, n);
+        values[3 * t + k] = f(vtkMath::Dot(u, w), vtkMath::Norm(n));
       }
     }
   });
@@ -723,11 +704,11 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType
         double ab[3], ac[3], n[3], t1[3], t2[3];
         this->UnitDifference(a, b, ab);
         this->UnitDifference(a, c, ac);
-        Cross(ab, ac, n);
-        const double n2 = Dot(n, n);
-        Cross(n, ab, t1); // points into the triangle from ab
-        Cross(ac, n, t2);
-        const double sab = Dot(ab, ab), sac = Dot(ac, ac);
+        vtkMath::Cross(ab, ac, n);
+        const double n2 = vtkMath::Dot(n, n);
+        vtkMath::Cross(n, ab, t1); // points into the triangle from ab
+        vtkMath::Cross(ac, n, t2);
+        const double sab = vtkMath::Dot(ab, ab), sac = vtkMath::Dot(ac, ac);
         for (int i = 0; i < 3; ++i)
         {
           center[i] = a[i] + (sac * t1[i] + sab * t2[i]) / (2.0 * n2) * this->LengthScale;
