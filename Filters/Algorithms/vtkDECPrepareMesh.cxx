@@ -329,6 +329,10 @@ private:
 };
 
 /// rep[i]: the input point i is merged into (rep[i] <= i), exact positions.
+/// Not vtkStaticCleanPolyData: it does the same merge but is slower on the
+/// unwelded soups OBJ files give (1.3M triangles, 3.9M points: 4.3 s against
+/// 3.1 s here, both on a loaded 2-core machine; 1.2 s here unloaded), and it
+/// would not give the per-corner input ids the id maps need.
 void MergeExact(const std::vector<double>& P, vtkIdType n, std::vector<vtkIdType>& rep)
 {
   std::vector<vtkIdType> order(n);
@@ -524,6 +528,9 @@ vtkIdType RemoveDegenerate(Faces& faces, const std::vector<double>& P)
  * triangles are bucketed by their smallest point id (a counting sort), then
  * sorted within each bucket. Returns the number removed.
  */
+// Not vtkRemoveDuplicatePolys: its std::map of sorted vertex sets takes
+// 10.4 s on a clean 1.3M-triangle mesh against 0.29 s for this sort, and it
+// keeps no map from output faces back to input cells.
 vtkIdType RemoveDuplicates(Faces& faces, vtkIdType numPoints)
 {
   vtkIdType removed = 0;
