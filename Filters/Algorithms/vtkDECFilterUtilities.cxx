@@ -570,11 +570,7 @@ vtkSmartPointer<vtkCellArray> DualEdgeLines(vtkAlgorithm* self, const vtkDECComp
   std::vector<vtkIdType> extraConn;
   extraConn.reserve(2 * extra);
   // Sign of e in triangle t: +1 where it runs i -> j.
-  auto sign = [&core](vtkIdType e, vtkIdType t) {
-    const auto& te = core.TriangleEdges[t];
-    const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
-    return core.TriangleEdgeSigns[t][k];
-  };
+  auto sign = [&core](vtkIdType e, vtkIdType t) { return core.EdgeSign(t, e); };
   for (vtkIdType e = 0; e < ne; ++e)
   {
     if (self && e % 131072 == 0 && e > 0 && self->CheckAbort())

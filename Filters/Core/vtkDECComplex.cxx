@@ -342,14 +342,8 @@ const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
   auto defects = std::unique_ptr<Defects>(new Defects);
   const vtkIdType nv = this->NumberOfVertices;
   const vtkIdType nf = this->NumberOfTriangles();
-  auto cornerOf = [&](vtkIdType t, vtkIdType v) {
-    const auto& tri = this->Triangles[t];
-    return 3 * t + (tri[0] == v ? 0 : (tri[1] == v ? 1 : 2));
-  };
-  auto signOf = [&](vtkIdType t, vtkIdType e) {
-    const auto& te = this->TriangleEdges[t];
-    return this->TriangleEdgeSigns[t][te[0] == e ? 0 : (te[1] == e ? 1 : 2)];
-  };
+  auto cornerOf = [&](vtkIdType t, vtkIdType v) { return 3 * t + this->CornerSlot(t, v); };
+  auto signOf = [&](vtkIdType t, vtkIdType e) { return this->EdgeSign(t, e); };
   // Fans: the corners of v in triangles sharing an edge at v are one fan; a
   // vertex with more corners than joins + 1 has several fans (a bow tie).
   // Flips: parity(t1) xor parity(t2) = (s1 == s2) across an edge with two
@@ -770,9 +764,7 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeDualLengths(int dualType)
         const vtkIdType t = this->EdgeTriangles[h];
         if (cots)
         {
-          const auto& te = this->TriangleEdges[t];
-          const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
-          sum += 0.5 * lengths[e] * (*cots)[3 * t + k];
+          sum += 0.5 * lengths[e] * (*cots)[3 * t + this->EdgeSlot(t, e)];
         }
         else
         {

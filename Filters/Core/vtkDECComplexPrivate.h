@@ -63,6 +63,23 @@ public:
     return this->EdgeTriangleOffsets[e + 1] - this->EdgeTriangleOffsets[e];
   }
   const double* Point(vtkIdType v) const { return this->Points.data() + 3 * v; }
+  /// Position k (0, 1 or 2) of edge e in triangle t: edge k is opposite corner k (e must be an edge of t).
+  int EdgeSlot(vtkIdType t, vtkIdType e) const
+  {
+    const auto& te = this->TriangleEdges[t];
+    return te[0] == e ? 0 : (te[1] == e ? 1 : 2);
+  }
+  /// +1 where edge e = (i, j) runs i -> j along triangle t's orientation, -1 where it runs j -> i.
+  int EdgeSign(vtkIdType t, vtkIdType e) const
+  {
+    return this->TriangleEdgeSigns[t][this->EdgeSlot(t, e)];
+  }
+  /// Position k (0, 1 or 2) of vertex v in triangle t (v must be a corner of t).
+  int CornerSlot(vtkIdType t, vtkIdType v) const
+  {
+    const auto& tri = this->Triangles[t];
+    return tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+  }
 
   /**
    * The mesh scale: a power of two within a factor 2 of the largest extent of
