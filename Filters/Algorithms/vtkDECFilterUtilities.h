@@ -120,16 +120,23 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex);
 vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element where,
   const Eigen::MatrixXd& values, const std::string& name, int degree, bool dual);
 
-/// Replace the one-tuple field array `name` of `output` by one holding `value`.
+/// Replace the one-tuple field array `name` of `fieldData` by one holding `value`.
 template <typename ArrayT, typename ValueT>
-void SetFieldValue(vtkPolyData* output, const char* name, const ValueT& value)
+void SetFieldValue(vtkFieldData* fieldData, const char* name, const ValueT& value)
 {
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
   array->SetNumberOfValues(1);
   array->SetValue(0, value);
-  output->GetFieldData()->RemoveArray(name);
-  output->GetFieldData()->AddArray(array);
+  fieldData->RemoveArray(name);
+  fieldData->AddArray(array);
+}
+
+/// The same on `output`'s field data.
+template <typename ArrayT, typename ValueT>
+void SetFieldValue(vtkPolyData* output, const char* name, const ValueT& value)
+{
+  SetFieldValue<ArrayT>(output->GetFieldData(), name, value);
 }
 
 /// Field data "IntrinsicDelaunayFlips" = `flips` when the option was `used`; removed otherwise.

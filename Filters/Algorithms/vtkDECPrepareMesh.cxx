@@ -883,14 +883,9 @@ void Orient(Faces& faces, vtkIdType numPoints, vtkIdType& flipped, vtkIdType& no
   }
 }
 
-vtkIdTypeArray* AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
+void AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
 {
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(1);
-  a->SetValue(0, value);
-  fd->AddArray(a);
-  return a;
+  vtkDECFilterUtilities::SetFieldValue<vtkIdTypeArray>(fd, name, value);
 }
 
 /// Cell arrays whose sign follows the face orientation.
