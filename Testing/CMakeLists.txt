@@ -11,7 +11,7 @@ endif ()
 
 get_filename_component(vtkdec_default_meshes "${CMAKE_SOURCE_DIR}/../shared/data/meshes" ABSOLUTE)
 set(VTKDEC_SHARED_MESHES "${vtkdec_default_meshes}"
-  CACHE PATH "Folder of third-party meshes for the tests (tests skip when absent)")
+  CACHE PATH "Folder of third-party meshes for the tests (tests skip when absent, fail under CI=true)")
 
 find_program(VTKDEC_XVFB_RUN xvfb-run)
 find_program(VTKDEC_PVPYTHON pvpython)
@@ -42,6 +42,9 @@ set(vtkdec_test_environment
   "PV_PLUGIN_PATH=${CMAKE_BINARY_DIR}/lib/paraview-plugins/DECPlugin"
   # Keep Python from writing __pycache__ into the source tree.
   "PYTHONDONTWRITEBYTECODE=1")
+# The tests also see ctest's own environment, CI among it: under CI=true (as
+# .ci/run is started) a missing shared-meshes folder, plugin or pvpython fails
+# the tests that need it instead of skipping them (Testing/Python/dectest.py).
 
 # --- pytest ------------------------------------------------------------------
 file(GLOB vtkdec_python_tests CONFIGURE_DEPENDS

@@ -14,7 +14,8 @@ Environment:
 * ``VTKDEC_SHARED_MESHES``: folder of the shared meshes (default
   ``../../../shared/data/meshes``); eight.off and double-torus-3-holes.off
   from it are read, with the counts of its SOURCES.md (those checks are
-  skipped, printing SKIP, when the folder is absent, as the pytest tests do).
+  skipped, printing SKIP, when the folder is absent, as the pytest tests do;
+  under CI, ``CI=true``, a missing mesh is a FAIL).
 
 Each check prints PASS, SKIP or FAIL; the exit code is 1 when any check failed.
 """
@@ -96,7 +97,10 @@ def main():
     def shared_file(name):
         path = os.path.join(MESHES, name)
         if not os.path.isfile(path):
-            raise Skip("missing %s (set VTKDEC_SHARED_MESHES)" % path)
+            message = "missing %s (set VTKDEC_SHARED_MESHES)" % path
+            if os.environ.get("CI") == "true":
+                raise AssertionError("CI=true and " + message)  # under CI: a failure
+            raise Skip(message)
         return path
 
     def open_data_file_picks_the_reader():

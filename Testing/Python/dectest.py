@@ -7,20 +7,83 @@ object (through the global vtkOutputWindow), so tests can assert that a
 filter refuses bad input with a helpful message, or that good input is
 processed silently.
 
-``read_mesh(path)`` reads .vtp/.vtk/.obj/.ply/.stl/.off files into a
+``read_mesh(path)`` reads .vtp/.vtk/.obj/.ply/.stl/.off files (with the
+project's OFF and PLY readers) into a
 triangle-only vtkPolyData (polygons are fan-triangulated) for the shared
 third-party meshes.
+
+Prerequisites (the shared meshes, the ParaView plugin, pvpython) are checked
+by ``require_shared_meshes()``, ``shared_mesh_path(name)``,
+``require_plugin()`` and ``require_pvpython()``: locally a missing one skips
+the test with a message; under CI (environment variable ``CI=true``) it fails
+the test, so that a missing ../shared or a broken plugin build is not green.
 """
 
 import contextlib
 import os
+import shutil
 
 import numpy as np
+import pytest
 
 from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 
 __all__ = ["VTKMessages", "capture_vtk_messages", "run_filter", "read_mesh",
-           "NEGATIVE_WEIGHTS", "unexpected_warnings"]
+           "NEGATIVE_WEIGHTS", "unexpected_warnings", "IN_CI", "require",
+           "require_shared_meshes", "shared_mesh_path", "require_plugin",
+           "require_pvpython", "SOURCE_DIR", "BUILD_DIR", "SHARED_MESHES", "PLUGIN"]
+
+_HERE = os.path.dirname(os.path.abspath(__file__))
+#: The repository root.
+SOURCE_DIR = os.environ.get("VTKDEC_SOURCE_DIR") or os.path.dirname(os.path.dirname(_HERE))
+#: The CMake build directory the tests run against.
+BUILD_DIR = os.environ.get("VTKDEC_BUILD_DIR") or os.path.join(SOURCE_DIR, "build")
+#: The folder of third-party meshes (../shared/data/meshes by default).
+SHARED_MESHES = os.path.abspath(os.environ.get("VTKDEC_SHARED_MESHES") or os.path.join(
+    SOURCE_DIR, os.pardir, "shared", "data", "meshes"))
+#: The built ParaView plugin.
+PLUGIN = os.environ.get("VTKDEC_PLUGIN") or os.path.join(
+    BUILD_DIR, "lib", "paraview-plugins", "DECPlugin", "DECPlugin.so")
+
+#: True under CI (``CI=true``), where a missing prerequisite fails instead of skipping.
+IN_CI = os.environ.get("CI") == "true"
+
+
+def require(condition, message):
+    """Skip the calling test with ``message`` unless ``condition``; under CI fail it."""
+    if condition:
+        return
+    if IN_CI:
+        pytest.fail("CI=true and " + message + " (under CI a missing prerequisite is a "
+                    "failure, not a skip)", pytrace=False)
+    pytest.skip(message)
+
+
+def require_shared_meshes():
+    """The shared meshes folder; skips (fails under CI) when it is absent."""
+    require(os.path.isdir(SHARED_MESHES), "shared meshes folder not found: %s "
+            "(set VTKDEC_SHARED_MESHES)" % SHARED_MESHES)
+    return SHARED_MESHES
+
+
+def shared_mesh_path(name):
+    """The path of the shared mesh ``name``; skips (fails under CI) when it is absent."""
+    path = os.path.join(require_shared_meshes(), name)
+    require(os.path.isfile(path), "shared mesh missing: %s" % path)
+    return path
+
+
+def require_plugin():
+    """The built ParaView plugin; skips (fails under CI) when it is absent."""
+    require(os.path.isfile(PLUGIN), "ParaView plugin not built: %s" % PLUGIN)
+    return PLUGIN
+
+
+def require_pvpython():
+    """The pvpython executable; skips (fails under CI) when it is not on PATH."""
+    pvpython = shutil.which("pvpython")
+    require(pvpython is not None, "pvpython not found on PATH")
+    return pvpython
 
 #: Text of the warning every filter that runs the plain cotan operator gives on a
 #: mesh with negative cotan weights (vtkDECFilterUtilities::WarnNegativeWeights).
@@ -86,23 +149,32 @@ def run_filter(algorithm, port=0):
     return algorithm.GetOutputDataObject(port), messages.errors, messages.warnings
 
 
-def _read_off(path):
-    """Points and fan-triangulated faces of an OFF file (per-face colours ignored)."""
-    with open(path, "r", encoding="utf-8", errors="replace") as handle:
-        lines = [line.split("#", 1)[0].split() for line in handle]
-    lines = [fields for fields in lines if fields]
-    first = lines.pop(0)
-    if first[0].upper().endswith("OFF"):
-        first = first[1:] or lines.pop(0)  # counts may follow the keyword
-    n_points, n_faces = int(first[0]), int(first[1])
-    points = np.array([fields[:3] for fields in lines[:n_points]], dtype=np.float64)
+def _fan_triangles(polydata):
+    """The polygons of ``polydata`` fan-triangulated from their first corner."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    polys = polydata.GetPolys()
+    offsets = vtk_to_numpy(polys.GetOffsetsArray()).astype(np.int64)
+    ids = vtk_to_numpy(polys.GetConnectivityArray()).astype(np.int64)
     triangles = []
-    for fields in lines[n_points:n_points + n_faces]:
-        k = int(fields[0])
-        ids = [int(t) for t in fields[1:1 + k]]
-        for i in range(1, k - 1):
-            triangles.append((ids[0], ids[i], ids[i + 1]))
-    return points, np.array(triangles, dtype=np.int64).reshape(-1, 3)
+    for start, stop in zip(offsets[:-1], offsets[1:]):
+        for i in range(start + 1, stop - 1):
+            triangles.append((ids[start], ids[i], ids[i + 1]))
+    return np.array(triangles, dtype=np.int64).reshape(-1, 3)
+
+
+def _read_off(path):
+    """Points and fan-triangulated faces of an OFF file, read by vtkDECOFFReader."""
+    import vtkdec
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    reader = vtkdec.vtkDECOFFReader()
+    reader.SetFileName(path)
+    output, errors, _ = run_filter(reader)
+    if errors:
+        raise ValueError("vtkDECOFFReader refused %s: %s" % (path, errors[0]))
+    points = vtk_to_numpy(output.GetPoints().GetData()).astype(np.float64).reshape(-1, 3)
+    return points, _fan_triangles(output)
 
 
 def _read_obj(path):
@@ -131,9 +203,10 @@ def _read_obj(path):
 def read_mesh(path):
     """Read a surface mesh into a triangle-only vtkPolyData with double points.
 
-    OFF and OBJ are parsed here (vertex ids kept as in the file, polygons
-    fan-triangulated from their first corner, no welding of coincident
-    points); other formats go through the VTK reader and vtkTriangleFilter."""
+    OFF goes through vtkDECOFFReader and OBJ through the ``v``/``f`` records
+    (vertex ids kept as in the file, polygons fan-triangulated from their
+    first corner, no welding of coincident points); PLY goes through
+    vtkDECPLYReader, STL/VTP/VTK through VTK's readers, then vtkTriangleFilter."""
     from vtkdec import meshes
 
     ext = os.path.splitext(path)[1].lower()
@@ -146,7 +219,7 @@ def read_mesh(path):
     if ext == ".stl":
         from vtkmodules.vtkIOGeometry import vtkSTLReader as Reader
     elif ext == ".ply":
-        from vtkmodules.vtkIOPLY import vtkPLYReader as Reader
+        from vtkdec import vtkDECPLYReader as Reader
     elif ext == ".vtp":
         from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as Reader
     elif ext == ".vtk":

@@ -611,16 +611,8 @@ print("H", abs(lo - 0.5) < 0.01 and abs(hi - 0.5) < 0.01)
 """
 
 
-def test_pvpython_plugin_proxy(plugin_path, tmp_path):
-    import shutil
-    import subprocess
-    pvpython = shutil.which("pvpython")
-    if not pvpython:
-        pytest.skip("pvpython not found")
-    script = tmp_path / "curvature_pv.py"
-    script.write_text(PVPYTHON_SCRIPT)
-    result = subprocess.run([pvpython, "--dr", "--force-offscreen-rendering", str(script),
-                             plugin_path], capture_output=True, text=True, timeout=300)
+def test_pvpython_plugin_proxy(run_pvpython):
+    result = run_pvpython(PVPYTHON_SCRIPT, 'curvature_pv.py')
     lines = dict(line.split(" ", 1) for line in result.stdout.splitlines() if " " in line)
     assert lines.get("PROPS") == "['BoundaryHandling', 'ClampWarningTolerance', 'Input', 'Mass']", \
         result.stdout + result.stderr

@@ -12,8 +12,6 @@ binomial expansion of (a + s d)^11 cancels to 1e-13.) Vertex values and
 potential differences are computed with numpy.
 """
 import re
-import shutil
-import subprocess
 from fractions import Fraction
 from math import factorial
 
@@ -519,15 +517,8 @@ print("ARRAY", f.CellData["DeRham"].GetRange()[0] > 0)
 """
 
 
-def test_pvpython_proxy(plugin_path, tmp_path):
-    pvpython = shutil.which("pvpython")
-    if not pvpython:
-        pytest.skip("pvpython not found")
-    script = tmp_path / "de_rham_pv.py"
-    script.write_text(PVPYTHON_SCRIPT)
-    run = subprocess.run(
-        [pvpython, "--dr", "--force-offscreen-rendering", str(script), plugin_path],
-        capture_output=True, text=True, timeout=300)
+def test_pvpython_proxy(run_pvpython):
+    run = run_pvpython(PVPYTHON_SCRIPT, 'de_rham_pv.py')
     lines = dict(line.split(" ", 1) for line in run.stdout.splitlines() if " " in line)
     assert lines.get("PROPS") == str(sorted(["Degree", "Expression", "Input", "OutputArrayName",
                                              "QuadraturePoints", "SelectInputArray",

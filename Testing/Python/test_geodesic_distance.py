@@ -269,16 +269,8 @@ print("DEFAULTS", by_ids.BoundaryCondition, by_ids.TimeFactor, by_ids.IntrinsicD
 """
 
 
-def test_pvpython_proxy_with_ids_and_a_selection(plugin_path, tmp_path):
-    import shutil
-    import subprocess
-    pvpython = shutil.which("pvpython")
-    if not pvpython:
-        pytest.skip("pvpython not found")
-    script = tmp_path / "geodesic_pv.py"
-    script.write_text(PVPYTHON_SCRIPT)
-    result = subprocess.run([pvpython, "--dr", "--force-offscreen-rendering", str(script),
-                             plugin_path], capture_output=True, text=True, timeout=300)
+def test_pvpython_proxy_with_ids_and_a_selection(run_pvpython):
+    result = run_pvpython(PVPYTHON_SCRIPT, 'geodesic_pv.py')
     lines = dict(line.split(" ", 1) for line in result.stdout.splitlines() if " " in line)
     assert lines.get("RESULT") == "True True True", result.stdout + result.stderr
     assert lines.get("PROPS") == str(sorted([

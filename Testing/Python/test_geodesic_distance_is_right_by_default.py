@@ -185,9 +185,7 @@ def test_at_least_as_accurate_as_potpourri3d_robust_on_exact_flat_references():
 
 def test_koala_against_exact_geodesics(shared_meshes_dir):
     gdist = pytest.importorskip("gdist")
-    path = os.path.join(shared_meshes_dir, "koala.obj")
-    if not os.path.isfile(path):
-        pytest.skip("koala.obj not in the shared meshes")
+    path = dectest.shared_mesh_path("koala.obj")
     pd = dectest.read_mesh(path)
     points, triangles = meshes.to_arrays(pd)
     used = np.unique(triangles)

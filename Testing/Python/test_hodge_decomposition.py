@@ -244,9 +244,7 @@ def test_annulus_harmonic_form_has_unit_period_around_the_hole():
 
 @pytest.mark.parametrize("filename, genus", [("eight.off", 2), ("fertility.off", 4)])
 def test_harmonic_dimension_is_twice_the_genus(shared_meshes_dir, filename, genus):
-    path = os.path.join(shared_meshes_dir, filename)
-    if not os.path.isfile(path):
-        pytest.skip("missing shared mesh " + path)
+    path = dectest.shared_mesh_path(filename)
     clean = vtkCleanPolyData()
     clean.SetInputData(dectest.read_mesh(path))
     clean.Update()

@@ -112,9 +112,7 @@ def test_one_source_per_component_needs_no_new_factorization():
 
 @pytest.mark.parametrize("name", ["eight.off", "fertility.off"])
 def test_shared_figure_meshes_sources_are_zero(shared_meshes_dir, name):
-    path = os.path.join(shared_meshes_dir, name)
-    if not os.path.isfile(path):
-        pytest.skip(name + " not in the shared meshes")
+    path = dectest.shared_mesh_path(name)
     pd = dectest.read_mesh(path)
     _, triangles = meshes.to_arrays(pd)
     used = np.unique(triangles)

@@ -427,9 +427,7 @@ def independent_parse(path):
 
 @pytest.mark.parametrize("name", sorted(SHARED_OFF))
 def test_shared_off_meshes_match_sources_md_and_an_independent_parse(name, shared_meshes_dir):
-    path = os.path.join(shared_meshes_dir, name)
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path(name)
     assert vtkdec.vtkDECOFFReader.CanReadFile(path) == 1
     out, warnings = read_ok(path=path)
     assert not warnings
@@ -445,9 +443,7 @@ def test_shared_off_meshes_match_sources_md_and_an_independent_parse(name, share
 
 def test_output_feeds_the_dec_filters_after_triangulation(shared_meshes_dir):
     """The reader's polygons, fan-triangulated here, give the complex of SOURCES.md."""
-    path = os.path.join(shared_meshes_dir, "double-torus-3-holes.off")
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path("double-torus-3-holes.off")
     out, _ = read_ok(path=path)
     triangles = [(f[0], f[i], f[i + 1]) for f in polygons(out) for i in range(1, len(f) - 1)]
     from vtkdec import meshes

@@ -2,8 +2,6 @@
 on the unit disk (Dirichlet) and the unit sphere (closed: compatibility and
 gauge), boundary conditions and point selections, factor reuse, errors, and the
 ParaView proxies of DECSolvers.xml (both filters) in pvpython."""
-import shutil
-import subprocess
 import textwrap
 
 import numpy as np
@@ -355,8 +353,6 @@ def test_intrinsic_delaunay_option():
     solver.SetInputArrayToProcess(1, 0, 0, POINTS, "g")
     solver.IntrinsicDelaunayOn()
     out, errors, warnings = dectest.run_filter(solver)
-    if errors and any("not built yet" in e for e in errors):
-        pytest.skip("intrinsic Delaunay Laplacian not built yet: " + errors[0].strip())
     assert not errors, errors
     flips = out.GetFieldData().GetArray("IntrinsicDelaunayFlips").GetValue(0)
     assert flips > 0  # the grid is sheared: many edges are not Delaunay
@@ -469,14 +465,8 @@ PVPYTHON_SCRIPT = textwrap.dedent("""
 """)
 
 
-def test_pvpython_proxies_with_a_selection_mask(plugin_path, tmp_path):
-    pvpython = shutil.which("pvpython")
-    if not pvpython:
-        pytest.skip("pvpython not found")
-    script = tmp_path / "solvers_pv.py"
-    script.write_text(PVPYTHON_SCRIPT)
-    result = subprocess.run([pvpython, "--dr", "--force-offscreen-rendering", str(script), plugin_path],
-                            capture_output=True, text=True, timeout=300)
+def test_pvpython_proxies_with_a_selection_mask(run_pvpython):
+    result = run_pvpython(PVPYTHON_SCRIPT, 'solvers_pv.py')
     lines = dict(line.split(" ", 1) for line in result.stdout.splitlines() if " " in line)
     assert lines.get("DEFAULTS") == "None None 'Dirichlet'", result.stdout + result.stderr
     assert lines.get("CLOSED") == "0 True"

@@ -336,9 +336,7 @@ def test_flat_polygon_falls_back_to_a_fan_and_is_removed():
 
 
 def test_sword_quads_are_split_along_the_shorter_diagonal(shared_meshes_dir):
-    path = os.path.join(shared_meshes_dir, "sword-quad-dominant.obj")
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path("sword-quad-dominant.obj")
     V, _, faces = read_obj_records(path)
     polys = [[c[0] for c in f] for f in faces]
     out, counts, errors, _ = prepare(polydata(V, polys=polys))
@@ -397,9 +395,7 @@ def test_verts_and_lines_are_dropped_and_counted():
 
 
 def test_polygons_of_double_torus_are_triangulated(shared_meshes_dir):
-    path = os.path.join(shared_meshes_dir, "double-torus-3-holes.off")
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path("double-torus-3-holes.off")
     P, faces = read_off_polygons(path)
     out, counts, errors, _ = prepare(polydata(P, polys=faces))
     assert not errors
@@ -418,9 +414,7 @@ def test_polygons_of_double_torus_are_triangulated(shared_meshes_dir):
 
 
 def test_tref_quad_soup_is_welded_into_a_tube(shared_meshes_dir):
-    path = os.path.join(shared_meshes_dir, "tref.off")
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path("tref.off")
     P, faces = read_off_polygons(path)
     assert len(P) == 1280 and len(faces) == 320
     out, counts, errors, warnings = prepare(polydata(P, polys=faces))
@@ -879,9 +873,7 @@ def test_split_non_manifold_shared_meshes(shared_meshes_dir):
     (SOURCES.md) are split and every shared mesh comes out a manifold; the
     others, manifold already, come out as with the split off."""
     for name in sorted(SOURCES):
-        path = os.path.join(shared_meshes_dir, name)
-        if not os.path.isfile(path):
-            continue
+        path = dectest.shared_mesh_path(name)
         pd = _read_shared(path)
         on, counts, errors, _ = prepare(pd)
         assert not errors, (name, errors)
@@ -907,9 +899,7 @@ def test_split_non_manifold_shared_meshes(shared_meshes_dir):
 # ---------------------------------------------------------------------------
 
 def test_bunny_unused_points_are_removed(shared_meshes_dir):
-    path = os.path.join(shared_meshes_dir, "stanford-bunny.obj")
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path("stanford-bunny.obj")
     pd = read_obj_vtk(path)
     conn = vtk_to_numpy(pd.GetPolys().GetConnectivityArray())
     unused = pd.GetNumberOfPoints() - len(np.unique(conn))
@@ -924,9 +914,7 @@ def test_bunny_unused_points_are_removed(shared_meshes_dir):
 
 
 def test_point_and_cell_maps_round_trip(shared_meshes_dir):
-    path = os.path.join(shared_meshes_dir, "spot.obj")
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path("spot.obj")
     pd = read_obj_vtk(path)
     n = pd.GetNumberOfPoints()
     Pin = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)
@@ -963,9 +951,7 @@ def test_point_and_cell_maps_round_trip(shared_meshes_dir):
 ])
 def test_obj_is_welded_on_v_indices_keeping_corner_uvs(shared_meshes_dir, name, points,
                                                         chi, loops):
-    path = os.path.join(shared_meshes_dir, name)
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path(name)
     pd = read_obj_vtk(path)
     V, VT, faces = read_obj_records(path)
     corners = sum(len(f) for f in faces)
@@ -1146,9 +1132,7 @@ def _read_shared(path):
 def prepared_shared(request, shared_meshes_dir):
     # SOURCES.md describes the files as stored, bow ties included, so the
     # split is off here; test_split_non_manifold_shared_meshes covers it.
-    path = os.path.join(shared_meshes_dir, request.param)
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path(request.param)
     out, counts, errors, _ = prepare(_read_shared(path), SplitNonManifold=False)
     assert not errors, errors
     return request.param, out, counts
@@ -1227,14 +1211,6 @@ print("OK")
 """
 
 
-def test_paraview_proxy(plugin_path, tmp_path):
-    import shutil
-    import subprocess
-    pvpython = shutil.which("pvpython")
-    if pvpython is None:
-        pytest.skip("pvpython not found")
-    script = tmp_path / "prepare_proxy.py"
-    script.write_text(_PVPYTHON_SCRIPT)
-    result = subprocess.run([pvpython, "--force-offscreen-rendering", str(script), plugin_path],
-                            capture_output=True, text=True, timeout=300)
+def test_paraview_proxy(run_pvpython):
+    result = run_pvpython(_PVPYTHON_SCRIPT, 'prepare_proxy.py')
     assert result.returncode == 0 and "OK" in result.stdout, result.stdout + result.stderr

@@ -4,7 +4,7 @@ Each file is read (OBJ on its ``v`` indices, polygons fan-triangulated), then
 Triangulate + Clean (exact point merging) as a user would in ParaView. The
 expected Euler characteristics and boundary loops are those of SOURCES.md
 (for tref.off, the figures it gives after merging coincident points).
-Skipped when the folder is absent.
+Skipped when the folder is absent; under CI (CI=true) that is a failure.
 """
 import os
 
@@ -55,9 +55,7 @@ def prepared(path):
 
 @pytest.fixture(params=sorted(EXPECTED))
 def mesh(request, shared_meshes_dir):
-    path = os.path.join(shared_meshes_dir, request.param)
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
+    path = dectest.shared_mesh_path(request.param)
     return request.param, prepared(path)
 
 

@@ -10,7 +10,6 @@ Components, fans and orientability use the private union-find
 vtkDECParitySets through the core's MeshDefects().
 """
 import os
-import subprocess
 import sys
 import textwrap
 
@@ -747,10 +746,7 @@ def read_and_merge(path):
 
 
 def shared(shared_meshes_dir, name):
-    path = os.path.join(shared_meshes_dir, name)
-    if not os.path.isfile(path):
-        pytest.skip("missing " + path)
-    return path
+    return dectest.shared_mesh_path(name)
 
 
 @pytest.mark.parametrize("name", sorted(SOURCES))
@@ -847,15 +843,8 @@ PVPYTHON_SCRIPT = textwrap.dedent("""
 """)
 
 
-def test_pvpython_shows_the_summary_in_field_data(plugin_path, tmp_path):
-    import shutil
-    pvpython = shutil.which("pvpython")
-    if not pvpython:
-        pytest.skip("pvpython not found")
-    script = tmp_path / "topology_pv.py"
-    script.write_text(PVPYTHON_SCRIPT)
-    result = subprocess.run([pvpython, "--dr", "--force-offscreen-rendering", str(script), plugin_path],
-                            capture_output=True, text=True, timeout=300)
+def test_pvpython_shows_the_summary_in_field_data(run_pvpython):
+    result = run_pvpython(PVPYTHON_SCRIPT, 'topology_pv.py')
     lines = dict(line.split(" ", 1) for line in result.stdout.splitlines() if " " in line)
     assert lines.get("INFO") == "True", result.stdout + result.stderr
     assert lines.get("FETCH") == "True"
