@@ -16,8 +16,8 @@ Data/hemisphere.vtp, the last one for a boundary) one VTK pipeline
         vtkDECDualMesh                   (the circumcentric dual cells, DualArea)
 
 is run and each output is written as OUTPUT/<mesh>_<filter>.vtp with a PNG
-render OUTPUT/<mesh>_<filter>.png (vtkdec.render: fixed diverging colour map,
-fixed camera, offscreen). Then a summary table is printed: mesh, V, E, F,
+render OUTPUT/<mesh>_<filter>.png (render_png.py next to this file: diverging
+colour map, fitted camera, offscreen). Then a summary table is printed: mesh, V, E, F,
 Euler characteristic, total angle defect / 2 pi (= chi by Gauss-Bonnet),
 max |Laplacian z + 2 z| (sphere only: z is an eigenfunction with eigenvalue
 -2 on the unit sphere), heat decay <u, z> / <z, z> against exp(-2 t) (sphere
@@ -52,14 +52,9 @@ try:
     import vtkdec
 except ImportError as exc:  # pragma: no cover - a usage error
     sys.exit("cannot import vtkdec (%s): set PYTHONPATH=<build>/python" % exc)
-try:
-    from vtkdec import render
-except ImportError:  # a build made before render.py existed: use the source copy
-    import importlib.util
-    _spec = importlib.util.spec_from_file_location(
-        "vtkdec.render", os.path.join(SOURCE_DIR, "Python", "vtkdec", "render.py"))
-    render = importlib.util.module_from_spec(_spec)
-    _spec.loader.exec_module(render)
+sys.path.insert(0, HERE)
+from render_png import render_png  # noqa: E402  (the small renderer next to this file)
+
 DEFAULT_MESHES = ["Data/sphere_ico3.vtp", "Data/torus.vtp", "Data/hemisphere.vtp"]
 
 POINTS, FIELD = 0, 2  # SetInputArrayToProcess associations
@@ -193,9 +188,8 @@ def run_mesh(path, output_dir, errors):
     }
     window = None  # one offscreen window for every image (X resources are limited)
     for name, pd, array, assoc, options in images:
-        window = render.render(pd, array, association=assoc, title=titles[name],
-                               filename=os.path.join(output_dir, "%s_%s.png" % (mesh, name)),
-                               window=window, **options)
+        window = render_png(pd, array, os.path.join(output_dir, "%s_%s.png" % (mesh, name)),
+                            association=assoc, title=titles[name], window=window, **options)
     window.Finalize()
 
     angle = outputs["AngleDefect"]

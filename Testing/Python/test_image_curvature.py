@@ -12,23 +12,13 @@ test_image_regression.py for the comparison and how to update baselines).
 import os
 
 import numpy as np
-import pytest
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import dectest
+import imagetest
 import vtkdec
-from vtkdec import meshes, render
-
-
-@pytest.fixture(scope="module")
-def baseline_dir(source_dir):
-    return os.path.join(source_dir, "Testing", "Data", "Baseline")
-
-
-@pytest.fixture(scope="module")
-def temp_dir(build_dir):
-    return os.path.join(build_dir, "Testing", "Temporary")
+from vtkdec import meshes
 
 
 def run(pd):
@@ -42,7 +32,7 @@ def run(pd):
 
 def check(window, baseline_dir, temp_dir, name):
     try:
-        error = render.compare_image(window, os.path.join(baseline_dir, name + ".png"),
+        error = imagetest.compare_image(window, os.path.join(baseline_dir, name + ".png"),
                                      temp_dir=temp_dir)
     finally:
         window.Finalize()
@@ -56,7 +46,7 @@ def test_image_curvature_torus_gaussian(baseline_dir, temp_dir):
     K = vtk_to_numpy(out.GetPointData().GetArray("GaussianCurvature"))
     lo, hi = -1.0 / (r * (R - r)), 1.0 / (r * (R + r))
     assert lo * 1.05 < K.min() < 0.0 < K.max() < hi * 1.05
-    window = render.render(out, "GaussianCurvature", scalar_range=(lo, -lo),
+    window = imagetest.render(out, "GaussianCurvature", scalar_range=(lo, -lo),
                            title="vtkDECCurvature: Gaussian curvature, torus")
     check(window, baseline_dir, temp_dir, "test_image_curvature_torus_gaussian")
 
@@ -76,6 +66,6 @@ def test_image_curvature_ellipsoid_mean(baseline_dir, temp_dir):
     lo, hi = min(ends), max(ends)
     H = vtk_to_numpy(out.GetPointData().GetArray("MeanCurvature"))
     assert lo * 0.9 < H.min() and H.max() < hi * 1.1
-    window = render.render(out, "MeanCurvature", scalar_range=(lo, hi),
+    window = imagetest.render(out, "MeanCurvature", scalar_range=(lo, hi),
                            title="vtkDECCurvature: mean curvature, ellipsoid")
     check(window, baseline_dir, temp_dir, "test_image_curvature_ellipsoid_mean")

@@ -15,26 +15,15 @@ context: run under ``xvfb-run -a``.
 import os
 
 import numpy as np
-import pytest
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import dectest
+import imagetest
 import vtkdec
-from vtkdec import render
 
 ONE_FORM_RANGE = (-0.18, 0.18)
-
-
-@pytest.fixture(scope="module")
-def baseline_dir(source_dir):
-    return os.path.join(source_dir, "Testing", "Data", "Baseline")
-
-
-@pytest.fixture(scope="module")
-def temp_dir(build_dir):
-    return os.path.join(build_dir, "Testing", "Temporary")
 
 
 def run(algorithm, pd):
@@ -62,11 +51,11 @@ def test_image_de_rham_rotation_one_form(source_dir, baseline_dir, temp_dir):
     assert edges.GetNumberOfLines() == values.shape[0]
     np.testing.assert_array_equal(vtk_to_numpy(edges.GetCellData().GetArray("DeRham")), values)
 
-    window = render.render(edges, "DeRham", association="cells", underlay=sphere,
+    window = imagetest.render(edges, "DeRham", association="cells", underlay=sphere,
                            scalar_range=ONE_FORM_RANGE,
                            title="vtkDECDeRham: 1-form of -y i + x j")
     try:
-        error = render.compare_image(
+        error = imagetest.compare_image(
             window, os.path.join(baseline_dir, "test_image_de_rham_rotation_one_form.png"),
             temp_dir=temp_dir)
     finally:

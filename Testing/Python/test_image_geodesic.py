@@ -10,18 +10,13 @@ with VTKDEC_UPDATE_BASELINES=1, after looking at it).
 import os
 
 import numpy as np
-import pytest
 
 from vtkmodules.vtkFiltersCore import vtkContourFilter
 
 import dectest
+import imagetest
 import vtkdec
-from vtkdec import meshes, render
-
-
-@pytest.fixture(scope="module")
-def baseline_dir(source_dir):
-    return os.path.join(source_dir, "Testing", "Data", "Baseline")
+from vtkdec import meshes
 
 
 def test_image_geodesic_torus_isolines(baseline_dir):
@@ -39,8 +34,8 @@ def test_image_geodesic_torus_isolines(baseline_dir):
     contour.GenerateValues(16, 0.25, 4.0)
     contour.Update()
     assert contour.GetOutput().GetNumberOfLines() > 0
-    window = render.render(out, "GeodesicDistance", overlay=contour.GetOutput(),
+    window = imagetest.render(out, "GeodesicDistance", overlay=contour.GetOutput(),
                            scalar_range=(0.0, 4.0), line_width=2, camera={"elevation": 40},
                            title="vtkDECGeodesicDistance: isolines on a torus")
-    render.compare_image(window, os.path.join(baseline_dir,
+    imagetest.compare_image(window, os.path.join(baseline_dir,
                                               "test_image_geodesic_torus_isolines.png"))

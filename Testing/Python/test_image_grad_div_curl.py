@@ -19,16 +19,16 @@ from vtkmodules.vtkFiltersCore import vtkCellCenters, vtkGlyph3D
 from vtkmodules.vtkFiltersSources import vtkArrowSource
 
 import dectest
+import imagetest
 import vtkdec
-from vtkdec import meshes, render
+from vtkdec import meshes
 
 CAMERA = {"elevation": 45}
 
 
 @pytest.fixture(scope="module")
-def paths(source_dir, build_dir):
-    return (os.path.join(source_dir, "Testing", "Data", "Baseline"),
-            os.path.join(build_dir, "Testing", "Temporary"))
+def paths(baseline_dir, temp_dir):
+    return baseline_dir, temp_dir
 
 
 def sphere():
@@ -58,12 +58,12 @@ def run(filter_class, pd, name):
 def compare(window, paths, name):
     baseline_dir, temp_dir = paths
     try:
-        error = render.compare_image(
+        error = imagetest.compare_image(
             window, os.path.join(baseline_dir, "test_image_grad_div_curl_%s.png" % name),
             temp_dir=temp_dir)
     finally:
         window.Finalize()
-    assert error <= render.DEFAULT_THRESHOLD
+    assert error <= imagetest.DEFAULT_THRESHOLD
 
 
 def test_gradient_of_z_as_glyphs(paths):
@@ -83,7 +83,7 @@ def test_gradient_of_z_as_glyphs(paths):
     glyph.SetScaleModeToScaleByVector()
     glyph.SetScaleFactor(0.12)
     glyph.Update()
-    window = render.render(glyph.GetOutput(), "GlyphVector", association="points",
+    window = imagetest.render(glyph.GetOutput(), "GlyphVector", association="points",
                            underlay=out, camera=CAMERA, scalar_range=(0.0, 1.0),
                            title="DECGradient of z")
     compare(window, paths, "gradient")
@@ -94,7 +94,7 @@ def test_divergence_of_grad_z(paths):
     div = vtk_to_numpy(out.GetPointData().GetArray("Divergence"))
     z = vtk_to_numpy(out.GetPointData().GetArray("z"))
     assert np.abs(div + 2 * z).max() < 0.1  # the picture shows -2 z
-    window = render.render(out, "Divergence", camera=CAMERA, scalar_range=(-2.0, 2.0),
+    window = imagetest.render(out, "Divergence", camera=CAMERA, scalar_range=(-2.0, 2.0),
                            title="DECDivergence of grad z")
     compare(window, paths, "divergence")
 
@@ -104,6 +104,6 @@ def test_curl_of_rotation(paths):
     curl = vtk_to_numpy(out.GetPointData().GetArray("Curl"))
     z = vtk_to_numpy(out.GetPointData().GetArray("z"))
     assert np.abs(curl - 2 * z).max() < 0.1  # the picture shows 2 z
-    window = render.render(out, "Curl", camera=CAMERA, scalar_range=(-2.0, 2.0),
+    window = imagetest.render(out, "Curl", camera=CAMERA, scalar_range=(-2.0, 2.0),
                            title="DECCurl of e_z x p")
     compare(window, paths, "curl")

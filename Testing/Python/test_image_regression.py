@@ -1,11 +1,11 @@
 """Image regression tests: one offscreen render per filter against a baseline PNG.
 
 Each test runs a filter on a bundled mesh (Data/*.vtp), renders its output
-with ``vtkdec.render.render`` (fixed colour map, camera and window size, no
+with ``imagetest.render`` (fixed colour map, camera and window size, no
 multisampling) and compares the window with
-``Testing/Data/Baseline/<test name>.png`` using ``vtkdec.render.compare_image``
+``Testing/Data/Baseline/<test name>.png`` using ``imagetest.compare_image``
 (vtkImageDifference's thresholded error, threshold
-``vtkdec.render.DEFAULT_THRESHOLD``). The last tests check that the
+``imagetest.DEFAULT_THRESHOLD``). The last tests check that the
 comparison does fail for a wrong image, and what happens without a baseline.
 
 A failing test writes the current image and the amplified difference to
@@ -26,8 +26,8 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import dectest
+import imagetest
 import vtkdec
-from vtkdec import render
 
 POINTS = 0  # SetInputArrayToProcess association: point data
 
@@ -35,16 +35,6 @@ POINTS = 0  # SetInputArrayToProcess association: point data
 # Laplacian -2 z; heat from an indicator: [0, 1]), so that a wrong scale shows
 # as wrong colours rather than only as different scalar bar labels.
 LAPLACIAN_RANGE = (-2.0, 2.0)
-
-
-@pytest.fixture(scope="module")
-def baseline_dir(source_dir):
-    return os.path.join(source_dir, "Testing", "Data", "Baseline")
-
-
-@pytest.fixture(scope="module")
-def temp_dir(build_dir):
-    return os.path.join(build_dir, "Testing", "Temporary")
 
 
 @pytest.fixture(scope="module")
@@ -81,7 +71,7 @@ def run(algorithm, pd, assoc=None, name=None):
 def check(window, baseline_dir, temp_dir, name, **kwargs):
     """Compare ``window`` with Baseline/<name>.png, free the window, return the error."""
     try:
-        error = render.compare_image(window, os.path.join(baseline_dir, name + ".png"),
+        error = imagetest.compare_image(window, os.path.join(baseline_dir, name + ".png"),
                                      temp_dir=temp_dir, **kwargs)
     finally:
         window.Finalize()
@@ -102,7 +92,7 @@ def test_dual_mesh_over_primal(read, baseline_dir, temp_dir):
     boundary cells are the open half cells), primal triangles in white on top."""
     primal = read("hemisphere")
     dual = run(vtkdec.vtkDECDualMesh(), primal)
-    window = render.render(dual, "DualArea", association="cells", overlay=primal,
+    window = imagetest.render(dual, "DualArea", association="cells", overlay=primal,
                            overlay_color=(1.0, 1.0, 1.0), edges=True,
                            title="vtkDECDualMesh: DualArea")
     check(window, baseline_dir, temp_dir, "test_dual_mesh_over_primal")
@@ -117,7 +107,7 @@ def test_exterior_derivative_on_dual_edges(read, baseline_dir, temp_dir):
     edges_filter.OutputDualEdgesOn()
     dual_edges = run(edges_filter, dz)
     assert dual_edges.GetNumberOfLines() == primal.GetNumberOfPolys() * 3 // 2
-    window = render.render(dual_edges, "ExteriorDerivative", association="cells",
+    window = imagetest.render(dual_edges, "ExteriorDerivative", association="cells",
                            underlay=primal, title="vtkDECExteriorDerivative: d z")
     check(window, baseline_dir, temp_dir, "test_exterior_derivative_on_dual_edges")
 
@@ -125,14 +115,14 @@ def test_exterior_derivative_on_dual_edges(read, baseline_dir, temp_dir):
 def test_hodge_star(read, baseline_dir, temp_dir):
     """*0 z = dual area * z, a dual 2-form stored on the vertices."""
     out = run(vtkdec.vtkDECHodgeStar(), read("sphere_ico3"), POINTS, "z")
-    window = render.render(out, "HodgeStar", edges=True, title="vtkDECHodgeStar: *0 z")
+    window = imagetest.render(out, "HodgeStar", edges=True, title="vtkDECHodgeStar: *0 z")
     check(window, baseline_dir, temp_dir, "test_hodge_star")
 
 
 def test_laplacian(read, baseline_dir, temp_dir):
     """Laplacian of z on the unit sphere, about -2 z."""
     out = laplacian_of_z(read)
-    window = render.render(out, "Laplacian", scalar_range=LAPLACIAN_RANGE,
+    window = imagetest.render(out, "Laplacian", scalar_range=LAPLACIAN_RANGE,
                            title="vtkDECLaplacian: Laplacian of z")
     check(window, baseline_dir, temp_dir, "test_laplacian")
 
@@ -146,7 +136,7 @@ def test_heat_solve(read, baseline_dir, temp_dir):
     heat.SetTime(0.05)
     heat.SetNumberOfSteps(10)
     out = run(heat, pd, POINTS, "cap")
-    window = render.render(out, "Heat", scalar_range=(0.0, 1.0),
+    window = imagetest.render(out, "Heat", scalar_range=(0.0, 1.0),
                            title="vtkDECHeatSolve: cap, t = 0.05")
     check(window, baseline_dir, temp_dir, "test_heat_solve")
 
@@ -156,7 +146,7 @@ def test_angle_defect_torus(read, baseline_dir, temp_dir):
     out = run(vtkdec.vtkDECAngleDefect(), read("torus"))
     defect = vtk_to_numpy(out.GetPointData().GetArray("AngleDefect"))
     assert defect.min() < 0.0 < defect.max()
-    window = render.render(out, "AngleDefect", title="vtkDECAngleDefect: torus")
+    window = imagetest.render(out, "AngleDefect", title="vtkDECAngleDefect: torus")
     check(window, baseline_dir, temp_dir, "test_angle_defect_torus")
 
 
@@ -167,12 +157,12 @@ def test_angle_defect_torus(read, baseline_dir, temp_dir):
 def test_identical_render_has_zero_error(read, baseline_dir, tmp_path):
     """Two renders of the same data in one process give the same pixels."""
     out = laplacian_of_z(read)
-    first = render.render(out, "Laplacian", scalar_range=LAPLACIAN_RANGE,
+    first = imagetest.render(out, "Laplacian", scalar_range=LAPLACIAN_RANGE,
                           title="vtkDECLaplacian: Laplacian of z")
     reference = str(tmp_path / "reference.png")
-    render.write_png(first, reference)
+    imagetest.write_png(first, reference)
     first.Finalize()
-    second = render.render(out, "Laplacian", scalar_range=LAPLACIAN_RANGE,
+    second = imagetest.render(out, "Laplacian", scalar_range=LAPLACIAN_RANGE,
                            title="vtkDECLaplacian: Laplacian of z")
     assert check(second, str(tmp_path), str(tmp_path), "reference") == 0.0
 
@@ -182,8 +172,7 @@ def test_perturbed_laplacian_fails_comparison(read, baseline_dir, tmp_path):
     (same colour range, values beyond it clamped) must not match the
     test_laplacian baseline."""
     baseline = os.path.join(baseline_dir, "test_laplacian.png")
-    if not os.path.isfile(baseline):
-        pytest.skip("no baseline yet: %s" % baseline)
+    assert os.path.isfile(baseline), "missing baseline " + baseline
     out = laplacian_of_z(read)
     values = vtk_to_numpy(out.GetPointData().GetArray("Laplacian")).astype(float)
     x = vtk_to_numpy(out.GetPoints().GetData())[:, 0]
@@ -192,7 +181,7 @@ def test_perturbed_laplacian_fails_comparison(read, baseline_dir, tmp_path):
     perturbed.DeepCopy(out)
     perturbed.GetPointData().RemoveArray("Laplacian")
     add_point_array(perturbed, "Laplacian", values)
-    window = render.render(perturbed, "Laplacian", scalar_range=LAPLACIAN_RANGE,
+    window = imagetest.render(perturbed, "Laplacian", scalar_range=LAPLACIAN_RANGE,
                            title="vtkDECLaplacian: Laplacian of z")
     with pytest.raises(AssertionError) as failure:
         check(window, baseline_dir, str(tmp_path), "test_laplacian", update=False)
@@ -200,7 +189,7 @@ def test_perturbed_laplacian_fails_comparison(read, baseline_dir, tmp_path):
     print(message)
     assert "thresholded error" in message
     error = float(message.split("thresholded error ")[1].split()[0])
-    assert error > 10 * render.DEFAULT_THRESHOLD
+    assert error > 10 * imagetest.DEFAULT_THRESHOLD
     assert os.path.isfile(str(tmp_path / "test_laplacian.png"))
     assert os.path.isfile(str(tmp_path / "test_laplacian.diff.png"))
 
@@ -210,15 +199,15 @@ def test_missing_baseline_fails_unless_updating(read, tmp_path):
     update, the baseline is written and the comparison passes."""
     out = laplacian_of_z(read)
     baseline = str(tmp_path / "baselines" / "missing.png")
-    window = render.render(out, "Laplacian")
+    window = imagetest.render(out, "Laplacian")
     try:
         with pytest.raises(AssertionError, match="missing baseline"):
-            render.compare_image(window, baseline, temp_dir=str(tmp_path / "tmp"), update=False)
+            imagetest.compare_image(window, baseline, temp_dir=str(tmp_path / "tmp"), update=False)
         assert os.path.isfile(str(tmp_path / "tmp" / "missing.png"))
         assert not os.path.exists(baseline)
         with pytest.warns(UserWarning, match="did not exist"):
-            assert render.compare_image(window, baseline, update=True) == 0.0
+            assert imagetest.compare_image(window, baseline, update=True) == 0.0
         assert os.path.isfile(baseline)
-        assert render.compare_image(window, baseline, update=False) == 0.0
+        assert imagetest.compare_image(window, baseline, update=False) == 0.0
     finally:
         window.Finalize()

@@ -19,28 +19,17 @@ run under ``xvfb-run -a``.
 import os
 
 import numpy as np
-import pytest
 
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import dectest
+import imagetest
 import vtkdec
-from vtkdec import render
 
 POINTS, FIELD = 0, 2
 SOLUTION_RANGE = (-1.0, 1.0)
 HARMONIC_RANGE = (-0.025, 0.025)  # period 1 over the 48 edges of a major circle: 1/48
-
-
-@pytest.fixture(scope="module")
-def baseline_dir(source_dir):
-    return os.path.join(source_dir, "Testing", "Data", "Baseline")
-
-
-@pytest.fixture(scope="module")
-def temp_dir(build_dir):
-    return os.path.join(build_dir, "Testing", "Temporary")
 
 
 def read(source_dir, name):
@@ -66,7 +55,7 @@ def run(algorithm, pd):
 
 def compare(window, baseline_dir, temp_dir, name):
     try:
-        error = render.compare_image(window, os.path.join(baseline_dir, name + ".png"),
+        error = imagetest.compare_image(window, os.path.join(baseline_dir, name + ".png"),
                                      temp_dir=temp_dir)
     finally:
         window.Finalize()
@@ -86,7 +75,7 @@ def test_image_solvers_poisson_disk(source_dir, baseline_dir, temp_dir):
     exact = x * x - y * y + (1 - x * x - y * y) / 4
     assert np.abs(u - exact).max() < 5e-3
     assert SOLUTION_RANGE[0] <= u.min() and u.max() <= SOLUTION_RANGE[1]
-    window = render.render(out, "Solution", scalar_range=SOLUTION_RANGE, edges=True,
+    window = imagetest.render(out, "Solution", scalar_range=SOLUTION_RANGE, edges=True,
                            camera={"elevation": 90.0, "view_up": (0.0, 1.0, 0.0)},
                            title="DECPoissonSolve: Delta u = -1, u = x^2 - y^2 on r = 1")
     compare(window, baseline_dir, temp_dir, "test_image_solvers_poisson_disk")
@@ -108,7 +97,7 @@ def test_image_solvers_torus_harmonic(source_dir, baseline_dir, temp_dir):
     assert HARMONIC_RANGE[0] < h.min() and h.max() < HARMONIC_RANGE[1]
     assert np.abs(h).max() > 0.5 * HARMONIC_RANGE[1]
     edges = run(vtkdec.vtkDECEdgeMesh(), out)
-    window = render.render(edges, "HarmonicBasis0", association="cells", underlay=torus,
+    window = imagetest.render(edges, "HarmonicBasis0", association="cells", underlay=torus,
                            scalar_range=HARMONIC_RANGE,
                            title="DECHodgeDecomposition: HarmonicBasis0")
     compare(window, baseline_dir, temp_dir, "test_image_solvers_torus_harmonic")

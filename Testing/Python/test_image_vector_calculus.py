@@ -4,7 +4,7 @@ equator so that the north pole shows).
 
 Each test builds the glyph polydata here (vtkCellCenters or the mesh points,
 then vtkGlyph3D with vtkArrowSource, scaled by the vector), renders it with
-``vtkdec.render.render`` coloured by the vector magnitude over the grey
+``imagetest.render`` coloured by the vector magnitude over the grey
 sphere (``underlay``), and compares with
 ``Testing/Data/Baseline/test_image_vector_calculus_<name>.png``. Missing
 baselines are written when VTKDEC_UPDATE_BASELINES=1. Needs an OpenGL
@@ -14,29 +14,19 @@ context: run under ``xvfb-run -a``.
 import os
 
 import numpy as np
-import pytest
 
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkFiltersCore import vtkCellCenters, vtkGlyph3D
 from vtkmodules.vtkFiltersSources import vtkArrowSource
 
 import dectest
+import imagetest
 import vtkdec
-from vtkdec import meshes, render
+from vtkdec import meshes
 
 POINTS, CELLS, FIELD = 0, 1, 2
 CAMERA = {"elevation": 45}
 MAGNITUDE_RANGE = (0.0, 1.0)  # |grad z| = sin(theta), |e_z x p| = sin(theta) on the unit sphere
-
-
-@pytest.fixture(scope="module")
-def baseline_dir(source_dir):
-    return os.path.join(source_dir, "Testing", "Data", "Baseline")
-
-
-@pytest.fixture(scope="module")
-def temp_dir(build_dir):
-    return os.path.join(build_dir, "Testing", "Temporary")
 
 
 def run(algorithm, pd, assoc, name):
@@ -69,7 +59,7 @@ def arrows(points_pd, vector_name, scale=0.22):
 
 def check(window, baseline_dir, temp_dir, name):
     try:
-        error = render.compare_image(window, os.path.join(baseline_dir, name + ".png"),
+        error = imagetest.compare_image(window, os.path.join(baseline_dir, name + ".png"),
                                      temp_dir=temp_dir)
     finally:
         window.Finalize()
@@ -96,7 +86,7 @@ def test_image_vector_calculus_sharp_of_dz(baseline_dir, temp_dir):
     centers.VertexCellsOff()
     centers.Update()
     glyphs = arrows(centers.GetOutput(), "Sharp")
-    window = render.render(glyphs, "GlyphVector", underlay=sphere,
+    window = imagetest.render(glyphs, "GlyphVector", underlay=sphere,
                            scalar_range=MAGNITUDE_RANGE, camera=CAMERA,
                            title="vtkDECSharp: sharp of d z (per triangle)")
     check(window, baseline_dir, temp_dir, "test_image_vector_calculus_sharp_of_dz")
@@ -114,7 +104,7 @@ def test_image_vector_calculus_sharp_of_rotation(baseline_dir, temp_dir):
     P = meshes.to_arrays(sphere)[0]
     assert np.abs(X - np.cross([0.0, 0.0, 1.0], P)).max() < 0.1
     glyphs = arrows(sharp, "Sharp")
-    window = render.render(glyphs, "GlyphVector", underlay=sphere,
+    window = imagetest.render(glyphs, "GlyphVector", underlay=sphere,
                            scalar_range=MAGNITUDE_RANGE, camera=CAMERA,
                            title="vtkDECSharp: sharp of flat(e_z x p) (per vertex)")
     check(window, baseline_dir, temp_dir, "test_image_vector_calculus_sharp_of_rotation")

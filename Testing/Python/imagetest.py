@@ -1,4 +1,8 @@
-"""Reproducible offscreen renders of DEC forms, and image regression checks.
+"""Test harness: reproducible offscreen renders of DEC forms, and image regression checks.
+
+Used by the image tests (Testing/Python/test_image_*.py); it is not part of
+the vtkdec package (the main job has its own small helper,
+Python/examples/render_png.py).
 
 ``render(polydata, array_name, ...)`` draws a surface (or lines) coloured by
 one of its arrays into an offscreen vtkRenderWindow and optionally writes a
