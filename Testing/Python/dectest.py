@@ -31,7 +31,7 @@ from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 __all__ = ["VTKMessages", "capture_vtk_messages", "run_filter", "read_mesh",
            "NEGATIVE_WEIGHTS", "unexpected_warnings", "IN_CI", "require",
            "require_shared_meshes", "shared_mesh_path", "require_plugin",
-           "require_pvpython", "SOURCE_DIR", "BUILD_DIR", "SHARED_MESHES", "PLUGIN"]
+           "require_pvpython", "icosphere_laplacian_of_z", "SOURCE_DIR", "BUILD_DIR", "SHARED_MESHES", "PLUGIN"]
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 #: The repository root.
@@ -147,6 +147,32 @@ def run_filter(algorithm, port=0):
     with capture_vtk_messages(algorithm) as messages:
         algorithm.Update()
     return algorithm.GetOutputDataObject(port), messages.errors, messages.warnings
+
+
+def icosphere_laplacian_of_z(level, mass=None, formulation=None):
+    """vtkDECLaplacian of u = z on ``meshes.icosphere(level)``: returns
+    ``(points, Laplacian values, mixed mass diagonal)``."""
+    import vtkdec
+    from vtkdec import meshes
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+    pd = meshes.icosphere(level)
+    points = vtk_to_numpy(pd.GetPoints().GetData())
+    z = numpy_to_vtk(points[:, 2].copy(), deep=1)
+    z.SetName("z")
+    pd.GetPointData().AddArray(z)
+    lap = vtkdec.vtkDECLaplacian()
+    lap.SetInputData(pd)
+    lap.SetInputArrayToProcess(0, 0, 0, 0, "z")
+    if mass is not None:
+        lap.SetMass(mass)
+    if formulation is not None:
+        lap.SetFormulation(formulation)
+    lap.Update()
+    out = lap.GetOutput()
+    values = vtk_to_numpy(out.GetPointData().GetArray("Laplacian"))
+    mixed = vtkdec.operators(pd).mixed_mass.diagonal()
+    return points, values, mixed
 
 
 def _fan_triangles(polydata):
