@@ -219,7 +219,14 @@ def icosphere(level=3, radius=1.0):
 
     The icosahedron is refined ``level`` times by 1-to-4 midpoint
     subdivision; after each step all points are projected radially onto
-    the sphere.  The result has ``20 * 4**level`` triangles,
+    the sphere.
+
+    Not ``vtkPlatonicSolidSource`` + ``vtkLinearSubdivisionFilter``: that
+    pair gives the same points (to rounding) but stores them in single
+    precision after the first subdivision (so the sphere's points are off by
+    1e-8 and every accuracy test would measure float rounding), orients the
+    icosahedron inwards (mean curvature -1), and at level 7 takes 0.68 s
+    against 0.26 s for this vectorised version.  The result has ``20 * 4**level`` triangles,
     ``30 * 4**level`` edges and ``10 * 4**level + 2`` vertices (Euler
     characteristic 2), all on the sphere of the given ``radius`` centred at
     the origin, with outward orientation.
