@@ -1,15 +1,33 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# One XML file per group of proxies (a file may hold several).
+# One XML file per proxy, named after the proxy (Plugin/README.md lists them by kind).
 set(vtkdec_plugin_xmls
-  DECFilters.xml
-  DECReaders.xml
+  # Readers (sources group)
+  DECOFFReader.xml
+  DECPLYReader.xml
+  # Mesh preparation and analysis
   DECPrepareMesh.xml
   DECTopology.xml
-  DECForms.xml
-  DECVectorCalculus.xml
-  DECSolvers.xml
-  DECCurvature.xml
-  DECGeodesics.xml)
+  DECEdgeMesh.xml
+  DECDualMesh.xml
+  # Forms and operators
+  DECDeRham.xml
+  DECExteriorDerivative.xml
+  DECHodgeStar.xml
+  DECLaplacian.xml
+  # Vector calculus
+  DECSharp.xml
+  DECFlat.xml
+  DECGradient.xml
+  DECDivergence.xml
+  DECCurl.xml
+  # Solvers
+  DECPoissonSolve.xml
+  DECHeatSolve.xml
+  DECHodgeDecomposition.xml
+  DECGeodesicDistance.xml
+  # Curvature
+  DECAngleDefect.xml
+  DECCurvature.xml)
 
 list(TRANSFORM vtkdec_plugin_xmls PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/"
   OUTPUT_VARIABLE vtkdec_plugin_xml_paths)
@@ -21,7 +39,7 @@ paraview_add_plugin(DECPlugin
 
 # ParaView 5.11's paraview_client_documentation() lists an undefined variable
 # (_paraview_client_doc_xmls_list) as the DEPENDS of its documentation command,
-# so the generated help is not rebuilt when DECFilters.xml changes. Add the
+# so the generated help is not rebuilt when a proxy XML changes. Add the
 # dependency to that (same-directory) custom command.
 set(_vtkdec_plugin_doc "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/DECPlugin_doc.xslt")
 if (TARGET DECPlugin_doc)

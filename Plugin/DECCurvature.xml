@@ -1,11 +1,6 @@
 <ServerManagerConfiguration>
-  <!--
-    DEC Curvature: discrete mean, Gaussian and principal curvatures of a
-    triangle mesh (vtkDECCurvature). In the Filters > DEC menu.
-  -->
+  <!-- DECCurvature (vtkDECCurvature). Plugin layout, notes shared by the proxies, conventions: Plugin/README.md. -->
   <ProxyGroup name="filters">
-
-    <!-- ================================================================== -->
     <SourceProxy name="DECCurvature"
                  class="vtkDECCurvature"
                  label="DEC Curvature">
@@ -95,6 +90,5 @@
         <ShowInMenu category="DEC" />
       </Hints>
     </SourceProxy>
-
   </ProxyGroup>
 </ServerManagerConfiguration>

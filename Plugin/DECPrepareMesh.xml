@@ -1,13 +1,6 @@
 <ServerManagerConfiguration>
-  <!--
-    DEC Prepare Mesh (vtkDECPrepareMesh): makes a mesh from elsewhere
-    DEC-ready. Each step is a boolean property, on by default, applied in the
-    order of the properties below; the counts of what each step did are
-    written to the output's field data.
-  -->
+  <!-- DECPrepareMesh (vtkDECPrepareMesh). Plugin layout, notes shared by the proxies, conventions: Plugin/README.md. -->
   <ProxyGroup name="filters">
-
-    <!-- ================================================================== -->
     <SourceProxy name="DECPrepareMesh"
                  class="vtkDECPrepareMesh"
                  label="DEC Prepare Mesh">
@@ -174,6 +167,5 @@
         <ShowInMenu category="DEC" />
       </Hints>
     </SourceProxy>
-
   </ProxyGroup>
 </ServerManagerConfiguration>

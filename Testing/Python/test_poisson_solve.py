@@ -1,7 +1,7 @@
 """Poisson solve Delta u = f: second-order convergence against analytic solutions
 on the unit disk (Dirichlet) and the unit sphere (closed: compatibility and
 gauge), boundary conditions and point selections, factor reuse, errors, and the
-ParaView proxies of DECSolvers.xml (both filters) in pvpython."""
+ParaView proxies DECPoissonSolve and DECHodgeDecomposition in pvpython."""
 import shutil
 import subprocess
 import textwrap

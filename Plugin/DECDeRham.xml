@@ -1,13 +1,6 @@
 <ServerManagerConfiguration>
-  <!--
-    Discrete forms from continuous fields (issue 4): the de Rham map. The
-    output follows the form-storage contract of vtkDECComplex (see
-    DECFilters.xml): 0-forms point data, 1-forms field data with one tuple per
-    edge in DECEdges order, 2-forms cell data of the triangles.
-  -->
+  <!-- DECDeRham (vtkDECDeRham). Plugin layout, notes shared by the proxies, conventions: Plugin/README.md. -->
   <ProxyGroup name="filters">
-
-    <!-- ================================================================== -->
     <SourceProxy name="DECDeRham"
                  class="vtkDECDeRham"
                  label="DEC de Rham">
@@ -157,6 +150,5 @@
         <ShowInMenu category="DEC" />
       </Hints>
     </SourceProxy>
-
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,4 +1,5 @@
 <ServerManagerConfiguration>
+  <!-- DECGeodesicDistance (vtkDECGeodesicDistance). Plugin layout, notes shared by the proxies, conventions: Plugin/README.md. -->
   <ProxyGroup name="filters">
     <SourceProxy name="DECGeodesicDistance"
                  class="vtkDECGeodesicDistance"

@@ -1,0 +1,79 @@
+<ServerManagerConfiguration>
+  <!-- DECSharp (vtkDECSharp). Plugin layout, notes shared by the proxies, conventions: Plugin/README.md. -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="DECSharp"
+                 class="vtkDECSharp"
+                 label="DEC Sharp">
+      <Documentation long_help="Turn a primal 1-form into a tangent vector field (Whitney interpolation)."
+                     short_help="Vector field of a 1-form.">
+        The DEC Sharp filter turns a primal 1-form w (a field data array with
+        one value per edge, in the order of the "DECEdges" field array) into a
+        vector field by Whitney interpolation, evaluated at each triangle's
+        barycenter: X_t = sum over the edges (i, j), i &lt; j, of
+        w_ij (grad l_j - grad l_i) / 3, l the barycentric coordinates. X_t lies
+        in the plane of the triangle. For w = d u it is the gradient of the
+        linear interpolant of u, so constant vector fields come back exactly.
+        Per vertex, the area-weighted average of the triangle vectors. The
+        output vectors carry no form marks.
+      </Documentation>
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array"
+                          attribute_type="field"
+                          number_of_components="1" />
+        <Documentation>
+          The triangle mesh with the 1-form (field data array) to sharpen.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The primal 1-form w: a field data array with one component and one
+          tuple per edge (e.g. the output of DEC Exterior Derivative or DEC Flat).
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Location"
+                         command="SetLocation"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Triangles" />
+          <Entry value="1" text="Vertices" />
+          <Entry value="2" text="Both" />
+        </EnumerationDomain>
+        <Documentation>
+          Where the sharp vectors go: Triangles (default) gives a cell array,
+          one vector per triangle; Vertices a point array, the area-weighted
+          average of the vectors of each vertex's triangles; Both gives both
+          (same name, in cell data and point data).
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="OutputArrayName"
+                            command="SetOutputArrayName"
+                            number_of_elements="1"
+                            default_values="Sharp">
+        <Documentation>
+          Name of the output vector array(s) (default "Sharp").
+        </Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="DEC" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
