@@ -41,11 +41,11 @@
       <IntVectorProperty name="Mass"
                          command="SetMass"
                          number_of_elements="1"
-                         default_values="2">
+                         default_values="3">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Barycentric" />
           <Entry value="1" text="Circumcentric" />
-          <Entry value="2" text="Mixed" />
+          <Entry value="3" text="Mixed" />
         </EnumerationDomain>
         <Documentation>
           The area of each vertex's dual cell, dividing both the Laplacian of

@@ -121,11 +121,11 @@
       <IntVectorProperty name="Mass"
                          command="SetMass"
                          number_of_elements="1"
-                         default_values="2">
+                         default_values="3">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Barycentric" />
           <Entry value="1" text="Circumcentric" />
-          <Entry value="2" text="Mixed" />
+          <Entry value="3" text="Mixed" />
         </EnumerationDomain>
         <Documentation>
           The lumped mass matrix M of M du/dt = -c d0^T *1 d0 u, as in DEC

@@ -50,11 +50,11 @@
       <IntVectorProperty name="Mass"
                          command="SetMass"
                          number_of_elements="1"
-                         default_values="2">
+                         default_values="3">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Barycentric" />
           <Entry value="1" text="Circumcentric" />
-          <Entry value="2" text="Mixed" />
+          <Entry value="3" text="Mixed" />
         </EnumerationDomain>
         <Documentation>
           The lumped mass M (area of each vertex's dual cell) the stiffness is
@@ -68,10 +68,10 @@
       <IntVectorProperty name="Formulation"
                          command="SetFormulation"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Cotan" />
-          <Entry value="1" text="Barycentric DEC" />
+          <Entry value="1" text="Cotan" />
+          <Entry value="0" text="Barycentric DEC" />
         </EnumerationDomain>
         <Documentation>
           Which Hodge star *1 builds the stiffness d0^T *1 d0. Cotan (default):

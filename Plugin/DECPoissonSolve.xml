@@ -120,11 +120,11 @@
       <IntVectorProperty name="Mass"
                          command="SetMass"
                          number_of_elements="1"
-                         default_values="2">
+                         default_values="3">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Barycentric" />
           <Entry value="1" text="Circumcentric" />
-          <Entry value="2" text="Mixed" />
+          <Entry value="3" text="Mixed" />
         </EnumerationDomain>
         <Documentation>
           The lumped mass M in K u = -M f, as in DEC Laplacian: Barycentric,
@@ -135,10 +135,10 @@
       <IntVectorProperty name="Formulation"
                          command="SetFormulation"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Cotan" />
-          <Entry value="1" text="Barycentric DEC" />
+          <Entry value="1" text="Cotan" />
+          <Entry value="0" text="Barycentric DEC" />
         </EnumerationDomain>
         <Documentation>
           The stiffness K = d0^T *1 d0, as in DEC Laplacian: Cotan (default,

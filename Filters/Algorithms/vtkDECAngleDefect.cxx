@@ -16,7 +16,8 @@
 
 vtkStandardNewMacro(vtkDECAngleDefect);
 
-vtkDECSetClampedPropertyMacro(vtkDECAngleDefect, DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
+vtkDECSetEnumPropertyMacro(vtkDECAngleDefect, DualType, vtkDECComplex::Barycentric, vtkDECComplex::Circumcentric,
+  vtkDECComplex::Incentric);
 
 namespace utils = vtkDECFilterUtilities;
 

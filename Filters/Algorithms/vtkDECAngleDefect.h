@@ -11,8 +11,12 @@
  *   which is exactly those two values on manifold meshes and keeps
  *   sum(AngleDefect) = 2 pi chi exact on every triangle mesh (bow-tie vertices and
  *   edges with three triangles included). A dual 2-form (point data).
- * - "GaussianCurvature": AngleDefect / dual cell area (the DualType's *0),
- *   a pointwise value in 1/length^2. Where the dual area is not positive
+ * - "GaussianCurvature": AngleDefect / A_v, A_v the area of the vertex's
+ *   dual cell for DualType (its *0), a pointwise value in 1/length^2. This is
+ *   the definition vtkDECCurvature uses with A_v its Mass: the same code
+ *   (Barycentric 0, Circumcentric 1) gives the same number in both filters;
+ *   the defaults differ (Barycentric here, Mixed there), and so do the
+ *   arrays then. Where the dual area is not positive
  *   (Circumcentric on obtuse triangles) it is set to 0 with a warning.
  * - "IsBoundary": 1 on vertices of boundary edges (one triangle), else 0.
  *
@@ -34,6 +38,7 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 class DECFILTERS_EXPORT vtkDECAngleDefect : public vtkPolyDataAlgorithm
@@ -45,7 +50,7 @@ public:
 
   ///@{
   /// Dual cells whose area divides the defect in GaussianCurvature. Default Barycentric.
-  virtual void SetDualType(int value); // clamped to [vtkDECComplex::Barycentric, vtkDECComplex::Incentric] with a warning
+  virtual void SetDualType(int value); // Barycentric, Circumcentric or Incentric; else a warning, unchanged
   vtkGetMacro(DualType, int);
   void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
   void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }

@@ -14,8 +14,8 @@
 vtkStandardNewMacro(vtkDECCurl);
 
 vtkDECSetClampedPropertyMacro(vtkDECCurl, Location, int, TRIANGLES, VERTICES);
-vtkDECSetClampedPropertyMacro(vtkDECCurl, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
-vtkDECSetClampedPropertyMacro(vtkDECCurl, Formulation, int, COTAN, BARYCENTRIC_DEC);
+vtkDECSetEnumPropertyMacro(vtkDECCurl, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
+vtkDECSetEnumPropertyMacro(vtkDECCurl, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace utils = vtkDECFilterUtilities;
 namespace vf = vtkDECVectorFields;

@@ -44,6 +44,7 @@
 #define vtkDECCurl_h
 
 #include "DECFiltersModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 class DECFILTERS_EXPORT vtkDECCurl : public vtkPolyDataAlgorithm
@@ -55,19 +56,21 @@ public:
 
   enum LocationTypes
   {
-    TRIANGLES = 0,
-    VERTICES = 1
+    TRIANGLES = vtkDECOptions::Triangles,
+    VERTICES = vtkDECOptions::Vertices
   };
+  /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
   enum MassTypes
   {
-    MASS_BARYCENTRIC = 0,
-    MASS_CIRCUMCENTRIC = 1,
-    MASS_MIXED = 2
+    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
+    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
+    MASS_MIXED = vtkDECOptions::Mixed
   };
+  /// Formulation codes: the dual of *1, aliases of vtkDECOptions (cotan = circumcentric *1).
   enum FormulationTypes
   {
-    COTAN = 0,
-    BARYCENTRIC_DEC = 1
+    BARYCENTRIC_DEC = vtkDECOptions::Barycentric,
+    COTAN = vtkDECOptions::Circumcentric
   };
 
   ///@{
@@ -80,7 +83,7 @@ public:
 
   ///@{
   /// Lumped mass of the pointwise vertex curl. Default MASS_MIXED.
-  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
+  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
@@ -89,7 +92,7 @@ public:
 
   ///@{
   /// Which *1 for the vertex curl: COTAN (circumcentric, default) or BARYCENTRIC_DEC.
-  virtual void SetFormulation(int value); // clamped to [COTAN, BARYCENTRIC_DEC] with a warning
+  virtual void SetFormulation(int value); // COTAN or BARYCENTRIC_DEC; else a warning, unchanged
   vtkGetMacro(Formulation, int);
   void SetFormulationToCotan() { this->SetFormulation(COTAN); }
   void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }

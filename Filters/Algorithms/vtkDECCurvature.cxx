@@ -21,7 +21,7 @@
 
 vtkStandardNewMacro(vtkDECCurvature);
 
-vtkDECSetClampedPropertyMacro(vtkDECCurvature, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+vtkDECSetEnumPropertyMacro(vtkDECCurvature, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
 vtkDECSetClampedPropertyMacro(vtkDECCurvature, BoundaryHandling, int, BOUNDARY_INTERIOR_AVERAGE, BOUNDARY_NAN);
 vtkDECSetClampedPropertyMacro(vtkDECCurvature, ClampWarningTolerance, double, 0.0, VTK_DOUBLE_MAX);
 
@@ -43,7 +43,7 @@ int vtkDECCurvature::RequestData(
   const vtkIdType nv = core.NumberOfVertices;
 
   utils::LaplaceOptions options;
-  options.Formulation = 0; // cotan
+  options.Formulation = vtkDECOptions::Circumcentric; // cotan
   options.Mass = this->Mass;
   // The mean curvature normal is defined by the plain cotan Laplacian of the coordinates (the
   // intrinsic Delaunay triangulation does not carry the embedding); only new triangles help.

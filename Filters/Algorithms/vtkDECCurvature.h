@@ -20,7 +20,10 @@
  *   towards the centre). H is the mean of the principal curvatures
  *   (not their sum). Projecting onto n_v discards the tangential part that Hn
  *   has on irregular meshes. A vertex whose normal sum is zero gets H = 0.
- * - "GaussianCurvature": K = angle defect / M, with the angle defect of
+ * - "GaussianCurvature": K = angle defect / M (one definition with
+ *   vtkDECAngleDefect's GaussianCurvature, whose area is its DualType's *0:
+ *   Mass Barycentric or Circumcentric gives the same number as that DualType
+ *   at every computed vertex), with the angle defect of
  *   vtkDECAngleDefect: 2 pi - sum(theta) - (pi/2) sum over the incident edges
  *   of (2 - triangles at the edge), i.e. 2 pi - sum(theta) inside and
  *   pi - sum(theta) at a manifold boundary vertex, and the same mass M as H
@@ -98,6 +101,7 @@
 #define vtkDECCurvature_h
 
 #include "DECFiltersModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 class DECFILTERS_EXPORT vtkDECCurvature : public vtkPolyDataAlgorithm
@@ -107,11 +111,12 @@ public:
   vtkTypeMacro(vtkDECCurvature, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
   enum MassTypes
   {
-    MASS_BARYCENTRIC = 0,
-    MASS_CIRCUMCENTRIC = 1,
-    MASS_MIXED = 2
+    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
+    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
+    MASS_MIXED = vtkDECOptions::Mixed
   };
   enum BoundaryHandlingTypes
   {
@@ -124,7 +129,7 @@ public:
   ///@{
   /// Lumped mass (dual cell areas) dividing both the Laplacian of x and the
   /// angle defect. Default MASS_MIXED (Meyer et al. 2003; as vtkDECLaplacian).
-  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
+  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }

@@ -13,8 +13,8 @@
 
 vtkStandardNewMacro(vtkDECDivergence);
 
-vtkDECSetClampedPropertyMacro(vtkDECDivergence, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
-vtkDECSetClampedPropertyMacro(vtkDECDivergence, Formulation, int, COTAN, BARYCENTRIC_DEC);
+vtkDECSetEnumPropertyMacro(vtkDECDivergence, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
+vtkDECSetEnumPropertyMacro(vtkDECDivergence, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace utils = vtkDECFilterUtilities;
 namespace vf = vtkDECVectorFields;

@@ -28,7 +28,8 @@
 
 vtkStandardNewMacro(vtkDECDualMesh);
 
-vtkDECSetClampedPropertyMacro(vtkDECDualMesh, DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
+vtkDECSetEnumPropertyMacro(vtkDECDualMesh, DualType, vtkDECComplex::Barycentric, vtkDECComplex::Circumcentric,
+  vtkDECComplex::Incentric);
 
 namespace
 {

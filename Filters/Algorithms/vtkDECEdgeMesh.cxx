@@ -26,7 +26,8 @@
 
 vtkStandardNewMacro(vtkDECEdgeMesh);
 
-vtkDECSetClampedPropertyMacro(vtkDECEdgeMesh, DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
+vtkDECSetEnumPropertyMacro(vtkDECEdgeMesh, DualType, vtkDECComplex::Barycentric, vtkDECComplex::Circumcentric,
+  vtkDECComplex::Incentric);
 
 namespace
 {

@@ -48,6 +48,7 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 class DECFILTERS_EXPORT vtkDECEdgeMesh : public vtkPolyDataAlgorithm
@@ -66,7 +67,7 @@ public:
 
   ///@{
   /// Dual vertices of the dual edges: barycenters, circumcenters or incenters. Default Circumcentric.
-  virtual void SetDualType(int value); // clamped to [vtkDECComplex::Barycentric, vtkDECComplex::Incentric] with a warning
+  virtual void SetDualType(int value); // Barycentric, Circumcentric or Incentric; else a warning, unchanged
   vtkGetMacro(DualType, int);
   void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
   void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }

@@ -400,12 +400,12 @@ void ReportAbort(vtkAlgorithm* self)
 
 std::string NonPositiveMassAdvice(int mass)
 {
-  if (mass == 1)
+  if (mass == vtkDECOptions::Circumcentric)
   {
     return "have a non-positive circumcentric dual area (obtuse triangles); use the Mixed mass "
            "(the default), which is positive on every triangle of non-zero area";
   }
-  return std::string("have a non-positive ") + (mass == 0 ? "barycentric" : "mixed") +
+  return std::string("have a non-positive ") + (mass == vtkDECOptions::Barycentric ? "barycentric" : "mixed") +
     " mass, which happens only next to zero-area triangles; remove them with DECPrepareMesh";
 }
 
@@ -509,7 +509,7 @@ void WarnNegativeWeights(vtkAlgorithm* self, vtkIdType count, vtkIdType edges, c
 bool BuildLaplaceSystem(vtkAlgorithm* self, vtkDECComplexPrivate& core,
   const LaplaceOptions& options, LaplaceSystem& system, std::string& error)
 {
-  if (options.Formulation < 0 || options.Formulation > 1 || options.Mass < 0 || options.Mass > 2)
+  if (!vtkDECOptions::IsFormulation(options.Formulation) || !vtkDECOptions::IsMass(options.Mass))
   {
     error = "unknown Laplacian formulation or mass";
     return false;
@@ -517,7 +517,7 @@ bool BuildLaplaceSystem(vtkAlgorithm* self, vtkDECComplexPrivate& core,
   if (options.IntrinsicDelaunay)
   {
     // Cotan weights of the intrinsic Delaunay triangulation (vtkDECIntrinsicTriangulation.h).
-    if (options.Formulation != 0)
+    if (options.Formulation != vtkDECOptions::Circumcentric)
     {
       error = "IntrinsicDelaunay applies to the cotan formulation only (Formulation Cotan)";
       return false;
@@ -533,15 +533,15 @@ bool BuildLaplaceSystem(vtkAlgorithm* self, vtkDECComplexPrivate& core,
     // No flip: the mesh is intrinsic Delaunay already, the operator is the plain one below.
   }
   const int starType =
-    options.Formulation == 0 ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;
+    options.Formulation; // Formulation is the dual of *1
   system.Stiffness = core.Stiffness(core.Star1(starType));
-  const std::vector<double>& mass = options.Mass == 2
+  const std::vector<double>& mass = options.Mass == vtkDECOptions::Mixed
     ? core.VertexMixedAreas()
     : core.VertexDualAreas(
-        options.Mass == 0 ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
+        options.Mass); // Barycentric or Circumcentric
   system.Mass = Eigen::Map<const Eigen::VectorXd>(mass.data(), static_cast<Eigen::Index>(mass.size()));
   system.NegativeWeights = 0;
-  if (options.Formulation == 0 && !options.IntrinsicDelaunay)
+  if (options.Formulation == vtkDECOptions::Circumcentric && !options.IntrinsicDelaunay)
   {
     system.NegativeWeights = CountNegativeWeights(system.Stiffness);
     WarnNegativeWeights(self, system.NegativeWeights, core.NumberOfEdges(), options.NegativeWeightsRemedy);

@@ -11,6 +11,7 @@
 #define vtkDECFilterUtilities_h
 
 #include "vtkDECComplexPrivate.h"
+#include "vtkDECOptions.h"
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -158,8 +159,8 @@ void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);
 /// Options of the Laplace-Beltrami operator (the filters' Formulation and Mass values).
 struct LaplaceOptions
 {
-  int Formulation = 0; ///< 0 cotan (circumcentric *1), 1 barycentric DEC (*1 from barycentric duals)
-  int Mass = 2;        ///< 0 barycentric, 1 circumcentric (signed Voronoi), 2 mixed (Meyer)
+  int Formulation = vtkDECOptions::Circumcentric; ///< dual of *1: Circumcentric (cotan) or Barycentric (barycentric DEC)
+  int Mass = vtkDECOptions::Mixed; ///< Barycentric, Circumcentric (signed Voronoi) or Mixed (Meyer)
   bool IntrinsicDelaunay = false; ///< cotan weights of the intrinsic Delaunay triangulation
   /// What removes negative cotan weights, for the warning of BuildLaplaceSystem: the filters
   /// with an IntrinsicDelaunay option keep the default, the others name their own remedy.

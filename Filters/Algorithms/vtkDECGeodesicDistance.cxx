@@ -301,7 +301,7 @@ int vtkDECGeodesicDistance::RequestData(
     }
     const auto& tri = *cache.Triangulation;
     cache.Stiffness = tri.Stiffness();
-    cache.Mass = tri.Mass(2);
+    cache.Mass = tri.Mass(vtkDECOptions::Mixed);
     cache.Cotangents = tri.CornerCotangents();
     cache.AngleSums.assign(nv, 0.0);
     for (vtkIdType t = 0; t < nf; ++t)

@@ -127,6 +127,7 @@
 #define vtkDECGeodesicDistance_h
 
 #include "DECFiltersModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
@@ -144,9 +145,9 @@ public:
 
   enum BoundaryConditionTypes
   {
-    NEUMANN = 0,
-    DIRICHLET = 1,
-    AVERAGE = 2
+    NEUMANN = vtkDECOptions::Neumann,
+    DIRICHLET = vtkDECOptions::Dirichlet,
+    AVERAGE = vtkDECOptions::Average
   };
 
   ///@{

@@ -32,6 +32,7 @@
 #define vtkDECGradient_h
 
 #include "DECFiltersModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 class DECFILTERS_EXPORT vtkDECGradient : public vtkPolyDataAlgorithm
@@ -43,9 +44,9 @@ public:
 
   enum LocationTypes
   {
-    TRIANGLES = 0,
-    VERTICES = 1,
-    BOTH = 2
+    TRIANGLES = vtkDECOptions::Triangles,
+    VERTICES = vtkDECOptions::Vertices,
+    BOTH = vtkDECOptions::Both
   };
 
   ///@{

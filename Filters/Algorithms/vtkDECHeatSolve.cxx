@@ -27,7 +27,7 @@ vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, NumberOfSteps, int, 1, VTK_INT_MA
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, DiffusionCoefficient, double, 0.0, VTK_DOUBLE_MAX);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Scheme, int, BACKWARD_EULER, CRANK_NICOLSON);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
-vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
+vtkDECSetEnumPropertyMacro(vtkDECHeatSolve, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;

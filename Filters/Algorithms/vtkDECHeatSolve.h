@@ -74,6 +74,7 @@
 #define vtkDECHeatSolve_h
 
 #include "DECFiltersModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
@@ -94,14 +95,15 @@ public:
   };
   enum BoundaryConditionTypes
   {
-    NEUMANN = 0,
-    DIRICHLET = 1
+    NEUMANN = vtkDECOptions::Neumann,
+    DIRICHLET = vtkDECOptions::Dirichlet
   };
+  /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
   enum MassTypes
   {
-    MASS_BARYCENTRIC = 0,
-    MASS_CIRCUMCENTRIC = 1,
-    MASS_MIXED = 2
+    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
+    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
+    MASS_MIXED = vtkDECOptions::Mixed
   };
 
   ///@{
@@ -141,7 +143,7 @@ public:
 
   ///@{
   /// Lumped mass. Default MASS_MIXED (must be positive: signed circumcentric areas may fail).
-  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
+  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }

@@ -24,7 +24,7 @@
 
 vtkStandardNewMacro(vtkDECHodgeDecomposition);
 
-vtkDECSetClampedPropertyMacro(vtkDECHodgeDecomposition, DualType, int, BARYCENTRIC, INCENTRIC);
+vtkDECSetEnumPropertyMacro(vtkDECHodgeDecomposition, DualType, BARYCENTRIC, CIRCUMCENTRIC, INCENTRIC);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;

@@ -71,6 +71,7 @@
 #define vtkDECHodgeDecomposition_h
 
 #include "DECFiltersModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
@@ -84,14 +85,14 @@ public:
 
   enum DualTypes
   {
-    BARYCENTRIC = 0,
-    CIRCUMCENTRIC = 1,
-    INCENTRIC = 2
+    BARYCENTRIC = vtkDECOptions::Barycentric,
+    CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
+    INCENTRIC = vtkDECOptions::Incentric
   };
 
   ///@{
   /// Dual of the Hodge star *1. Default CIRCUMCENTRIC (falls back to BARYCENTRIC when not positive).
-  virtual void SetDualType(int value); // clamped to [BARYCENTRIC, INCENTRIC] with a warning
+  virtual void SetDualType(int value); // BARYCENTRIC, CIRCUMCENTRIC or INCENTRIC; else a warning, unchanged
   vtkGetMacro(DualType, int);
   void SetDualTypeToBarycentric() { this->SetDualType(BARYCENTRIC); }
   void SetDualTypeToCircumcentric() { this->SetDualType(CIRCUMCENTRIC); }

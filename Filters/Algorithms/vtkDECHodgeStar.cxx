@@ -13,7 +13,8 @@
 
 vtkStandardNewMacro(vtkDECHodgeStar);
 
-vtkDECSetClampedPropertyMacro(vtkDECHodgeStar, DualType, int, vtkDECComplex::Barycentric, vtkDECComplex::Incentric);
+vtkDECSetEnumPropertyMacro(vtkDECHodgeStar, DualType, vtkDECComplex::Barycentric, vtkDECComplex::Circumcentric,
+  vtkDECComplex::Incentric);
 
 namespace utils = vtkDECFilterUtilities;
 

@@ -31,6 +31,7 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For std::string
@@ -51,7 +52,7 @@ public:
 
   ///@{
   /// Dual vertices at barycenters, circumcenters or incenters. Default Circumcentric.
-  virtual void SetDualType(int value); // clamped to [vtkDECComplex::Barycentric, vtkDECComplex::Incentric] with a warning
+  virtual void SetDualType(int value); // Barycentric, Circumcentric or Incentric; else a warning, unchanged
   vtkGetMacro(DualType, int);
   void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
   void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }

@@ -15,8 +15,8 @@
 
 vtkStandardNewMacro(vtkDECLaplacian);
 
-vtkDECSetClampedPropertyMacro(vtkDECLaplacian, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
-vtkDECSetClampedPropertyMacro(vtkDECLaplacian, Formulation, int, COTAN, BARYCENTRIC_DEC);
+vtkDECSetEnumPropertyMacro(vtkDECLaplacian, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
+vtkDECSetEnumPropertyMacro(vtkDECLaplacian, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace utils = vtkDECFilterUtilities;
 

@@ -50,6 +50,7 @@
 #define vtkDECLaplacian_h
 
 #include "DECFiltersModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 class DECFILTERS_EXPORT vtkDECLaplacian : public vtkPolyDataAlgorithm
@@ -59,21 +60,23 @@ public:
   vtkTypeMacro(vtkDECLaplacian, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
   enum MassTypes
   {
-    MASS_BARYCENTRIC = 0,
-    MASS_CIRCUMCENTRIC = 1,
-    MASS_MIXED = 2
+    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
+    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
+    MASS_MIXED = vtkDECOptions::Mixed
   };
+  /// Formulation codes: the dual of *1, aliases of vtkDECOptions (cotan = circumcentric *1).
   enum FormulationTypes
   {
-    COTAN = 0,
-    BARYCENTRIC_DEC = 1
+    BARYCENTRIC_DEC = vtkDECOptions::Barycentric,
+    COTAN = vtkDECOptions::Circumcentric
   };
 
   ///@{
   /// Lumped mass used for the pointwise Laplacian. Default MASS_MIXED.
-  virtual void SetMass(int value); // clamped to [MASS_BARYCENTRIC, MASS_MIXED] with a warning
+  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
   vtkGetMacro(Mass, int);
   void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
   void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
@@ -82,7 +85,7 @@ public:
 
   ///@{
   /// Which *1 builds the stiffness. Default COTAN.
-  virtual void SetFormulation(int value); // clamped to [COTAN, BARYCENTRIC_DEC] with a warning
+  virtual void SetFormulation(int value); // COTAN or BARYCENTRIC_DEC; else a warning, unchanged
   vtkGetMacro(Formulation, int);
   void SetFormulationToCotan() { this->SetFormulation(COTAN); }
   void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }

@@ -26,8 +26,8 @@
 vtkStandardNewMacro(vtkDECPoissonSolve);
 
 vtkDECSetClampedPropertyMacro(vtkDECPoissonSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
-vtkDECSetClampedPropertyMacro(vtkDECPoissonSolve, Mass, int, MASS_BARYCENTRIC, MASS_MIXED);
-vtkDECSetClampedPropertyMacro(vtkDECPoissonSolve, Formulation, int, COTAN, BARYCENTRIC_DEC);
+vtkDECSetEnumPropertyMacro(vtkDECPoissonSolve, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
+vtkDECSetEnumPropertyMacro(vtkDECPoissonSolve, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;

@@ -9,12 +9,24 @@
  * ordinary setter) and define them in the .cxx with this macro: a value outside
  * [lo, hi] is clamped with a warning that names the property, the value and
  * the range; NaN is refused with a warning and the property keeps its value.
+ *
+ * Option codes (vtkDECOptions.h) are not contiguous (Mass accepts
+ * Barycentric 0, Circumcentric 1 and Mixed 3, not Incentric 2), so clamping
+ * would turn a code into another meaning. vtkDECSetEnumPropertyMacro accepts
+ * exactly the listed codes; any other value is refused with a warning that
+ * names the property, the value and the accepted codes, and the property
+ * keeps its value.
  */
 
 #ifndef vtkDECPropertyRange_h
 #define vtkDECPropertyRange_h
 
+#include "vtkDECOptions.h" // For GetGeometryName
 #include "vtkSetGet.h"
+
+#include <string>           // For the warning text
+
+#include <initializer_list> // For the accepted codes
 
 #define vtkDECSetClampedPropertyMacro(cls, name, type, lo, hi)                                    \
   void cls::Set##name(type value)                                                                  \
@@ -34,6 +46,35 @@
     if (this->name != clamped)                                                                     \
     {                                                                                              \
       this->name = clamped;                                                                        \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }
+
+// Set##name accepts exactly the vtkDECOptions::Geometries codes listed after `name`.
+#define vtkDECSetEnumPropertyMacro(cls, name, ...)                                                 \
+  void cls::Set##name(int value)                                                                   \
+  {                                                                                                \
+    const std::initializer_list<int> accepted = { __VA_ARGS__ };                                   \
+    bool known = false;                                                                            \
+    for (const int code : accepted)                                                                \
+    {                                                                                              \
+      known = known || code == value;                                                              \
+    }                                                                                              \
+    if (!known)                                                                                    \
+    {                                                                                              \
+      std::string codes;                                                                           \
+      for (const int code : accepted)                                                              \
+      {                                                                                            \
+        codes += (codes.empty() ? "" : ", ") + std::to_string(code) + " (" +                       \
+          vtkDECOptions::GetGeometryName(code) + ")";                                              \
+      }                                                                                            \
+      vtkWarningMacro(<< #name " " << value << " is not one of its codes " << codes                 \
+                      << "; it stays " << this->name);                                             \
+      return;                                                                                      \
+    }                                                                                              \
+    if (this->name != value)                                                                       \
+    {                                                                                              \
+      this->name = value;                                                                          \
       this->Modified();                                                                            \
     }                                                                                              \
   }

@@ -47,6 +47,7 @@
 #define vtkDECSharp_h
 
 #include "DECFiltersModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkPolyDataAlgorithm.h"
 
 class DECFILTERS_EXPORT vtkDECSharp : public vtkPolyDataAlgorithm
@@ -58,9 +59,9 @@ public:
 
   enum LocationTypes
   {
-    TRIANGLES = 0,
-    VERTICES = 1,
-    BOTH = 2
+    TRIANGLES = vtkDECOptions::Triangles,
+    VERTICES = vtkDECOptions::Vertices,
+    BOTH = vtkDECOptions::Both
   };
 
   ///@{

@@ -3,6 +3,7 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkDECComplex.h"
+#include "vtkDECOptions.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
@@ -224,9 +225,9 @@ Eigen::VectorXd WeakDivergence(vtkDECComplexPrivate& core, const Eigen::VectorXd
 
 vtkIdType DivideByMass(vtkDECComplexPrivate& core, int mass, Eigen::VectorXd& values, vtkIdType& first)
 {
-  const std::vector<double>& m = mass == 2
+  const std::vector<double>& m = mass == vtkDECOptions::Mixed
     ? core.VertexMixedAreas()
-    : core.VertexDualAreas(mass == 0 ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
+    : core.VertexDualAreas(mass);
   vtkIdType bad = 0;
   first = -1;
   for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # DEC::Core: the complex and the solvers. No pipeline code (no vtkAlgorithm).
 set(classes
-  vtkDECComplex)
+  vtkDECComplex
+  vtkDECOptions)
 
 # Eigen stays in these private headers: wrapped headers never see templates.
 # They are used by DEC::Filters in the build tree (they are not installed).

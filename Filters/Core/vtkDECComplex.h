@@ -64,13 +64,14 @@
  * Degenerate (zero-area) triangles have no metric: IsMetricValid() is false and
  * the metric-dependent filters refuse the mesh, naming the first one.
  *
- * @sa vtkDECLaplacian vtkDECHodgeStar vtkDECExteriorDerivative
+ * @sa vtkDECOptions vtkDECLaplacian vtkDECHodgeStar vtkDECExteriorDerivative
  */
 
 #ifndef vtkDECComplex_h
 #define vtkDECComplex_h
 
 #include "DECCoreModule.h" // For export macro
+#include "vtkDECOptions.h" // For the option codes
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For Acquire
 
@@ -91,12 +92,12 @@ public:
   vtkTypeMacro(vtkDECComplex, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Where dual vertices sit in each triangle.
+  /// Where dual vertices sit in each triangle: aliases of the vtkDECOptions codes.
   enum DualTypes
   {
-    Barycentric = 0,
-    Circumcentric = 1,
-    Incentric = 2
+    Barycentric = vtkDECOptions::Barycentric,
+    Circumcentric = vtkDECOptions::Circumcentric,
+    Incentric = vtkDECOptions::Incentric
   };
 
   /// Operators GetOperator() can return.

@@ -300,11 +300,11 @@ Eigen::VectorXd vtkDECIntrinsicTriangulation::Mass(int massType) const
       const double l2 = this->EdgeLengths[te[k2]], l1 = this->EdgeLengths[te[k1]];
       const double voronoi = (l2 * l2 * cots[3 * t + k2] + l1 * l1 * cots[3 * t + k1]) / 8.0;
       double value;
-      if (massType == 0)
+      if (massType == vtkDECOptions::Barycentric)
       {
         value = areas[t] / 3.0;
       }
-      else if (massType == 1 || !obtuse)
+      else if (massType == vtkDECOptions::Circumcentric || !obtuse)
       {
         value = voronoi;
       }

@@ -37,6 +37,7 @@
 #include "DECCoreModule.h" // For export macro
 
 #include "vtkDECComplexPrivate.h"
+#include "vtkDECOptions.h" // For the mass codes
 
 #include <array>
 #include <vector>
@@ -65,7 +66,7 @@ public:
   std::vector<double> CornerCotangents() const;
   /// Cotan stiffness K = sum over edges of (cot a + cot b) / 2 (e_i - e_j)(e_i - e_j)^T, V x V.
   SparseMatrix Stiffness() const;
-  /// Lumped mass on these triangles: 0 barycentric, 1 circumcentric (signed Voronoi), 2 mixed.
+  /// Lumped mass on these triangles, a vtkDECOptions code: Barycentric, Circumcentric (signed Voronoi), Mixed.
   Eigen::VectorXd Mass(int massType) const;
 
   /// Triangle t laid out in the plane: corner 0 at the origin, corner 1 on +x.

@@ -174,7 +174,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Run(star, mesh, association, names[association]);
 
   vtkNew<vtkDECLaplacian> laplacian;
-  laplacian->SetMass(options % 3);
+  laplacian->SetMass(static_cast<int>(options % 4)); // 2 is refused with a warning
   laplacian->SetWeak((options & 4) != 0);
   laplacian->SetFormulation((options >> 3) & 1);
   Run(laplacian, mesh, 0, "u");
@@ -182,7 +182,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   vtkNew<vtkDECHeatSolve> heat;
   heat->SetScheme(options % 3);
   heat->SetBoundaryCondition((options >> 2) & 1);
-  heat->SetMass((options >> 4) % 3);
+  heat->SetMass(static_cast<int>((options >> 4) % 4));
   heat->SetNumberOfSteps(1 + options % 4);
   heat->SetTime(((options >> 5) & 1) ? 1e3 : 1e-3);
   Run(heat, mesh, 0, "u");

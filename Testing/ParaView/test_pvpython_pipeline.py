@@ -72,12 +72,12 @@ PROXIES = {
 ENUMS = {
     "DECDualMesh": {"DualType": {"Barycentric": 0, "Circumcentric": 1, "Incentric": 2}},
     "DECHodgeStar": {"DualType": {"Barycentric": 0, "Circumcentric": 1, "Incentric": 2}},
-    "DECLaplacian": {"Mass": {"Barycentric": 0, "Circumcentric": 1, "Mixed": 2},
-                     "Formulation": {"Cotan": 0, "Barycentric DEC": 1}},
+    "DECLaplacian": {"Mass": {"Barycentric": 0, "Circumcentric": 1, "Mixed": 3},
+                     "Formulation": {"Cotan": 1, "Barycentric DEC": 0}},
     "DECHeatSolve": {"Scheme": {"Backward Euler": 0, "Forward Euler": 1,
                                 "Crank-Nicolson": 2},
                      "BoundaryCondition": {"Neumann": 0, "Dirichlet": 1},
-                     "Mass": {"Barycentric": 0, "Circumcentric": 1, "Mixed": 2}},
+                     "Mass": {"Barycentric": 0, "Circumcentric": 1, "Mixed": 3}},
     "DECAngleDefect": {"DualType": {"Barycentric": 0, "Circumcentric": 1, "Incentric": 2}},
 }
 
@@ -86,10 +86,10 @@ DEFAULTS = {
     "DECDualMesh": {"DualType": 1, "OutputDualEdges": 0},
     "DECExteriorDerivative": {"Dual": 0, "OutputArrayName": "ExteriorDerivative"},
     "DECHodgeStar": {"Inverse": 0, "DualType": 1, "OutputArrayName": "HodgeStar"},
-    "DECLaplacian": {"Mass": 2, "Formulation": 0, "Weak": 0, "IntrinsicDelaunay": 0,
+    "DECLaplacian": {"Mass": 3, "Formulation": 1, "Weak": 0, "IntrinsicDelaunay": 0,
                      "OutputArrayName": "Laplacian"},
     "DECHeatSolve": {"Time": 0.01, "NumberOfSteps": 10, "DiffusionCoefficient": 1.0,
-                     "Scheme": 0, "BoundaryCondition": 0, "Mass": 2,
+                     "Scheme": 0, "BoundaryCondition": 0, "Mass": 3,
                      "OutputArrayName": "Heat", "ReportTimeSteps": 0, "IntrinsicDelaunay": 0},
     "DECAngleDefect": {"DualType": 0},
 }

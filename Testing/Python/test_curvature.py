@@ -211,7 +211,7 @@ def test_mean_curvature_normal_is_minus_half_the_laplacian_of_x():
     array = numpy_to_vtk(np.ascontiguousarray(points), deep=1)
     array.SetName("x")
     pd.GetPointData().AddArray(array)
-    for mass in (0, 1, 2):
+    for mass in (0, 1, 3):
         lap = vtkdec.vtkDECLaplacian()
         lap.SetMass(mass)
         lap.SetInputData(pd)
@@ -401,7 +401,7 @@ def test_gauss_bonnet_is_exact():
         bary = np.zeros(len(points))
         for k in range(3):
             np.add.at(bary, triangles[:, k], area / 3.0)
-        for mass, M in ((2, mixed), (0, bary)):
+        for mass, M in ((3, mixed), (0, bary)):
             # (the barycentric mass gives H and K that disagree enough to warn about clamping)
             values, _, _, _ = curvature(pd, mass=mass, boundary=MODES["Compute"], quiet=False)
             total = np.sum(values["GaussianCurvature"] * M)

@@ -103,7 +103,7 @@ def test_linear_functions_stay_harmonic_and_total_area_is_kept():
     assert np.abs(weak[~boundary]).max() < 1e-12
     # Mass = weak / pointwise Laplacian of a function with non-zero Laplacian.
     add(pd, "sq", points[:, 0] ** 2 + points[:, 1] ** 2)
-    for mass in (0, 2):
+    for mass in (0, 3):
         w, _ = laplacian(pd, "sq", True, weak=True, mass=mass)
         p, _ = laplacian(pd, "sq", True, mass=mass)
         m = w / p

@@ -14,32 +14,18 @@ import vtkdec
 
 import dectest
 
-# (class, property, low, high); enum properties are integers.
+# (class, property, low, high); enum properties are integers. DualType, Mass and
+# Formulation take the non-contiguous vtkDECOptions codes: test_options.py.
 RANGES = [
-    ("vtkDECAngleDefect", "DualType", 0, 2),
     ("vtkDECCurl", "Location", 0, 1),
-    ("vtkDECCurl", "Mass", 0, 2),
-    ("vtkDECCurl", "Formulation", 0, 1),
-    ("vtkDECCurvature", "Mass", 0, 2),
     ("vtkDECCurvature", "BoundaryHandling", 0, 3),
     ("vtkDECDeRham", "Degree", 0, 2),
     ("vtkDECDeRham", "QuadraturePoints", 1, 6),
-    ("vtkDECDivergence", "Mass", 0, 2),
-    ("vtkDECDivergence", "Formulation", 0, 1),
-    ("vtkDECDualMesh", "DualType", 0, 2),
-    ("vtkDECEdgeMesh", "DualType", 0, 2),
     ("vtkDECGradient", "Location", 0, 2),
     ("vtkDECHeatSolve", "NumberOfSteps", 1, None),
     ("vtkDECHeatSolve", "Scheme", 0, 2),
     ("vtkDECHeatSolve", "BoundaryCondition", 0, 1),
-    ("vtkDECHeatSolve", "Mass", 0, 2),
-    ("vtkDECHodgeDecomposition", "DualType", 0, 2),
-    ("vtkDECHodgeStar", "DualType", 0, 2),
-    ("vtkDECLaplacian", "Mass", 0, 2),
-    ("vtkDECLaplacian", "Formulation", 0, 1),
     ("vtkDECPoissonSolve", "BoundaryCondition", 0, 1),
-    ("vtkDECPoissonSolve", "Mass", 0, 2),
-    ("vtkDECPoissonSolve", "Formulation", 0, 1),
     ("vtkDECSharp", "Location", 0, 2),
     ("vtkDECGeodesicDistance", "BoundaryCondition", 0, 2),
 ]

@@ -434,7 +434,7 @@ def test_gradient_equals_sharp_of_exterior_derivative(run_filter):
 
 
 @pytest.mark.parametrize("name", CURVED + FLAT)
-@pytest.mark.parametrize("mass", [0, 1, 2])
+@pytest.mark.parametrize("mass", [0, 1, 3])  # vtkDECOptions codes
 @pytest.mark.parametrize("formulation", [0, 1])
 def test_divergence_of_gradient_is_the_laplacian(run_filter, name, mass, formulation):
     pd = mesh(name)
@@ -468,7 +468,7 @@ def test_divergence_and_curl_of_scaling_plus_rotation_exact_at_interior_vertices
     P, T = meshes.to_arrays(pd)
     inner = interior(pd)
     add_array(pd, "X", fields(P, 0.8, -1.3, np.array([0.2, 0.5, 0.0])))
-    masses = [1, 2] if name == "disk" else [1]  # mixed = Voronoi without obtuse triangles
+    masses = [1, 3] if name == "disk" else [1]  # mixed = Voronoi without obtuse triangles
     for mass in masses:
         div = vtkdec.vtkDECDivergence()
         div.SetMass(mass)
@@ -481,7 +481,7 @@ def test_divergence_and_curl_of_scaling_plus_rotation_exact_at_interior_vertices
         # Circumcentric: vertices with a non-positive Voronoi area get 0;
         # mixed: exact where it is the Voronoi area.
         ok = inner & (np.abs(D) > 0)
-        if mass == 2:
+        if mass == 3:
             ok &= non_obtuse_vertices(P, T)
         assert ok.sum() > 0.3 * inner.sum()
         assert close(D[ok], np.full(ok.sum(), 2 * 0.8), 1e-11)
