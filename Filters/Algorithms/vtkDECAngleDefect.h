@@ -16,7 +16,7 @@
  *   the definition vtkDECCurvature uses with A_v its Mass: the same code
  *   (Barycentric 0, Circumcentric 1) gives the same number in both filters;
  *   the defaults differ (Barycentric here, Mixed there), and so do the
- *   arrays then. Where the dual area is not positive
+ *   arrays then (docs/conventions.md). Where the dual area is not positive
  *   (Circumcentric on obtuse triangles) it is set to 0 with a warning.
  * - "IsBoundary": 1 on vertices of boundary edges (one triangle), else 0.
  *

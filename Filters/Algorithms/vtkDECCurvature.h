@@ -23,7 +23,7 @@
  * - "GaussianCurvature": K = angle defect / M (one definition with
  *   vtkDECAngleDefect's GaussianCurvature, whose area is its DualType's *0:
  *   Mass Barycentric or Circumcentric gives the same number as that DualType
- *   at every computed vertex), with the angle defect of
+ *   at every computed vertex; see docs/conventions.md), with the angle defect of
  *   vtkDECAngleDefect: 2 pi - sum(theta) - (pi/2) sum over the incident edges
  *   of (2 - triangles at the edge), i.e. 2 pi - sum(theta) inside and
  *   pi - sum(theta) at a manifold boundary vertex, and the same mass M as H

@@ -4,7 +4,7 @@
  * @brief   the dual complex of a triangle mesh as polydata: one polygon per primal vertex
  *
  * vtkDECDualMesh turns the dual complex that the DEC operators use (see
- * vtkDECComplex.h) into geometry, so that a primal 0-form can be shown as the
+ * docs/conventions.md) into geometry, so that a primal 0-form can be shown as the
  * dual 2-form it is, on the cells it is integrated over.
  *
  * Output points (V vertices, E edges, F triangles of the input):

@@ -4,7 +4,7 @@
  * @brief   the edges of a triangle mesh as line cells carrying the 1-forms as cell data
  *
  * Primal 1-forms, dual 1-forms and every other per-edge quantity live in field
- * data (E tuples in DECEdges order, see vtkDECComplex.h), which a render view
+ * data (E tuples in DECEdges order, see docs/conventions.md), which a render view
  * cannot show. vtkDECEdgeMesh turns the edges into geometry so that they can be
  * colored by those arrays.
  *

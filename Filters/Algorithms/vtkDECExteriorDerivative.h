@@ -4,7 +4,7 @@
  * @brief   exterior derivative d of a primal or dual k-form on a triangle mesh
  *
  * The degree of the input form follows from where it is stored (see
- * vtkDECComplex.h):
+ * docs/conventions.md):
  *
  * | Dual | input array          | input form   | output                         |
  * |------|----------------------|--------------|--------------------------------|

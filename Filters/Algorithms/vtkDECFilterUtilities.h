@@ -4,7 +4,7 @@
  * @brief  private helpers shared by the DEC filters: the selected form, its
  *         storage location, and output arrays that follow the storage contract
  *
- * Not wrapped. See vtkDECComplex.h for the form-storage contract.
+ * Not wrapped. See docs/conventions.md for the form-storage contract.
  */
 
 #ifndef vtkDECFilterUtilities_h

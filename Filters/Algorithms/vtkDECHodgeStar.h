@@ -4,14 +4,14 @@
  * @brief   diagonal Hodge star: primal k-form to dual (2-k)-form, or back with Inverse
  *
  * The stars are diagonal, built from the dual complex of the chosen DualType
- * (see vtkDECComplex.h):
+ * (see docs/conventions.md):
  *
  *     *0 = |dual cell of v|        (point data  -> point data, dual 2-form)
  *     *1 = |dual edge| / |edge|    (field data  -> field data, dual 1-form)
  *     *2 = 1 / |triangle|          (cell data   -> cell data,  dual 0-form)
  *
- * A dual form is stored on the primal element it is dual to, so the output
- * lives where the input lives. With Inverse the input is read as a dual form
+ * A dual form is stored on the primal element it is dual to
+ * (docs/conventions.md), so the output lives where the input lives. With Inverse the input is read as a dual form
  * and divided by the same diagonal, giving the primal form back
  * (*^-1 * = identity). For Circumcentric the stars are signed: *1 is
  * (cot a + cot b)/2, negative on non-Delaunay edges, and zero on an edge whose

@@ -9,7 +9,7 @@
  *     Delta u = -M^-1 d0^T *1 d0 u      (pointwise, default)
  *     L u     = -d0^T *1 d0 u           (Weak: integrated over dual cells)
  *
- * with the analyst's sign: for u = z on the unit sphere, Delta u tends to -2 z.
+ * with the analyst's sign (docs/conventions.md): for u = z on the unit sphere, Delta u tends to -2 z.
  * The stiffness d0^T *1 d0 uses the circumcentric *1 (the cotan Laplacian,
  * weights (cot a + cot b)/2) for Formulation Cotan, or the *1 built from
  * barycentric dual edge lengths (the original library's operator) for

@@ -9,7 +9,7 @@
  * the triangle and edge quality that decides whether the cotan Laplacian is a
  * positive-weight (M-matrix) operator. The output is a shallow copy of the
  * input with the arrays below added. Everything is computed on the complex of
- * vtkDECComplex (same vertices, edges and triangles, see vtkDECComplex.h), in
+ * vtkDECComplex (same vertices, edges and triangles, see docs/conventions.md), in
  * time near-linear in the mesh size.
  *
  * Definitions (V = referenced vertices, i.e. used by a triangle; isolated

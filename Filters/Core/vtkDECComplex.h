@@ -21,43 +21,14 @@
  * Building is O(V + E + F) in memory and O(F log F) in time (one sort of the
  * 3F half-edges); there is no per-element search.
  *
- * Conventions (the contract; the README states the same):
- * - Vertices are the input points (ids unchanged). Points that no triangle
- *   uses are "isolated": they are not part of the complex (excluded from V in
- *   the Euler characteristic, zero dual area, zero rows in every operator).
- * - Triangles are the input polys, in order; triangle t is cell
- *   GetTriangleCellOffset() + t of the polydata (verts and lines come first in
- *   vtkPolyData cell order and are ignored). Each triangle (a, b, c) is oriented
- *   by its vertex order.
- * - Edges: every undirected edge once as (i, j) with i < j, oriented i -> j,
- *   sorted lexicographically. This table is published as the 2-component
- *   field-data array "DECEdges" (see EdgesArrayName()).
- * - Boundary operators: boundary1 (V x E) maps edge (i, j) to j - i;
- *   boundary2 (E x F) maps triangle (a, b, c) to [a,b] + [b,c] + [c,a] with the
- *   sign +1 where the canonical edge orientation agrees with the triangle's.
- *   Exterior derivatives are their transposes: d0 = boundary1^T (E x V),
- *   d1 = boundary2^T (F x E), so d1 d0 = 0 exactly (integer arithmetic).
- * - Dual complex: the dual vertex of a triangle is its barycenter,
- *   circumcenter or incenter (DualType). The dual edge of edge e is the
- *   polyline center(t1) -> midpoint(e) -> center(t2) (one half at a boundary
- *   edge). Its length is the sum of the two half lengths; for Circumcentric
- *   each half is signed, (|e|/2) cot(opposite angle), negative where the
- *   circumcenter lies across the edge, so |*e|/|e| = (cot a + cot b)/2 exactly.
- *   The dual cell of vertex v is the union over its triangles of the quad
- *   (v, midpoint, center, midpoint); its area is *0's diagonal (signed Voronoi
- *   area for Circumcentric, one third of each triangle for Barycentric).
- * - Hodge stars are diagonal: *0 = dual area, *1 = |*e| / |e|, *2 = 1 / area.
- * - Laplacian: GetOperator(Laplacian) is the weak cotan Laplacian with the
- *   analyst's sign, L = -d0^T *1 d0 (negative semi-definite, symmetric,
- *   L 1 = 0). The pointwise Laplace-Beltrami operator is M^-1 L with a lumped
- *   mass M; for u = z on the unit sphere it tends to -2 z.
- * - Form storage on vtkPolyData: primal 0-forms are point data, primal 1-forms
- *   are field-data arrays with E tuples in DECEdges order, primal 2-forms are
- *   cell data of the triangles. A dual form is stored on the primal element it
- *   is dual to: dual 0-form on triangles (cell data), dual 1-form on edges
- *   (field data, E tuples), dual 2-form on vertices (point data). Every array a
- *   DEC filter writes carries the information keys FORM_DEGREE() (0, 1 or 2)
- *   and FORM_IS_DUAL() (0 or 1).
+ * Conventions: docs/conventions.md is the contract (element order, orientation,
+ * boundary operators and d, dual complex, Hodge stars, Laplacian sign, masses,
+ * form storage on vtkPolyData, option codes). In short: edges are (i, j),
+ * i < j, sorted, published as the field array "DECEdges" (EdgesArrayName());
+ * d0 = boundary1^T, d1 = boundary2^T; GetOperator(Laplacian) is
+ * L = -d0^T *1 d0 (analyst's sign); every array a DEC filter writes carries
+ * FORM_DEGREE() and FORM_IS_DUAL(). The DualTypes codes are those of
+ * vtkDECOptions.
  *
  * @warning Non-manifold edges (more than two triangles) are accepted: every
  * local operator is the sum over incident triangles, which is well defined.

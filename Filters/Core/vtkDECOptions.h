@@ -28,7 +28,7 @@
  * (Neumann 0, Dirichlet 1, Average 2; Triangles 0, Vertices 1, Both 2).
  *
  * The meaning of each choice (where the dual vertex sits, what the masses
- * are) is stated in vtkDECComplex.h.
+ * are) is stated once in docs/conventions.md.
  *
  * @sa vtkDECComplex
  */
