@@ -1,11 +1,6 @@
 <ServerManagerConfiguration>
-  <!--
-    DEC Curvature: discrete mean, Gaussian and principal curvatures of a
-    triangle mesh (vtkDECCurvature). In the Filters > DEC menu.
-  -->
+  <!-- DECCurvature (vtkDECCurvature). Plugin layout, notes shared by the proxies, conventions: Plugin/README.md. -->
   <ProxyGroup name="filters">
-
-    <!-- ================================================================== -->
     <SourceProxy name="DECCurvature"
                  class="vtkDECCurvature"
                  label="DEC Curvature">
@@ -46,11 +41,11 @@
       <IntVectorProperty name="Mass"
                          command="SetMass"
                          number_of_elements="1"
-                         default_values="2">
+                         default_values="3">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Barycentric" />
           <Entry value="1" text="Circumcentric" />
-          <Entry value="2" text="Mixed" />
+          <Entry value="3" text="Mixed" />
         </EnumerationDomain>
         <Documentation>
           The area of each vertex's dual cell, dividing both the Laplacian of
@@ -95,6 +90,5 @@
         <ShowInMenu category="DEC" />
       </Hints>
     </SourceProxy>
-
   </ProxyGroup>
 </ServerManagerConfiguration>
