@@ -904,90 +904,123 @@ bool DependsOnOrientation(vtkDataArray* array, vtkCellData* cd)
     info->Get(vtkDECComplex::FORM_DEGREE()) == 2 &&
     !(info->Has(vtkDECComplex::FORM_IS_DUAL()) && info->Get(vtkDECComplex::FORM_IS_DUAL()));
 }
-} // namespace
-
-int vtkDECPrepareMesh::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+/// What each step did, for the field data and the summary warning.
+struct PreparationCounts
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
+  vtkIdType Triangulated = 0, Fallbacks = 0, Merged = 0, Unused = 0, NonFinite = 0,
+            Degenerate = 0, Duplicates = 0, SplitEdges = 0, SplitVertices = 0, AddedPoints = 0,
+            Flipped = 0, NonOrientable = 0, VertsAndLines = 0, NonTriangles = 0;
+
+  void Write(vtkFieldData* outFD) const
   {
-    vtkErrorMacro("input and output must be vtkPolyData");
-    return 0;
-  }
-  output->Initialize();
-
-  const vtkIdType numInPoints = input->GetNumberOfPoints();
-  const vtkIdType numVerts = input->GetNumberOfVerts();
-  const vtkIdType numLines = input->GetNumberOfLines();
-  const vtkIdType numPolys = input->GetNumberOfPolys();
-  const vtkIdType numStrips = input->GetNumberOfStrips();
-  vtkFieldData* outFD = output->GetFieldData();
-
-  vtkIdType triangulated = 0, merged = 0, unused = 0, nonFinite = 0, degenerate = 0,
-            duplicates = 0, splitEdges = 0, splitVertices = 0, addedPoints = 0, flipped = 0,
-            nonOrientable = 0;
-  const vtkIdType vertsAndLines = numVerts + numLines;
-  auto writeCounts = [&](vtkIdType fallbacks) {
-    AddCount(outFD, "NumberOfTriangulatedPolygons", triangulated);
-    AddCount(outFD, "NumberOfFanTriangulationFallbacks", fallbacks);
-    AddCount(outFD, "NumberOfMergedPoints", merged);
-    AddCount(outFD, "NumberOfRemovedUnusedPoints", unused);
-    AddCount(outFD, "NumberOfRemovedNonFinitePoints", nonFinite);
-    AddCount(outFD, "NumberOfRemovedDegenerateTriangles", degenerate);
-    AddCount(outFD, "NumberOfRemovedDuplicateTriangles", duplicates);
-    AddCount(outFD, "NumberOfSplitEdges", splitEdges);
-    AddCount(outFD, "NumberOfSplitVertices", splitVertices);
-    AddCount(outFD, "NumberOfAddedPoints", addedPoints);
-    AddCount(outFD, "NumberOfFlippedTriangles", flipped);
-    AddCount(outFD, "NumberOfNonOrientableComponents", nonOrientable);
-    AddCount(outFD, "NumberOfRemovedVertsAndLines", vertsAndLines);
-  };
-
-  if (numPolys + numStrips == 0)
-  {
-    vtkWarningMacro("input has no polygons or triangle strips ("
-      << numInPoints << " points, " << vertsAndLines << " verts and lines); the output is empty");
-    writeCounts(0);
-    return 1;
+    AddCount(outFD, "NumberOfTriangulatedPolygons", this->Triangulated);
+    AddCount(outFD, "NumberOfFanTriangulationFallbacks", this->Fallbacks);
+    AddCount(outFD, "NumberOfMergedPoints", this->Merged);
+    AddCount(outFD, "NumberOfRemovedUnusedPoints", this->Unused);
+    AddCount(outFD, "NumberOfRemovedNonFinitePoints", this->NonFinite);
+    AddCount(outFD, "NumberOfRemovedDegenerateTriangles", this->Degenerate);
+    AddCount(outFD, "NumberOfRemovedDuplicateTriangles", this->Duplicates);
+    AddCount(outFD, "NumberOfSplitEdges", this->SplitEdges);
+    AddCount(outFD, "NumberOfSplitVertices", this->SplitVertices);
+    AddCount(outFD, "NumberOfAddedPoints", this->AddedPoints);
+    AddCount(outFD, "NumberOfFlippedTriangles", this->Flipped);
+    AddCount(outFD, "NumberOfNonOrientableComponents", this->NonOrientable);
+    AddCount(outFD, "NumberOfRemovedVertsAndLines", this->VertsAndLines);
   }
 
-  // ---- points as doubles; NaN and Inf are checked against the faces below ---
-  vtkPoints* inPoints = input->GetPoints();
-  std::vector<double> P(3 * static_cast<std::size_t>(numInPoints));
-  std::vector<unsigned char> finite(numInPoints, 1);
-  vtkIdType numNonFinite = 0, firstNonFinite = -1;
-  for (vtkIdType i = 0; i < numInPoints; ++i)
+  /// "what: count; ..." for every non-zero count ("" when nothing was done).
+  std::string Summary() const
   {
-    double* x = P.data() + 3 * i;
-    inPoints->GetPoint(i, x);
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-    {
-      finite[i] = 0;
-      if (numNonFinite++ == 0)
+    std::ostringstream msg;
+    const char* sep = "";
+    auto item = [&](vtkIdType count, const char* text) {
+      if (count > 0)
       {
-        firstNonFinite = i;
+        msg << sep << text << " " << count;
+        sep = "; ";
+      }
+    };
+    item(this->Triangulated, "triangulated polygons and strips:");
+    item(this->Fallbacks, "polygons fanned after ear clipping failed:");
+    item(this->Merged, "merged points:");
+    item(this->Degenerate, "removed degenerate triangles:");
+    item(this->Duplicates, "removed duplicate triangles:");
+    item(this->SplitEdges, "non-manifold edges cut open:");
+    item(this->SplitVertices, "points split into one per fan:");
+    item(this->AddedPoints, "points added by the split:");
+    item(this->Flipped, "flipped triangles:");
+    item(this->Unused, "removed unused points:");
+    item(this->NonFinite, "of them with NaN or infinite coordinates:");
+    item(this->VertsAndLines, "dropped verts and lines:");
+    item(this->NonOrientable, "non-orientable components (left as they were):");
+    item(this->NonTriangles, "faces that are not triangles (TriangulatePolygons is off):");
+    return msg.str();
+  }
+};
+
+/// The input points as doubles, with a flag per point for NaN / Inf.
+struct InputPoints
+{
+  std::vector<double> P;
+  std::vector<unsigned char> Finite;
+  vtkIdType NumberOfNonFinite = 0, FirstNonFinite = -1;
+
+  explicit InputPoints(vtkPoints* points)
+  {
+    const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+    this->P.resize(3 * static_cast<std::size_t>(n));
+    this->Finite.assign(n, 1);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double* x = this->P.data() + 3 * i;
+      points->GetPoint(i, x);
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        this->Finite[i] = 0;
+        if (this->NumberOfNonFinite++ == 0)
+        {
+          this->FirstNonFinite = i;
+        }
       }
     }
   }
-  auto describePoint = [&P](vtkIdType i) {
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->Finite.size()); }
+  std::string Describe(vtkIdType i) const
+  {
     std::ostringstream text;
-    const double* x = P.data() + 3 * i;
+    const double* x = this->P.data() + 3 * i;
     text << "point " << i << " (" << x[0] << ", " << x[1] << ", " << x[2] << ")";
     return text.str();
-  };
-  this->UpdateProgress(0.05);
+  }
+};
 
-  // ---- step 1: faces, triangulated or not ----------------------------------
-  Faces faces;
+enum class StepResult
+{
+  Done,
+  Failed,  // error in `error`
+  Aborted, // the algorithm's abort flag was seen
+};
+
+/**
+ * Step 1: the polys and strips as faces, triangulated when `triangulate`
+ * (quads on the shorter diagonal, larger polygons by ear clipping, strips
+ * unrolled). Fails on an id out of range or a face on a NaN / Inf point.
+ */
+StepResult ReadFaces(vtkAlgorithm* self, vtkPolyData* input, const InputPoints& points,
+  bool triangulate, Faces& faces, Triangulator& triangulator, PreparationCounts& counts,
+  std::string& error)
+{
+  const vtkIdType numInPoints = points.Size();
+  const vtkIdType numPolys = input->GetNumberOfPolys();
+  const vtkIdType numStrips = input->GetNumberOfStrips();
+  const std::vector<unsigned char>& finite = points.Finite;
+  vtkIdType& triangulated = counts.Triangulated;
   faces.Ids.reserve(3 * static_cast<std::size_t>(numPolys));
   faces.Corners.reserve(3 * static_cast<std::size_t>(numPolys));
   faces.Source.reserve(2 * static_cast<std::size_t>(numPolys + numStrips));
   faces.Offsets.reserve(2 * static_cast<std::size_t>(numPolys + numStrips) + 1);
-  Triangulator triangulator(P);
   {
-    vtkIdType source = numVerts + numLines;
+    vtkIdType source = input->GetNumberOfVerts() + input->GetNumberOfLines();
     vtkIdType outOfRange = -1, nonFiniteCell = -1, nonFinitePoint = -1;
     auto checkIds = [&](vtkIdType n, const vtkIdType* ids) {
       for (vtkIdType k = 0; k < n; ++k)
@@ -1016,7 +1049,7 @@ int vtkDECPrepareMesh::RequestData(
       {
         break;
       }
-      if (!this->TriangulatePolygons || n <= 3)
+      if (!triangulate || n <= 3)
       {
         faces.Add(n, ids, source);
       }
@@ -1032,10 +1065,9 @@ int vtkDECPrepareMesh::RequestData(
           triangulator.Polygon(n, ids, source, faces);
         }
       }
-      if ((source & 0xffff) == 0 && this->CheckAbort())
+      if ((source & 0xffff) == 0 && self->CheckAbort())
       {
-        vtkDECFilterUtilities::ReportAbort(this);
-        return 1;
+        return StepResult::Aborted;
       }
     }
     auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
@@ -1050,7 +1082,7 @@ int vtkDECPrepareMesh::RequestData(
       {
         break;
       }
-      if (!this->TriangulatePolygons)
+      if (!triangulate)
       {
         faces.Add(n, ids, source, /*strip=*/true);
       }
@@ -1076,37 +1108,37 @@ int vtkDECPrepareMesh::RequestData(
     }
     if (outOfRange >= 0)
     {
-      vtkErrorMacro("cell " << outOfRange << " uses a point id out of range (the mesh has "
-                            << numInPoints << " points)");
-      return 0;
+      error = "cell " + std::to_string(outOfRange) + " uses a point id out of range (the mesh has " +
+        std::to_string(numInPoints) + " points)";
+      return StepResult::Failed;
     }
     if (nonFiniteCell >= 0)
     {
-      vtkErrorMacro(<< describePoint(nonFinitePoint) << ", used by cell " << nonFiniteCell
-                    << ", has a NaN or infinite coordinate (" << numNonFinite
-                    << " such points in all): fix or remove it first");
-      return 0;
-    }
-    if (numNonFinite > 0 && !this->RemoveUnusedPoints)
-    {
-      vtkErrorMacro(<< describePoint(firstNonFinite) << " has a NaN or infinite coordinate ("
-                    << numNonFinite
-                    << " such points in all, used by no polygon or strip): turn "
-                       "RemoveUnusedPoints on to drop them");
-      return 0;
+      error = points.Describe(nonFinitePoint) + ", used by cell " + std::to_string(nonFiniteCell) +
+        ", has a NaN or infinite coordinate (" + std::to_string(points.NumberOfNonFinite) +
+        " such points in all): fix or remove it first";
+      return StepResult::Failed;
     }
   }
-  this->UpdateProgress(0.25);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
+  return StepResult::Done;
+}
 
-  // ---- step 2: merge points -------------------------------------------------
-  std::vector<vtkIdType> rep(numInPoints);
+/**
+ * Step 2: rep[i], the point that input point i is merged into (rep[i] <= i;
+ * itself when not merged). Points with NaN or Inf coordinates (used by no
+ * face) are not merged. Returns the number of merged points.
+ */
+vtkIdType MergePointIds(const InputPoints& points, bool merge, double tolerance,
+  std::vector<vtkIdType>& rep)
+{
+  const vtkIdType numInPoints = points.Size();
+  const vtkIdType numNonFinite = points.NumberOfNonFinite;
+  const std::vector<double>& P = points.P;
+  const std::vector<unsigned char>& finite = points.Finite;
+  vtkIdType merged = 0;
+  rep.resize(numInPoints);
   std::iota(rep.begin(), rep.end(), 0);
-  if (this->MergePoints && numInPoints - numNonFinite > 1)
+  if (merge && numInPoints - numNonFinite > 1)
   {
     // Points with NaN or Inf coordinates (used by no face) are not merged:
     // the others are merged on their own, keeping their id order.
@@ -1140,7 +1172,7 @@ int vtkDECPrepareMesh::RequestData(
     const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-    const double tol = this->Tolerance * diagonal;
+    const double tol = tolerance * diagonal;
     std::vector<vtkIdType> mergeRep(mergeN);
     if (tol > 0.0)
     {
@@ -1165,95 +1197,26 @@ int vtkDECPrepareMesh::RequestData(
     {
       merged += rep[i] != i ? 1 : 0;
     }
-    if (merged > 0)
-    {
-      for (auto& id : faces.Ids)
-      {
-        id = rep[id];
-      }
-    }
   }
-  this->UpdateProgress(0.4);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
+  return merged;
+}
 
-  // ---- steps 3 to 6 ---------------------------------------------------------
-  if (this->RemoveDegenerateTriangles)
-  {
-    degenerate = RemoveDegenerate(faces, P);
-  }
-  this->UpdateProgress(0.5);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  if (this->RemoveDuplicateTriangles)
-  {
-    duplicates = RemoveDuplicates(faces, numInPoints);
-  }
-  this->UpdateProgress(0.6);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  // Points numInPoints and up are the copies made by step 5; copySource holds
-  // the point each one copies.
-  std::vector<vtkIdType> copySource;
-  if (this->SplitNonManifold)
-  {
-    SplitIntoFans(faces, numInPoints, copySource, splitEdges, splitVertices);
-    addedPoints = static_cast<vtkIdType>(copySource.size());
-  }
-  const vtkIdType numWorkPoints = numInPoints + addedPoints;
-  this->UpdateProgress(0.65);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  if (this->OrientConsistently)
-  {
-    Orient(faces, numWorkPoints, flipped, nonOrientable);
-  }
-  this->UpdateProgress(0.75);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  // ---- step 7: unused points; the point maps --------------------------------
-  std::vector<unsigned char> used(numWorkPoints, 0);
-  for (vtkIdType id : faces.Ids)
-  {
-    used[id] = 1;
-  }
-  std::vector<vtkIdType> newId(numWorkPoints, -1);
-  vtkIdType numOutPoints = 0;
-  for (vtkIdType i = 0; i < numWorkPoints; ++i)
-  {
-    if (i < numInPoints && rep[i] != i)
-    {
-      continue;
-    }
-    if (this->RemoveUnusedPoints && !used[i])
-    {
-      ++unused;
-      nonFinite += i < numInPoints && !finite[i] ? 1 : 0;
-      continue;
-    }
-    newId[i] = numOutPoints++;
-  }
-
-  // ---- output ---------------------------------------------------------------
+/**
+ * The output: the kept points (and the split copies) with their point data and
+ * DECInputPointId, the faces (polys, then strips) with their cell data (flipped
+ * 2-forms negated), DECInputCellId and CornerTextureCoordinates, the input's
+ * field data less the edge table and 1-forms, DECOutputPointIds. Returns the
+ * number of output polygons.
+ */
+vtkIdType WriteOutput(vtkPolyData* input, vtkPolyData* output, const Faces& faces,
+  const std::vector<vtkIdType>& rep, const std::vector<vtkIdType>& newId,
+  const std::vector<vtkIdType>& copySource, vtkIdType numOutPoints, PreparationCounts& counts)
+{
+  vtkPoints* inPoints = input->GetPoints();
+  const vtkIdType numInPoints = input->GetNumberOfPoints();
+  const vtkIdType numWorkPoints = static_cast<vtkIdType>(newId.size());
+  vtkFieldData* outFD = output->GetFieldData();
+  vtkIdType& nonTriangles = counts.NonTriangles;
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataType(inPoints ? inPoints->GetDataType() : VTK_FLOAT);
   outPoints->SetNumberOfPoints(numOutPoints);
@@ -1281,8 +1244,6 @@ int vtkDECPrepareMesh::RequestData(
   outPD->CopyAllocate(inPD, numOutPoints);
   outPD->CopyData(inPD, srcPoints, dstPoints);
   outPD->AddArray(inputPointIds);
-  this->UpdateProgress(0.85);
-
   // Cells: polys first, then strips (only with TriangulatePolygons off).
   const vtkIdType nf = faces.Size();
   std::vector<vtkIdType> cellOrder;
@@ -1297,7 +1258,7 @@ int vtkDECPrepareMesh::RequestData(
       }
     }
   }
-  vtkIdType numOutPolys = 0, nonTriangles = 0;
+  vtkIdType numOutPolys = 0;
   vtkNew<vtkIdTypeArray> polyOffsets, polyConn, stripOffsets, stripConn;
   polyOffsets->InsertNextValue(0);
   stripOffsets->InsertNextValue(0);
@@ -1382,8 +1343,6 @@ int vtkDECPrepareMesh::RequestData(
     }
     outCD->AddArray(corners);
   }
-  this->UpdateProgress(0.95);
-
   // Field data: the input's, less the edge table and 1-forms, plus the counts.
   vtkFieldData* inFD = input->GetFieldData();
   for (int a = 0; a < inFD->GetNumberOfArrays(); ++a)
@@ -1408,38 +1367,162 @@ int vtkDECPrepareMesh::RequestData(
     outputPointIds->SetValue(i, newId[rep[i]]);
   }
   outFD->AddArray(outputPointIds);
-  writeCounts(triangulator.Fallbacks);
+  return numOutPolys;
+}
+} // namespace
 
-  // ---- one summary warning --------------------------------------------------
-  std::ostringstream msg;
-  const char* sep = "";
-  auto item = [&](vtkIdType count, const char* text) {
-    if (count > 0)
-    {
-      msg << sep << text << " " << count;
-      sep = "; ";
-    }
-  };
-  item(triangulated, "triangulated polygons and strips:");
-  item(triangulator.Fallbacks, "polygons fanned after ear clipping failed:");
-  item(merged, "merged points:");
-  item(degenerate, "removed degenerate triangles:");
-  item(duplicates, "removed duplicate triangles:");
-  item(splitEdges, "non-manifold edges cut open:");
-  item(splitVertices, "points split into one per fan:");
-  item(addedPoints, "points added by the split:");
-  item(flipped, "flipped triangles:");
-  item(unused, "removed unused points:");
-  item(nonFinite, "of them with NaN or infinite coordinates:");
-  item(vertsAndLines, "dropped verts and lines:");
-  item(nonOrientable, "non-orientable components (left as they were):");
-  item(nonTriangles, "faces that are not triangles (TriangulatePolygons is off):");
-  if (*sep)
+int vtkDECPrepareMesh::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
   {
-    vtkWarningMacro("prepared the mesh (" << numInPoints << " points, " << numPolys + numStrips
+    vtkErrorMacro("input and output must be vtkPolyData");
+    return 0;
+  }
+  output->Initialize();
+  const vtkIdType numInPoints = input->GetNumberOfPoints();
+  const vtkIdType numFacesIn = input->GetNumberOfPolys() + input->GetNumberOfStrips();
+  PreparationCounts counts;
+  counts.VertsAndLines = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  if (numFacesIn == 0)
+  {
+    vtkWarningMacro("input has no polygons or triangle strips ("
+      << numInPoints << " points, " << counts.VertsAndLines
+      << " verts and lines); the output is empty");
+    counts.Write(output->GetFieldData());
+    return 1;
+  }
+  // Each step checks the abort flag after it (and reports it).
+  auto aborted = [this](double progress) {
+    this->UpdateProgress(progress);
+    if (this->CheckAbort())
+    {
+      vtkDECFilterUtilities::ReportAbort(this);
+      return true;
+    }
+    return false;
+  };
+
+  // Step 1: faces, triangulated or not. NaN / Inf points are refused where a face uses them.
+  const InputPoints points(input->GetPoints());
+  Faces faces;
+  Triangulator triangulator(points.P);
+  std::string error;
+  const StepResult read = ReadFaces(
+    this, input, points, this->TriangulatePolygons, faces, triangulator, counts, error);
+  if (read != StepResult::Done)
+  {
+    if (read == StepResult::Aborted)
+    {
+      vtkDECFilterUtilities::ReportAbort(this);
+      return 1;
+    }
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (points.NumberOfNonFinite > 0 && !this->RemoveUnusedPoints)
+  {
+    vtkErrorMacro(<< points.Describe(points.FirstNonFinite)
+                  << " has a NaN or infinite coordinate (" << points.NumberOfNonFinite
+                  << " such points in all, used by no polygon or strip): turn "
+                     "RemoveUnusedPoints on to drop them");
+    return 0;
+  }
+  counts.Fallbacks = triangulator.Fallbacks;
+  if (aborted(0.25))
+  {
+    return 1;
+  }
+
+  // Step 2: merge points.
+  std::vector<vtkIdType> rep;
+  counts.Merged = MergePointIds(points, this->MergePoints, this->Tolerance, rep);
+  if (counts.Merged > 0)
+  {
+    for (auto& id : faces.Ids)
+    {
+      id = rep[id];
+    }
+  }
+  if (aborted(0.4))
+  {
+    return 1;
+  }
+
+  // Steps 3 to 6: degenerate and duplicate triangles, non-manifold splits, orientation.
+  if (this->RemoveDegenerateTriangles)
+  {
+    counts.Degenerate = RemoveDegenerate(faces, points.P);
+  }
+  if (aborted(0.5))
+  {
+    return 1;
+  }
+  if (this->RemoveDuplicateTriangles)
+  {
+    counts.Duplicates = RemoveDuplicates(faces, numInPoints);
+  }
+  if (aborted(0.6))
+  {
+    return 1;
+  }
+  // Points numInPoints and up are the copies made by step 5; copySource holds
+  // the point each one copies.
+  std::vector<vtkIdType> copySource;
+  if (this->SplitNonManifold)
+  {
+    SplitIntoFans(faces, numInPoints, copySource, counts.SplitEdges, counts.SplitVertices);
+    counts.AddedPoints = static_cast<vtkIdType>(copySource.size());
+  }
+  const vtkIdType numWorkPoints = numInPoints + counts.AddedPoints;
+  if (aborted(0.65))
+  {
+    return 1;
+  }
+  if (this->OrientConsistently)
+  {
+    Orient(faces, numWorkPoints, counts.Flipped, counts.NonOrientable);
+  }
+  if (aborted(0.75))
+  {
+    return 1;
+  }
+
+  // Step 7: unused points; the point maps.
+  std::vector<unsigned char> used(numWorkPoints, 0);
+  for (vtkIdType id : faces.Ids)
+  {
+    used[id] = 1;
+  }
+  std::vector<vtkIdType> newId(numWorkPoints, -1);
+  vtkIdType numOutPoints = 0;
+  for (vtkIdType i = 0; i < numWorkPoints; ++i)
+  {
+    if (i < numInPoints && rep[i] != i)
+    {
+      continue;
+    }
+    if (this->RemoveUnusedPoints && !used[i])
+    {
+      ++counts.Unused;
+      counts.NonFinite += i < numInPoints && !points.Finite[i] ? 1 : 0;
+      continue;
+    }
+    newId[i] = numOutPoints++;
+  }
+
+  const vtkIdType numOutPolys =
+    WriteOutput(input, output, faces, rep, newId, copySource, numOutPoints, counts);
+  counts.Write(output->GetFieldData());
+  const std::string summary = counts.Summary();
+  if (!summary.empty())
+  {
+    vtkWarningMacro("prepared the mesh (" << numInPoints << " points, " << numFacesIn
                                           << " polygons and strips in; " << numOutPoints
                                           << " points, " << numOutPolys << " faces out): "
-                                          << msg.str());
+                                          << summary);
   }
   this->UpdateProgress(1.0);
   return 1;
