@@ -6,7 +6,7 @@
  * Private to the DEC::Filters module (not wrapped). Every quantity is computed
  * on first request and cached; each accessor asks for what it depends on.
  * Element-first plural names follow geometry-central (EdgeLengths,
- * VertexDualAreas). Conventions are those of vtkDECComplex.h.
+ * VertexDualAreas). The conventions are stated once in docs/conventions.md.
  */
 
 #ifndef vtkDECComplexPrivate_h

@@ -4,33 +4,12 @@ Everything numeric here is computed by the C++ class ``vtkDECComplex``; this
 module only converts its COO triplets to ``scipy.sparse`` matrices and moves
 arrays between numpy and the polydata following the storage contract.
 
-Conventions (the same as ``vtkDECComplex.h`` and the README):
+The conventions (element order, orientation, the signs of d, the Hodge
+stars, the Laplacian's sign, the masses, where each k-form is stored) are
+stated once in ``docs/conventions.md``; the matrices returned here follow
+them exactly (E x V ``d0``, F x E ``d1``, ``d1 @ d0 == 0``, ``laplacian`` =
+``-d0.T @ star1 @ d0``).
 
-* V = number of input points (isolated points included, they get zero rows),
-  E = number of edges, F = number of triangles.
-* Edges are every undirected edge once as (i, j) with i < j, oriented i -> j,
-  sorted lexicographically; the table is the 2-component field-data array
-  ``"DECEdges"``.
-* ``d0`` (E x V): row e = (i, j) has -1 at column i and +1 at column j.
-  ``d1`` (F x E): triangle (a, b, c) is [a,b] + [b,c] + [c,a], sign +1 where the
-  canonical i < j orientation agrees with the triangle's. ``d1 @ d0 == 0``.
-* Hodge stars are diagonal: ``star0`` (V x V) dual areas, ``star1`` (E x E)
-  dual/primal length ratio ((cot a + cot b) / 2 for the circumcentric dual),
-  ``star2`` (F x F) 1 / triangle area.
-* ``laplacian`` (V x V) is the weak Laplacian with the analyst's sign,
-  ``-d0.T @ star1 @ d0`` (negative semi-definite); the pointwise operator is
-  ``M^-1 L`` with a lumped mass ``M`` (``mass`` = ``star0`` of the dual type,
-  or ``mixed_mass``, Meyer et al. 2003). For u = z on the unit sphere,
-  ``M^-1 L u`` tends to -2 z.
-* Form storage: primal 0-forms are point data, primal 1-forms field data with
-  E tuples in DECEdges order, primal 2-forms cell data of the triangles. A dual
-  k-form is stored on the primal element it is dual to: dual 0-form on
-  triangles (cell data), dual 1-form on edges (field data), dual 2-form on
-  vertices (point data). Arrays carry the information keys
-  ``vtkDECComplex.FORM_DEGREE()`` and ``vtkDECComplex.FORM_IS_DUAL()``.
-* Triangle t is cell ``offset + t`` of the polydata, where ``offset`` is the
-  number of verts plus lines (they come first in vtkPolyData cell order).
-"""
 
 from collections import namedtuple
 
