@@ -418,82 +418,6 @@ void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)
   }
 }
 
-vtkDECComplexPrivate::SparseMatrix RestrictSystem(const vtkDECComplexPrivate::SparseMatrix& k,
-  double shift, const Eigen::VectorXd& mass, const std::vector<int>& index, int n)
-{
-  std::vector<vtkDECComplexPrivate::Triplet> triplets;
-  triplets.reserve(k.nonZeros() + n);
-  for (int c = 0; c < k.outerSize(); ++c)
-  {
-    for (vtkDECComplexPrivate::SparseMatrix::InnerIterator it(k, c); it; ++it)
-    {
-      const int i = index[it.row()], j = index[it.col()];
-      if (i >= 0 && j >= 0)
-      {
-        triplets.emplace_back(i, j, shift * it.value());
-      }
-    }
-  }
-  if (mass.size() > 0)
-  {
-    for (std::size_t v = 0; v < index.size(); ++v)
-    {
-      if (index[v] >= 0)
-      {
-        triplets.emplace_back(index[v], index[v], mass[v]);
-      }
-    }
-  }
-  vtkDECComplexPrivate::SparseMatrix system(n, n);
-  system.setFromTriplets(triplets.begin(), triplets.end());
-  return system;
-}
-
-Eigen::MatrixXd SolveOnUnknowns(const vtkDECLinearSolver& solver, const Eigen::MatrixXd& rhs,
-  const std::vector<int>& index, int n)
-{
-  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(rhs.rows(), rhs.cols());
-  if (n == 0)
-  {
-    return x;
-  }
-  Eigen::MatrixXd reduced(n, rhs.cols());
-  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
-  {
-    if (index[i] >= 0)
-    {
-      reduced.row(index[i]) = rhs.row(i);
-    }
-  }
-  const Eigen::MatrixXd solution = solver.Solve(reduced);
-  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
-  {
-    if (index[i] >= 0)
-    {
-      x.row(i) = solution.row(index[i]);
-    }
-  }
-  return x;
-}
-
-vtkIdType CountNegativeWeights(const vtkDECComplexPrivate::SparseMatrix& k)
-{
-  const Eigen::VectorXd diagonal = k.diagonal();
-  vtkIdType count = 0;
-  for (int col = 0; col < k.outerSize(); ++col)
-  {
-    for (vtkDECComplexPrivate::SparseMatrix::InnerIterator it(k, col); it; ++it)
-    {
-      if (it.row() < col &&
-        it.value() > 1e-12 * std::sqrt(std::abs(diagonal[it.row()] * diagonal[col])))
-      {
-        ++count;
-      }
-    }
-  }
-  return count;
-}
-
 void WarnNegativeWeights(vtkAlgorithm* self, vtkIdType count, vtkIdType edges, const char* remedy)
 {
   if (count > 0 && self)
@@ -506,46 +430,31 @@ void WarnNegativeWeights(vtkAlgorithm* self, vtkIdType count, vtkIdType edges, c
   }
 }
 
-bool BuildLaplaceSystem(vtkAlgorithm* self, vtkDECComplexPrivate& core,
-  const LaplaceOptions& options, LaplaceSystem& system, std::string& error)
+bool ToCoreOptions(const LaplaceOptions& options, vtkDECLaplaceOptions& core, std::string& error)
 {
   if (options.Formulation < 0 || options.Formulation > 1 || options.Mass < 0 || options.Mass > 2)
   {
     error = "unknown Laplacian formulation or mass";
     return false;
   }
-  if (options.IntrinsicDelaunay)
+  core.Formulation = options.Formulation == 0 ? vtkDECLaplaceOptions::FormulationType::Cotan
+                                              : vtkDECLaplaceOptions::FormulationType::BarycentricDEC;
+  core.Mass = options.Mass == 0 ? vtkDECLaplaceOptions::MassType::Barycentric
+    : options.Mass == 1         ? vtkDECLaplaceOptions::MassType::Circumcentric
+                                : vtkDECLaplaceOptions::MassType::Mixed;
+  core.IntrinsicDelaunay = options.IntrinsicDelaunay;
+  return true;
+}
+
+bool BuildLaplaceSystem(vtkAlgorithm* self, vtkDECComplexPrivate& core,
+  const LaplaceOptions& options, LaplaceSystem& system, std::string& error)
+{
+  vtkDECLaplaceOptions coreOptions;
+  if (!ToCoreOptions(options, coreOptions, error) || !system.Build(core, coreOptions, error))
   {
-    // Cotan weights of the intrinsic Delaunay triangulation (vtkDECIntrinsicTriangulation.h).
-    if (options.Formulation != 0)
-    {
-      error = "IntrinsicDelaunay applies to the cotan formulation only (Formulation Cotan)";
-      return false;
-    }
-    const auto intrinsic = core.IntrinsicDelaunayTriangulation(); // flipped once per mesh
-    system.Flips = intrinsic->Flips;
-    if (intrinsic->Flips > 0)
-    {
-      system.Stiffness = intrinsic->Stiffness();
-      system.Mass = intrinsic->Mass(options.Mass);
-      return true;
-    }
-    // No flip: the mesh is intrinsic Delaunay already, the operator is the plain one below.
+    return false;
   }
-  const int starType =
-    options.Formulation == 0 ? vtkDECComplex::Circumcentric : vtkDECComplex::Barycentric;
-  system.Stiffness = core.Stiffness(core.Star1(starType));
-  const std::vector<double>& mass = options.Mass == 2
-    ? core.VertexMixedAreas()
-    : core.VertexDualAreas(
-        options.Mass == 0 ? vtkDECComplex::Barycentric : vtkDECComplex::Circumcentric);
-  system.Mass = Eigen::Map<const Eigen::VectorXd>(mass.data(), static_cast<Eigen::Index>(mass.size()));
-  system.NegativeWeights = 0;
-  if (options.Formulation == 0 && !options.IntrinsicDelaunay)
-  {
-    system.NegativeWeights = CountNegativeWeights(system.Stiffness);
-    WarnNegativeWeights(self, system.NegativeWeights, core.NumberOfEdges(), options.NegativeWeightsRemedy);
-  }
+  WarnNegativeWeights(self, system.NegativeWeights, core.NumberOfEdges(), options.NegativeWeightsRemedy);
   return true;
 }
 

@@ -11,6 +11,7 @@
 #define vtkDECFilterUtilities_h
 
 #include "vtkDECComplexPrivate.h"
+#include "vtkDECLaplaceSystem.h"
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -155,7 +156,7 @@ void ReportAbort(vtkAlgorithm* self);
 /// Add the DECEdges table to the output's field data unless it is there already.
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);
 
-/// Options of the Laplace-Beltrami operator (the filters' Formulation and Mass values).
+/// The filters' Formulation, Mass and IntrinsicDelaunay properties (their int codes).
 struct LaplaceOptions
 {
   int Formulation = 0; ///< 0 cotan (circumcentric *1), 1 barycentric DEC (*1 from barycentric duals)
@@ -168,38 +169,13 @@ struct LaplaceOptions
 };
 
 /**
- * The pieces of Delta = -M^-1 K shared by the Laplacian, heat, Poisson and
- * geodesic filters: the stiffness K = d0^T *1 d0 (V x V, symmetric, K 1 = 0) and
- * the lumped mass M (V values; 0 at isolated points).
+ * The one place where the filters' option codes become the core's options; false with
+ * `error` for a code out of range.
  */
-struct LaplaceSystem
-{
-  vtkDECComplexPrivate::SparseMatrix Stiffness;
-  Eigen::VectorXd Mass;
-  vtkIdType Flips = 0; ///< edge flips done for IntrinsicDelaunay
-  vtkIdType NegativeWeights = 0; ///< edges with a negative cotan weight (plain cotan operator only)
-};
+bool ToCoreOptions(const LaplaceOptions& options, vtkDECLaplaceOptions& core, std::string& error);
 
-/**
- * The system shift * K + diag(mass) restricted to the unknowns, the rows and
- * columns with index[i] >= 0, numbered index[i] in 0 .. n-1 (`mass` may be
- * empty). The shared shape of every implicit solve: heat, Poisson, Hodge,
- * geodesics.
- */
-vtkDECComplexPrivate::SparseMatrix RestrictSystem(const vtkDECComplexPrivate::SparseMatrix& k,
-  double shift, const Eigen::VectorXd& mass, const std::vector<int>& index, int n);
-
-/// Solve with a factor of a RestrictSystem matrix: rhs rows gathered onto the unknowns, the solution scattered back, 0 elsewhere.
-Eigen::MatrixXd SolveOnUnknowns(const vtkDECLinearSolver& solver, const Eigen::MatrixXd& rhs,
-  const std::vector<int>& index, int n);
-
-/**
- * Edges with a negative weight in the stiffness K (V x V, K_ij = -w_ij): the vertex pairs i < j
- * with K_ij > 1e-12 sqrt(K_ii K_jj) (the tolerance keeps the right angles of a regular grid,
- * whose weights are 0 up to rounding, out of the count). A positive count means K is not an
- * M-matrix: no discrete maximum principle, and heat can go negative.
- */
-vtkIdType CountNegativeWeights(const vtkDECComplexPrivate::SparseMatrix& k);
+/// K and M (vtkDECLaplaceSystem.h, in DEC::Core).
+using LaplaceSystem = vtkDECLaplaceSystem;
 
 /**
  * One warning through `self` when `count` > 0: the count of edges with negative cotan weights

@@ -324,7 +324,7 @@ int vtkDECGeodesicDistance::RequestData(
       }
     }
     cache.NegativeWeights =
-      this->IntrinsicDelaunay ? 0 : utils::CountNegativeWeights(cache.Stiffness);
+      this->IntrinsicDelaunay ? 0 : vtkDECLaplaceSystem::CountNegativeWeights(cache.Stiffness);
     cache.Layouts.assign(6 * nf, 0.0);
     for (vtkIdType t = 0; t < nf; ++t)
     {
@@ -403,14 +403,14 @@ int vtkDECGeodesicDistance::RequestData(
   };
   if (useNeumann && !cache.Neumann &&
     !factor(cache.Neumann,
-      utils::RestrictSystem(cache.Stiffness, cache.Time, cache.Mass, cache.NeumannIndex, cache.NeumannSize)))
+      vtkDECLaplaceSystem::Restrict(cache.Stiffness, cache.Time, cache.Mass, cache.NeumannIndex, cache.NeumannSize)))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
   if (useDirichlet && !cache.Dirichlet && cache.DirichletSize > 0 &&
     !factor(cache.Dirichlet,
-      utils::RestrictSystem(cache.Stiffness, cache.Time, cache.Mass, cache.DirichletIndex, cache.DirichletSize)))
+      vtkDECLaplaceSystem::Restrict(cache.Stiffness, cache.Time, cache.Mass, cache.DirichletIndex, cache.DirichletSize)))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -443,7 +443,7 @@ int vtkDECGeodesicDistance::RequestData(
     double logScale = 0.0;
     for (int solve = 0; solve < MaxSolves; ++solve)
     {
-      const Eigen::VectorXd x = utils::SolveOnUnknowns(solver, rhs, index, n).col(0);
+      const Eigen::VectorXd x = vtkDECLaplaceSystem::SolveOnUnknowns(solver, rhs, index, n).col(0);
       ++solves;
       double peak = 0.0;
       for (vtkIdType v = 0; v < nv; ++v)
@@ -629,14 +629,14 @@ int vtkDECGeodesicDistance::RequestData(
   {
     if (!cache.Poisson && cache.PoissonSize > 0 &&
       !factor(cache.Poisson,
-        utils::RestrictSystem(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.PoissonIndex, cache.PoissonSize)))
+        vtkDECLaplaceSystem::Restrict(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.PoissonIndex, cache.PoissonSize)))
     {
       vtkErrorMacro(<< error);
       return 0;
     }
     if (cache.Poisson)
     {
-      phi = utils::SolveOnUnknowns(
+      phi = vtkDECLaplaceSystem::SolveOnUnknowns(
         *cache.Poisson, -divergence, cache.PoissonIndex, cache.PoissonSize).col(0);
     }
     // phi is defined up to a constant per component: make it 0 at the source.
@@ -672,7 +672,7 @@ int vtkDECGeodesicDistance::RequestData(
       cache.PoissonSources = isSource;
       if (cache.SourcePoissonSize > 0 &&
         !factor(cache.SourcePoisson,
-          utils::RestrictSystem(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.SourcePoissonIndex,
+          vtkDECLaplaceSystem::Restrict(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.SourcePoissonIndex,
             cache.SourcePoissonSize)))
       {
         cache.PoissonSources.clear();
@@ -682,7 +682,7 @@ int vtkDECGeodesicDistance::RequestData(
     }
     if (cache.SourcePoisson)
     {
-      phi = utils::SolveOnUnknowns(*cache.SourcePoisson, -divergence, cache.SourcePoissonIndex,
+      phi = vtkDECLaplaceSystem::SolveOnUnknowns(*cache.SourcePoisson, -divergence, cache.SourcePoissonIndex,
         cache.SourcePoissonSize).col(0);
     }
   }

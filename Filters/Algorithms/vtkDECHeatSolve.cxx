@@ -418,7 +418,7 @@ int vtkDECHeatSolve::RequestData(
         {
           cache.PinnedComplex = nullptr;
           if (numberOfUnpinned > 0 &&
-            !cache.PinnedSolver.Factorize(utils::RestrictSystem(stiffness, 1.0, Eigen::VectorXd(),
+            !cache.PinnedSolver.Factorize(vtkDECLaplaceSystem::Restrict(stiffness, 1.0, Eigen::VectorXd(),
                                             pinnedIndex, numberOfUnpinned),
               error))
           {
@@ -434,7 +434,7 @@ int vtkDECHeatSolve::RequestData(
         solverName = vtkDECLinearSolver::BackendName();
         auto pseudoInverse = [&](const Eigen::MatrixXd& b) {
           Eigen::MatrixXd y = numberOfUnpinned > 0
-            ? utils::SolveOnUnknowns(cache.PinnedSolver, b, pinnedIndex, numberOfUnpinned)
+            ? vtkDECLaplaceSystem::SolveOnUnknowns(cache.PinnedSolver, b, pinnedIndex, numberOfUnpinned)
             : Eigen::MatrixXd::Zero(b.rows(), b.cols());
           conserved.RemoveMean(y, mass);
           return y;
@@ -486,7 +486,7 @@ int vtkDECHeatSolve::RequestData(
               this->IntrinsicDelaunay))
         {
           const SparseMatrix system =
-            utils::RestrictSystem(stiffness, shift, mass, freeIndex, numberOfFree);
+            vtkDECLaplaceSystem::Restrict(stiffness, shift, mass, freeIndex, numberOfFree);
           this->UpdateProgress(0.1);
           if (!cache.Solver.Factorize(system, error))
           {

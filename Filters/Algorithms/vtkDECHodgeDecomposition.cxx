@@ -259,7 +259,7 @@ int vtkDECHodgeDecomposition::RequestData(
     if (nvertexUnknowns > 0)
     {
       const SparseMatrix k = core.Stiffness(star1);
-      if (!cache.Exact.Factorize(utils::RestrictSystem(k, 1.0, Eigen::VectorXd(), vertexIndex, nvertexUnknowns), error))
+      if (!cache.Exact.Factorize(vtkDECLaplaceSystem::Restrict(k, 1.0, Eigen::VectorXd(), vertexIndex, nvertexUnknowns), error))
       {
         vtkErrorMacro("exact part: " << error);
         return 0;
@@ -316,7 +316,7 @@ int vtkDECHodgeDecomposition::RequestData(
   // ---- exact part ---------------------------------------------------------
   const Eigen::MatrixXd starOmega = star1.asDiagonal() * omega;
   Eigen::MatrixXd alpha =
-    utils::SolveOnUnknowns(cache.Exact, d0.transpose() * starOmega, vertexIndex, nvertexUnknowns);
+    vtkDECLaplaceSystem::SolveOnUnknowns(cache.Exact, d0.transpose() * starOmega, vertexIndex, nvertexUnknowns);
   {
     // Gauge: barycentric-area-weighted mean zero per component.
     const std::vector<double>& area = core.VertexDualAreas(vtkDECComplex::Barycentric);
@@ -348,7 +348,7 @@ int vtkDECHodgeDecomposition::RequestData(
   const Eigen::MatrixXd exact = d0 * alpha;
 
   // ---- co-exact part --------------------------------------------------------
-  Eigen::MatrixXd gamma = utils::SolveOnUnknowns(cache.Coexact, d1 * omega, triangleIndex, ntriangleUnknowns);
+  Eigen::MatrixXd gamma = vtkDECLaplaceSystem::SolveOnUnknowns(cache.Coexact, d1 * omega, triangleIndex, ntriangleUnknowns);
   const std::vector<double>& triangleArea = core.TriangleAreas();
   {
     // Gauge: sum_t gamma_t area_t = 0 per closed component.
@@ -499,7 +499,7 @@ int vtkDECHodgeDecomposition::RequestData(
       }
     }
     // Remove the exact parts.
-    const Eigen::MatrixXd potentials = utils::SolveOnUnknowns(
+    const Eigen::MatrixXd potentials = vtkDECLaplaceSystem::SolveOnUnknowns(
       cache.Exact, d0.transpose() * (star1.asDiagonal() * cochains), vertexIndex, nvertexUnknowns);
     const Eigen::MatrixXd projected = cochains - d0 * potentials;
     for (vtkIdType g = 0; g < harmonicSize; ++g)

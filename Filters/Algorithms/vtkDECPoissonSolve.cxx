@@ -353,7 +353,7 @@ int vtkDECPoissonSolve::RequestData(
   {
     cache.FactorValid = false;
     const SparseMatrix reduced =
-      utils::RestrictSystem(stiffness, 1.0, Eigen::VectorXd(), unknownIndex, nunknown);
+      vtkDECLaplaceSystem::Restrict(stiffness, 1.0, Eigen::VectorXd(), unknownIndex, nunknown);
     this->UpdateProgress(0.2);
     if (!cache.Solver.Factorize(reduced, error))
     {

@@ -8,10 +8,12 @@ set(classes
 set(private_headers
   vtkDECComplexPrivate.h
   vtkDECIntrinsicTriangulation.h
+  vtkDECLaplaceSystem.h
   vtkDECLinearSolver.h
   vtkDECParitySets.h)
 set(private_sources
   vtkDECIntrinsicTriangulation.cxx
+  vtkDECLaplaceSystem.cxx
   vtkDECLinearSolver.cxx)
 
 vtk_module_add_module(DEC::Core

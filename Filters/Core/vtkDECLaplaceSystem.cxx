@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECLaplaceSystem.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECIntrinsicTriangulation.h"
+#include "vtkDECLinearSolver.h"
+
+#include <cmath>
+
+bool vtkDECLaplaceSystem::Build(
+  vtkDECComplexPrivate& core, const vtkDECLaplaceOptions& options, std::string& error)
+{
+  using Formulation = vtkDECLaplaceOptions::FormulationType;
+  using MassType = vtkDECLaplaceOptions::MassType;
+  const int massCode = options.Mass == MassType::Barycentric ? 0
+    : options.Mass == MassType::Circumcentric                ? 1
+                                                             : 2;
+  this->Flips = 0;
+  this->NegativeWeights = 0;
+  if (options.IntrinsicDelaunay)
+  {
+    // Cotan weights of the intrinsic Delaunay triangulation (vtkDECIntrinsicTriangulation.h).
+    if (options.Formulation != Formulation::Cotan)
+    {
+      error = "IntrinsicDelaunay applies to the cotan formulation only (Formulation Cotan)";
+      return false;
+    }
+    const auto intrinsic = core.IntrinsicDelaunayTriangulation(); // flipped once per mesh
+    this->Flips = intrinsic->Flips;
+    if (intrinsic->Flips > 0)
+    {
+      this->Stiffness = intrinsic->Stiffness();
+      this->Mass = intrinsic->Mass(massCode);
+      return true;
+    }
+    // No flip: the mesh is intrinsic Delaunay already, the operator is the plain one below.
+  }
+  const int starType = options.Formulation == Formulation::Cotan ? vtkDECComplex::Circumcentric
+                                                                 : vtkDECComplex::Barycentric;
+  this->Stiffness = core.Stiffness(core.Star1(starType));
+  const std::vector<double>& mass = options.Mass == MassType::Mixed
+    ? core.VertexMixedAreas()
+    : core.VertexDualAreas(options.Mass == MassType::Barycentric ? vtkDECComplex::Barycentric
+                                                                 : vtkDECComplex::Circumcentric);
+  this->Mass =
+    Eigen::Map<const Eigen::VectorXd>(mass.data(), static_cast<Eigen::Index>(mass.size()));
+  if (options.Formulation == Formulation::Cotan && !options.IntrinsicDelaunay)
+  {
+    this->NegativeWeights = CountNegativeWeights(this->Stiffness);
+  }
+  return true;
+}
+
+Eigen::MatrixXd vtkDECLaplaceSystem::DivideByMass(const Eigen::MatrixXd& x) const
+{
+  Eigen::MatrixXd result = Eigen::MatrixXd::Zero(x.rows(), x.cols());
+  for (Eigen::Index v = 0; v < x.rows(); ++v)
+  {
+    if (this->Mass[v] != 0.0)
+    {
+      result.row(v) = x.row(v) / this->Mass[v];
+    }
+  }
+  return result;
+}
+
+vtkDECLaplaceSystem::SparseMatrix vtkDECLaplaceSystem::Restrict(const SparseMatrix& k,
+  double shift, const Eigen::VectorXd& mass, const std::vector<int>& index, int n)
+{
+  std::vector<vtkDECComplexPrivate::Triplet> triplets;
+  triplets.reserve(k.nonZeros() + n);
+  for (int c = 0; c < k.outerSize(); ++c)
+  {
+    for (SparseMatrix::InnerIterator it(k, c); it; ++it)
+    {
+      const int i = index[it.row()], j = index[it.col()];
+      if (i >= 0 && j >= 0)
+      {
+        triplets.emplace_back(i, j, shift * it.value());
+      }
+    }
+  }
+  if (mass.size() > 0)
+  {
+    for (std::size_t v = 0; v < index.size(); ++v)
+    {
+      if (index[v] >= 0)
+      {
+        triplets.emplace_back(index[v], index[v], mass[v]);
+      }
+    }
+  }
+  SparseMatrix system(n, n);
+  system.setFromTriplets(triplets.begin(), triplets.end());
+  return system;
+}
+
+Eigen::MatrixXd vtkDECLaplaceSystem::SolveOnUnknowns(const vtkDECLinearSolver& solver,
+  const Eigen::MatrixXd& rhs, const std::vector<int>& index, int n)
+{
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(rhs.rows(), rhs.cols());
+  if (n == 0)
+  {
+    return x;
+  }
+  Eigen::MatrixXd reduced(n, rhs.cols());
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+  {
+    if (index[i] >= 0)
+    {
+      reduced.row(index[i]) = rhs.row(i);
+    }
+  }
+  const Eigen::MatrixXd solution = solver.Solve(reduced);
+  for (Eigen::Index i = 0; i < rhs.rows(); ++i)
+  {
+    if (index[i] >= 0)
+    {
+      x.row(i) = solution.row(index[i]);
+    }
+  }
+  return x;
+}
+
+vtkIdType vtkDECLaplaceSystem::CountNegativeWeights(const SparseMatrix& k)
+{
+  const Eigen::VectorXd diagonal = k.diagonal();
+  vtkIdType count = 0;
+  for (int col = 0; col < k.outerSize(); ++col)
+  {
+    for (SparseMatrix::InnerIterator it(k, col); it; ++it)
+    {
+      if (it.row() < col &&
+        it.value() > 1e-12 * std::sqrt(std::abs(diagonal[it.row()] * diagonal[col])))
+      {
+        ++count;
+      }
+    }
+  }
+  return count;
+}
