@@ -7,11 +7,15 @@ set(classes
 # They are used by DEC::Filters in the build tree (they are not installed).
 set(private_headers
   vtkDECComplexPrivate.h
+  vtkDECFactorizationCache.h
+  vtkDECHeatSolver.h
   vtkDECIntrinsicTriangulation.h
   vtkDECLaplaceSystem.h
   vtkDECLinearSolver.h
   vtkDECParitySets.h)
 set(private_sources
+  vtkDECFactorizationCache.cxx
+  vtkDECHeatSolver.cxx
   vtkDECIntrinsicTriangulation.cxx
   vtkDECLaplaceSystem.cxx
   vtkDECLinearSolver.cxx)

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECFactorizationCache.h"
+
+#include "vtkDECComplex.h"
+#include "vtkDECLinearSolver.h"
+#include "vtkWeakPointer.h"
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <mutex>
+
+namespace
+{
+struct Entry
+{
+  vtkDECSystemKey Key;
+  vtkWeakPointer<vtkDECComplex> Complex;
+  std::weak_ptr<const vtkDECLinearSolver> Solver;
+};
+
+std::mutex CacheMutex;
+long long Factorizations = 0;
+
+std::vector<Entry>& Entries()
+{
+  static std::vector<Entry> entries; // most recently used last
+  return entries;
+}
+
+void Combine(std::size_t& hash, std::size_t value)
+{
+  hash ^= value + 0x9e3779b97f4a7c15ull + (hash << 6) + (hash >> 2);
+}
+}
+
+vtkDECSystemKey vtkDECSystemKey::Make(vtkDECComplex* complex, Kind kind,
+  const vtkDECLaplaceOptions& laplace, double shift, std::vector<int> unknowns)
+{
+  vtkDECSystemKey key;
+  key.Complex = complex;
+  key.ComplexTime = complex ? complex->GetMTime() : 0;
+  key.MatrixKind = kind;
+  key.Laplace = laplace;
+  key.Shift = shift;
+  if (kind == Kind::Stiffness)
+  {
+    // K alone: neither the mass nor a shift enters the matrix.
+    key.Laplace.Mass = vtkDECLaplaceOptions::MassType::Mixed;
+    key.Shift = 1.0;
+  }
+  key.NumberOfUnknowns = 0;
+  for (int index : unknowns)
+  {
+    key.NumberOfUnknowns = std::max(key.NumberOfUnknowns, index + 1);
+  }
+  key.Unknowns = std::move(unknowns);
+
+  std::size_t hash = std::hash<const void*>()(complex);
+  Combine(hash, std::hash<vtkMTimeType>()(key.ComplexTime));
+  Combine(hash, static_cast<std::size_t>(key.MatrixKind));
+  Combine(hash, static_cast<std::size_t>(key.Laplace.Formulation));
+  Combine(hash, static_cast<std::size_t>(key.Laplace.Mass));
+  Combine(hash, key.Laplace.IntrinsicDelaunay ? 1 : 0);
+  Combine(hash, std::hash<double>()(key.Shift));
+  for (int index : key.Unknowns)
+  {
+    Combine(hash, std::hash<int>()(index));
+  }
+  key.Hash = hash;
+  return key;
+}
+
+bool vtkDECSystemKey::operator==(const vtkDECSystemKey& o) const
+{
+  return this->Hash == o.Hash && this->Complex == o.Complex &&
+    this->ComplexTime == o.ComplexTime && this->MatrixKind == o.MatrixKind &&
+    this->Laplace == o.Laplace && this->Shift == o.Shift &&
+    this->NumberOfUnknowns == o.NumberOfUnknowns && this->Unknowns == o.Unknowns;
+}
+
+vtkDECLaplaceSystem::SparseMatrix vtkDECFactorizationCache::Assemble(
+  const vtkDECSystemKey& key, std::string& error)
+{
+  vtkDECLaplaceSystem system;
+  if (!key.Complex || !system.Build(key.Complex->GetPrivate(), key.Laplace, error))
+  {
+    if (!key.Complex)
+    {
+      error = "no complex";
+    }
+    return vtkDECLaplaceSystem::SparseMatrix();
+  }
+  const bool withMass = key.MatrixKind == vtkDECSystemKey::Kind::ShiftedLaplace;
+  return vtkDECLaplaceSystem::Restrict(system.Stiffness, key.Shift,
+    withMass ? system.Mass : Eigen::VectorXd(), key.Unknowns, key.NumberOfUnknowns);
+}
+
+std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
+  const vtkDECSystemKey& key, bool& factored, std::string& error)
+{
+  factored = false;
+  std::lock_guard<std::mutex> lock(CacheMutex);
+  auto& entries = Entries();
+  entries.erase(std::remove_if(entries.begin(), entries.end(),
+                  [](const Entry& entry) { return !entry.Complex || entry.Solver.expired(); }),
+    entries.end());
+  for (std::size_t i = 0; i < entries.size(); ++i)
+  {
+    if (entries[i].Complex == key.Complex && entries[i].Key == key)
+    {
+      auto solver = entries[i].Solver.lock();
+      if (solver)
+      {
+        Entry hit = entries[i];
+        entries.erase(entries.begin() + i);
+        entries.push_back(std::move(hit));
+        return solver;
+      }
+    }
+  }
+  std::string why;
+  const vtkDECLaplaceSystem::SparseMatrix matrix = Assemble(key, why);
+  if (!why.empty())
+  {
+    error = why;
+    return nullptr;
+  }
+  auto solver = std::make_shared<vtkDECLinearSolver>();
+  if (!solver->Factorize(matrix, error))
+  {
+    return nullptr;
+  }
+  factored = true;
+  ++Factorizations;
+  if (entries.size() >= MaximumEntries)
+  {
+    entries.erase(entries.begin());
+  }
+  entries.push_back({ key, key.Complex, solver });
+  return solver;
+}
+
+long long vtkDECFactorizationCache::GetNumberOfFactorizations()
+{
+  std::lock_guard<std::mutex> lock(CacheMutex);
+  return Factorizations;
+}
+
+std::size_t vtkDECFactorizationCache::GetNumberOfEntries()
+{
+  std::lock_guard<std::mutex> lock(CacheMutex);
+  auto& entries = Entries();
+  return static_cast<std::size_t>(std::count_if(entries.begin(), entries.end(),
+    [](const Entry& entry) { return entry.Complex && !entry.Solver.expired(); }));
+}
+
+void vtkDECFactorizationCache::Clear()
+{
+  std::lock_guard<std::mutex> lock(CacheMutex);
+  Entries().clear();
+}
