@@ -4,6 +4,7 @@
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECPoissonSolver.h"
 #include "vtkDECLinearSolver.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -32,27 +33,10 @@ vtkDECSetClampedPropertyMacro(vtkDECPoissonSolve, Formulation, int, COTAN, BARYC
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
 
-/// The Laplace system and the factorization kept between executions, with what identifies them.
+/// The solver; it holds its factor between executions.
 struct vtkDECPoissonSolve::vtkInternals
 {
-  // K and M for (complex, MTime, options).
-  vtkWeakPointer<vtkDECComplex> SystemComplex;
-  vtkMTimeType SystemTime = 0;
-  int Formulation = -1, Mass = -1;
-  bool IntrinsicDelaunay = false;
-  utils::LaplaceSystem System;
-
-  bool SystemMatches(vtkDECComplex* complex, int formulation, int mass, bool intrinsic) const
-  {
-    return this->SystemComplex == complex && this->SystemTime == complex->GetMTime() &&
-      this->Formulation == formulation && this->Mass == mass &&
-      this->IntrinsicDelaunay == intrinsic;
-  }
-
-  // The factor of K on the unknowns; Status[v]: 0 unknown, 1 held, 2 pinned, 3 unused.
-  vtkDECLinearSolver Solver;
-  std::vector<unsigned char> FactorStatus;
-  bool FactorValid = false;
+  vtkDECPoissonSolver Solver;
 };
 
 vtkDECPoissonSolve::vtkDECPoissonSolve()
@@ -117,6 +101,100 @@ vtkDataArray* OptionalPointArray(
 }
 }
 
+namespace
+{
+/**
+ * The held vertices (referenced ones only) and their values (V x ncomp, empty when none
+ * are given), from the BoundaryCondition, the optional mask and values arrays and
+ * DirichletPointIds. Warnings go out through `self`; false with `error`.
+ */
+bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkPolyData* input, vtkDECComplexPrivate& core,
+  Eigen::Index ncomp, std::vector<unsigned char>& held, Eigen::MatrixXd& heldValues,
+  std::string& error)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  held.assign(nv, 0);
+  vtkDataArray* values = OptionalPointArray(self, 1, input, "Dirichlet values", error);
+  vtkDataArray* mask = error.empty()
+    ? OptionalPointArray(self, 2, input, "Dirichlet point mask", error)
+    : nullptr;
+  if (!error.empty())
+  {
+    return false;
+  }
+  vtkIdList* ids = self->GetDirichletPointIds();
+  const bool selection = mask || ids;
+  if (self->GetBoundaryCondition() == vtkDECPoissonSolve::NEUMANN)
+  {
+    if (selection || values)
+    {
+      vtkWarningWithObjectMacro(self, "BoundaryCondition is Neumann: the Dirichlet point "
+                                      "selection and values are ignored");
+    }
+    values = nullptr;
+  }
+  else if (selection)
+  {
+    for (vtkIdType v = 0; mask && v < nv; ++v)
+    {
+      for (int c = 0; c < mask->GetNumberOfComponents(); ++c)
+      {
+        held[v] = held[v] || mask->GetComponent(v, c) != 0.0;
+      }
+    }
+    for (vtkIdType k = 0; ids && k < ids->GetNumberOfIds(); ++k)
+    {
+      const vtkIdType v = ids->GetId(k);
+      if (v < 0 || v >= nv)
+      {
+        error = "DirichletPointIds: point id " + std::to_string(v) + " is out of range [0, " +
+          std::to_string(nv) + ")";
+        return false;
+      }
+      held[v] = 1;
+    }
+  }
+  else
+  {
+    std::copy(core.VertexIsBoundary.begin(), core.VertexIsBoundary.end(), held.begin());
+  }
+  vtkIdType numberOfHeld = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    held[v] = held[v] && core.VertexIsReferenced[v];
+    numberOfHeld += held[v] ? 1 : 0;
+  }
+  if (values && values->GetNumberOfComponents() != ncomp)
+  {
+    error = std::string("Dirichlet values array '") + values->GetName() + "' has " +
+      std::to_string(values->GetNumberOfComponents()) + " components, the source has " +
+      std::to_string(ncomp);
+    return false;
+  }
+  if (self->GetBoundaryCondition() == vtkDECPoissonSolve::DIRICHLET && selection &&
+    numberOfHeld == 0)
+  {
+    vtkWarningWithObjectMacro(self, "the Dirichlet point selection holds no point of the mesh: "
+                                    "the problem is solved as a Neumann one (compatibility "
+                                    "correction and mean-zero gauge)");
+  }
+  heldValues.resize(values ? nv : 0, ncomp);
+  for (vtkIdType v = 0; values && v < nv; ++v)
+  {
+    for (Eigen::Index c = 0; c < ncomp; ++c)
+    {
+      heldValues(v, c) = held[v] ? values->GetComponent(v, c) : 0.0;
+    }
+  }
+  if (!heldValues.allFinite())
+  {
+    error = "the Dirichlet values contain NaN or Inf on held points";
+    return false;
+  }
+  return true;
+}
+}
+
 int vtkDECPoissonSolve::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -127,7 +205,6 @@ int vtkDECPoissonSolve::RequestData(
   {
     return start == utils::Start::Finished ? 1 : 0;
   }
-  vtkPolyData* input = execution.Input;
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   const utils::InputForm& form = execution.Form;
@@ -137,328 +214,83 @@ int vtkDECPoissonSolve::RequestData(
     return 0;
   }
   auto& core = complex->GetPrivate();
-  const vtkIdType nv = core.NumberOfVertices;
   const Eigen::Index ncomp = form.Values.cols();
   std::string error;
 
-  // ---- K and M (cached) ------------------------------------------------
-  vtkInternals& cache = *this->Internals;
-  if (!cache.SystemMatches(complex, this->Formulation, this->Mass, this->IntrinsicDelaunay))
-  {
-    cache.SystemComplex = nullptr;
-    cache.FactorValid = false;
-    utils::LaplaceOptions options;
-    options.Formulation = this->Formulation;
-    options.Mass = this->Mass;
-    options.IntrinsicDelaunay = this->IntrinsicDelaunay;
-    if (!utils::BuildLaplaceSystem(nullptr, core, options, cache.System, error))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    cache.SystemComplex = complex;
-    cache.SystemTime = complex->GetMTime();
-    cache.Formulation = this->Formulation;
-    cache.Mass = this->Mass;
-    cache.IntrinsicDelaunay = this->IntrinsicDelaunay;
-  }
-  // Warned on every execution, also when the operator comes from the cache.
-  utils::WarnNegativeWeights(this, cache.System.NegativeWeights, core.NumberOfEdges(),
-    utils::LaplaceOptions().NegativeWeightsRemedy);
-  const SparseMatrix& stiffness = cache.System.Stiffness;
-  const Eigen::VectorXd& mass = cache.System.Mass;
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (core.VertexIsReferenced[v] && !(mass[v] > 0.0))
-    {
-      vtkErrorMacro("vertex " << v << " has a non-positive mass (" << mass[v]
-                              << "); the Poisson solve needs a positive mass: use Mass Mixed "
-                                 "or Barycentric");
-      return 0;
-    }
-  }
-  this->UpdateProgress(0.1);
-
-  // ---- the fixed set and the held values ---------------------------------
-  enum Status : unsigned char
-  {
-    Unknown = 0,
-    Held = 1,
-    Pinned = 2,
-    Unused = 3
-  };
-  std::vector<unsigned char> status(nv, Unknown);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (!core.VertexIsReferenced[v])
-    {
-      status[v] = Unused;
-    }
-  }
-  vtkDataArray* values = OptionalPointArray(this, 1, input, "Dirichlet values", error);
-  vtkDataArray* mask = error.empty()
-    ? OptionalPointArray(this, 2, input, "Dirichlet point mask", error)
-    : nullptr;
-  if (!error.empty())
+  // ---- K and M, the held vertices and their values -----------------------
+  utils::LaplaceOptions options;
+  options.Formulation = this->Formulation;
+  options.Mass = this->Mass;
+  options.IntrinsicDelaunay = this->IntrinsicDelaunay;
+  vtkDECLaplaceOptions coreOptions;
+  vtkDECPoissonSolver& solver = this->Internals->Solver;
+  if (!utils::ToCoreOptions(options, coreOptions, error) ||
+    !solver.SetSystem(complex, coreOptions, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  const bool selection = mask || this->DirichletPointIds;
-  if (this->BoundaryCondition == NEUMANN)
+  utils::WarnNegativeWeights(this, solver.GetSystem().NegativeWeights, core.NumberOfEdges(),
+    options.NegativeWeightsRemedy);
+  this->UpdateProgress(0.1);
+  std::vector<unsigned char> held;
+  Eigen::MatrixXd heldValues;
+  if (!ReadHeldVertices(this, execution.Input, core, ncomp, held, heldValues, error))
   {
-    if (selection || values)
-    {
-      vtkWarningMacro("BoundaryCondition is Neumann: the Dirichlet point selection and values "
-                      "are ignored");
-    }
-    values = nullptr;
-  }
-  else if (selection)
-  {
-    if (mask)
-    {
-      for (vtkIdType v = 0; v < nv; ++v)
-      {
-        bool fixed = false;
-        for (int c = 0; c < mask->GetNumberOfComponents(); ++c)
-        {
-          fixed = fixed || mask->GetComponent(v, c) != 0.0;
-        }
-        if (fixed && status[v] == Unknown)
-        {
-          status[v] = Held;
-        }
-      }
-    }
-    if (this->DirichletPointIds)
-    {
-      for (vtkIdType k = 0; k < this->DirichletPointIds->GetNumberOfIds(); ++k)
-      {
-        const vtkIdType v = this->DirichletPointIds->GetId(k);
-        if (v < 0 || v >= nv)
-        {
-          vtkErrorMacro("DirichletPointIds: point id " << v << " is out of range [0, " << nv
-                                                       << ")");
-          return 0;
-        }
-        if (status[v] == Unknown)
-        {
-          status[v] = Held;
-        }
-      }
-    }
-  }
-  else
-  {
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      if (status[v] == Unknown && core.VertexIsBoundary[v])
-      {
-        status[v] = Held;
-      }
-    }
-  }
-  if (values && values->GetNumberOfComponents() != ncomp)
-  {
-    vtkErrorMacro("Dirichlet values array '" << values->GetName() << "' has "
-                                             << values->GetNumberOfComponents()
-                                             << " components, the source has " << ncomp);
+    vtkErrorMacro(<< error);
     return 0;
   }
-  vtkIdType numberOfHeld = 0;
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    numberOfHeld += status[v] == Held;
-  }
-  if (this->BoundaryCondition == DIRICHLET && selection && numberOfHeld == 0)
-  {
-    vtkWarningMacro("the Dirichlet point selection holds no point of the mesh: the problem is "
-                    "solved as a Neumann one (compatibility correction and mean-zero gauge)");
-  }
 
-  // ---- compatibility and gauge on the components without held points ----
-  const std::vector<vtkIdType>& component = core.VertexComponents();
-  const vtkIdType ncomponents = core.NumberOfComponents();
-  std::vector<unsigned char> componentHeld(ncomponents, 0);
-  for (vtkIdType v = 0; v < nv; ++v)
+  // ---- solve --------------------------------------------------------------
+  vtkDECPoissonSolver::Result result;
+  if (!solver.Solve(held, form.Values, heldValues, result, error))
   {
-    if (status[v] == Held)
-    {
-      componentHeld[component[v]] = 1;
-    }
+    vtkErrorMacro(<< error << ". The stiffness K = d0^T *1 d0 must be positive definite on "
+                              "the free vertices: negative cotan weights (obtuse triangles) "
+                              "can break this; try IntrinsicDelaunay or the Barycentric DEC "
+                              "formulation");
+    return 0;
   }
-  std::vector<vtkIdType> floatingIndex(ncomponents, -1);
-  vtkIdType nfloating = 0;
-  for (vtkIdType v = 0; v < nv; ++v)
+  this->NumberOfFactorizations += result.Factored ? 1 : 0;
+  for (const auto& mean : result.NonZeroMeans)
   {
-    // The first (smallest id) vertex of each floating component is pinned.
-    if (status[v] == Unknown && !componentHeld[component[v]] && floatingIndex[component[v]] < 0)
-    {
-      floatingIndex[component[v]] = nfloating++;
-      status[v] = Pinned;
-    }
-  }
-  Eigen::MatrixXd f = form.Values;
-  Eigen::MatrixXd weightedSum = Eigen::MatrixXd::Zero(nfloating, ncomp);
-  Eigen::MatrixXd largest = Eigen::MatrixXd::Zero(nfloating, ncomp);
-  Eigen::VectorXd totalMass = Eigen::VectorXd::Zero(nfloating);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    const vtkIdType k = status[v] == Unused ? -1 : floatingIndex[component[v]];
-    if (k >= 0)
-    {
-      weightedSum.row(k) += mass[v] * f.row(v);
-      largest.row(k) = largest.row(k).cwiseMax(f.row(v).cwiseAbs());
-      totalMass[k] += mass[v];
-    }
-  }
-  Eigen::MatrixXd correction(nfloating, ncomp);
-  for (vtkIdType k = 0; k < nfloating; ++k)
-  {
-    correction.row(k) = weightedSum.row(k) / totalMass[k];
-    for (Eigen::Index c = 0; c < ncomp; ++c)
-    {
-      if (std::abs(correction(k, c)) > 1e-8 * largest(k, c))
-      {
-        vtkWarningMacro("the source has a non-zero mean "
-          << correction(k, c) << " (component " << c << ") on a connected part with no held "
-          << "point (a closed surface, or Neumann): Delta u = f has no solution unless the "
-             "integral of f is 0; solved with f minus its mean (field array "
-             "CompatibilityCorrection)");
-        break;
-      }
-    }
-  }
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    const vtkIdType k = status[v] == Unused ? -1 : floatingIndex[component[v]];
-    if (k >= 0)
-    {
-      f.row(v) -= correction.row(k);
-    }
-  }
-
-  // ---- factor K on the unknowns (cached) ----------------------------------
-  std::vector<int> unknownIndex(nv, -1);
-  int nunknown = 0;
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (status[v] == Unknown)
-    {
-      unknownIndex[v] = nunknown++;
-    }
-  }
-  if (!(cache.FactorValid && cache.FactorStatus == status) && nunknown > 0)
-  {
-    cache.FactorValid = false;
-    const SparseMatrix reduced =
-      vtkDECLaplaceSystem::Restrict(stiffness, 1.0, Eigen::VectorXd(), unknownIndex, nunknown);
-    this->UpdateProgress(0.2);
-    if (!cache.Solver.Factorize(reduced, error))
-    {
-      vtkErrorMacro(<< error << ". The stiffness K = d0^T *1 d0 must be positive definite on "
-                                "the free vertices: negative cotan weights (obtuse triangles) "
-                                "can break this; try IntrinsicDelaunay or the Barycentric DEC "
-                                "formulation");
-      return 0;
-    }
-    ++this->NumberOfFactorizations;
-    cache.FactorStatus = status;
-    cache.FactorValid = true;
+    vtkWarningMacro("the source has a non-zero mean "
+      << mean.first << " (component " << mean.second << ") on a connected part with no held "
+      << "point (a closed surface, or Neumann): Delta u = f has no solution unless the "
+         "integral of f is 0; solved with f minus its mean (field array "
+         "CompatibilityCorrection)");
   }
   if (this->CheckAbort())
   {
     vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
-  this->UpdateProgress(0.7);
-
-  // ---- right-hand side -M f - K_(free, held) u_held, solve ----------------
-  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(nv, ncomp);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (status[v] == Held && values)
-    {
-      for (Eigen::Index c = 0; c < ncomp; ++c)
-      {
-        u(v, c) = values->GetComponent(v, c);
-      }
-    }
-  }
-  if (!u.allFinite())
-  {
-    vtkErrorMacro("the Dirichlet values contain NaN or Inf on held points");
-    return 0;
-  }
-  if (nunknown > 0)
-  {
-    const Eigen::MatrixXd heldFlux = stiffness * u; // u is zero off the held points here
-    Eigen::MatrixXd rhs(nunknown, ncomp);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      if (unknownIndex[v] >= 0)
-      {
-        rhs.row(unknownIndex[v]) = -mass[v] * f.row(v) - heldFlux.row(v);
-      }
-    }
-    const Eigen::MatrixXd solution = cache.Solver.Solve(rhs);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      if (unknownIndex[v] >= 0)
-      {
-        u.row(v) = solution.row(unknownIndex[v]);
-      }
-    }
-  }
-  // Gauge: M-weighted mean zero on the floating components.
-  if (nfloating > 0)
-  {
-    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(nfloating, ncomp);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      const vtkIdType k = status[v] == Unused ? -1 : floatingIndex[component[v]];
-      if (k >= 0)
-      {
-        // Weights m_v / total <= 1: m_v u_v itself can overflow (it scales as length^4).
-        mean.row(k) += (mass[v] / totalMass[k]) * u.row(v);
-      }
-    }
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      const vtkIdType k = status[v] == Unused ? -1 : floatingIndex[component[v]];
-      if (k >= 0)
-      {
-        u.row(v) -= mean.row(k);
-      }
-    }
-  }
-  if (!u.allFinite())
+  if (!result.Solution.allFinite())
   {
     vtkErrorMacro("the solution is not finite");
     return 0;
   }
 
   // ---- output ---------------------------------------------------------
-  utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
-  vtkFieldData* fd = output->GetFieldData();
-  utils::SetFieldValue<vtkStringArray>(
-    output, "DECSolver", nunknown > 0 ? vtkDECLinearSolver::BackendName() : "none");
+  utils::StoreForm(
+    output, complex, utils::Element::Vertex, result.Solution, this->OutputArrayName, 0, false);
+  utils::SetFieldValue<vtkStringArray>(output, "DECSolver",
+    result.NumberOfUnknowns > 0 ? vtkDECLinearSolver::BackendName() : "none");
   auto corrections = vtkSmartPointer<vtkDoubleArray>::New();
   corrections->SetName("CompatibilityCorrection");
   corrections->SetNumberOfComponents(static_cast<int>(ncomp));
-  corrections->SetNumberOfTuples(nfloating);
-  for (vtkIdType k = 0; k < nfloating; ++k)
+  corrections->SetNumberOfTuples(result.Correction.rows());
+  for (vtkIdType k = 0; k < result.Correction.rows(); ++k)
   {
     for (Eigen::Index c = 0; c < ncomp; ++c)
     {
-      corrections->SetTypedComponent(k, static_cast<int>(c), correction(k, c));
+      corrections->SetTypedComponent(k, static_cast<int>(c), result.Correction(k, c));
     }
   }
-  fd->RemoveArray("CompatibilityCorrection");
-  fd->AddArray(corrections);
-  utils::SetFieldValue<vtkIdTypeArray>(output, "NumberOfFixedPoints", numberOfHeld);
-  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, cache.System.Flips);
+  output->GetFieldData()->RemoveArray("CompatibilityCorrection");
+  output->GetFieldData()->AddArray(corrections);
+  utils::SetFieldValue<vtkIdTypeArray>(output, "NumberOfFixedPoints", result.NumberOfHeld);
+  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, solver.GetSystem().Flips);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

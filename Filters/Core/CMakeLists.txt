@@ -12,13 +12,15 @@ set(private_headers
   vtkDECIntrinsicTriangulation.h
   vtkDECLaplaceSystem.h
   vtkDECLinearSolver.h
-  vtkDECParitySets.h)
+  vtkDECParitySets.h
+  vtkDECPoissonSolver.h)
 set(private_sources
   vtkDECFactorizationCache.cxx
   vtkDECHeatSolver.cxx
   vtkDECIntrinsicTriangulation.cxx
   vtkDECLaplaceSystem.cxx
-  vtkDECLinearSolver.cxx)
+  vtkDECLinearSolver.cxx
+  vtkDECPoissonSolver.cxx)
 
 vtk_module_add_module(DEC::Core
   CLASSES ${classes}

@@ -325,8 +325,12 @@ def test_factorization_is_reused_when_only_the_data_change():
     u2 = vtk_to_numpy(out.GetPointData().GetArray("Solution"))
     np.testing.assert_allclose(u2, 2 * u, atol=1e-12)
     assert solver.GetNumberOfFactorizations() == 1
-    # A new mass or a new fixed set: a new factor.
+    # A new mass changes M, not K: the same factor.
     solver.SetMassToBarycentric()
+    dectest.run_filter(solver)
+    assert solver.GetNumberOfFactorizations() == 1
+    # A new formulation or a new fixed set: a new factor.
+    solver.SetFormulationToBarycentricDEC()
     dectest.run_filter(solver)
     assert solver.GetNumberOfFactorizations() == 2
     ids = vtkIdList()
