@@ -91,6 +91,16 @@ target_link_libraries(TestDECComplexCxx PRIVATE DEC::Core DEC::Filters)
 add_test(NAME cxx.TestDECComplexCxx COMMAND TestDECComplexCxx)
 set_tests_properties(cxx.TestDECComplexCxx PROPERTIES LABELS "cxx")
 
+# Unit tests of the solver classes of DEC::Core, outside the pipeline. They use the private
+# (Eigen) headers of the core, which are not installed: only the build tree has them.
+foreach (name IN ITEMS TestDECFactorizationCache TestDECHeatSolver TestDECPoissonSolver)
+  add_executable(${name} Cxx/${name}.cxx)
+  target_link_libraries(${name} PRIVATE DEC::Core Eigen3::Eigen)
+  target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Core")
+  add_test(NAME cxx.${name} COMMAND ${name})
+  set_tests_properties(cxx.${name} PROPERTIES LABELS "cxx")
+endforeach ()
+
 # --- fuzzing -------------------------------------------------------------------
 # Builds the libFuzzer targets with clang in build-fuzz/ (once) and runs each for
 # a bounded time on the seed corpus; a crash fails the test and leaves its input
