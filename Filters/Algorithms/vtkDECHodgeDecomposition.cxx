@@ -3,7 +3,9 @@
 #include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
+#include "vtkDECFactorizationCache.h"
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECParitySets.h"
 #include "vtkDECLinearSolver.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -30,21 +32,11 @@ namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
 using Triplet = vtkDECComplexPrivate::Triplet;
 
-/// The two factorizations kept between executions, with what identifies them.
+/// The two factors held between executions (shared through vtkDECFactorizationCache).
 struct vtkDECHodgeDecomposition::vtkInternals
 {
-  vtkWeakPointer<vtkDECComplex> Complex;
-  vtkMTimeType ComplexTime = 0;
-  int DualType = -1;
-  vtkDECLinearSolver Exact;   // d0^T *1 d0 on the unpinned vertices
-  vtkDECLinearSolver Coexact; // d1 *1^-1 d1^T on the unpinned triangles
-  bool HasExact = false, HasCoexact = false;
-
-  bool Matches(vtkDECComplex* complex, int dualType) const
-  {
-    return this->Complex == complex && this->ComplexTime == complex->GetMTime() &&
-      this->DualType == dualType;
-  }
+  std::shared_ptr<const vtkDECLinearSolver> Exact;   // d0^T *1 d0 on the unpinned vertices
+  std::shared_ptr<const vtkDECLinearSolver> Coexact; // d1 *1^-1 d1^T on the unpinned triangles
 };
 
 vtkDECHodgeDecomposition::vtkDECHodgeDecomposition()
@@ -57,36 +49,13 @@ vtkDECHodgeDecomposition::~vtkDECHodgeDecomposition() = default;
 
 namespace
 {
-/// Union-find with path halving.
-struct DisjointSets
+/// vtkDECLaplaceSystem::SolveOnUnknowns with a held factor; 0 when there is no unknown.
+Eigen::MatrixXd SolveWith(const std::shared_ptr<const vtkDECLinearSolver>& factor,
+  const Eigen::MatrixXd& rhs, const std::vector<int>& index, int n)
 {
-  std::vector<vtkIdType> Parent;
-  explicit DisjointSets(vtkIdType n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
-  }
-  vtkIdType Find(vtkIdType x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  bool Union(vtkIdType a, vtkIdType b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a == b)
-    {
-      return false;
-    }
-    this->Parent[a] = b;
-    return true;
-  }
-};
+  return n > 0 ? vtkDECLaplaceSystem::SolveOnUnknowns(*factor, rhs, index, n)
+               : Eigen::MatrixXd::Zero(rhs.rows(), rhs.cols());
+}
 
 /// Sign of edge e in the boundary of triangle t (+1 where it runs i -> j).
 double EdgeSign(const vtkDECComplexPrivate& core, vtkIdType t, vtkIdType e)
@@ -252,59 +221,37 @@ int vtkDECHodgeDecomposition::RequestData(
   const SparseMatrix& d1 = core.D1();
   vtkInternals& cache = *this->Internals;
   std::string error;
-  if (!cache.Matches(complex, dualType))
+  vtkDECLaplaceOptions options; // the matrices' options: the (positive) *1 of dualType
+  options.Formulation = dualType == vtkDECComplex::Circumcentric
+    ? vtkDECLaplaceOptions::FormulationType::Cotan
+    : vtkDECLaplaceOptions::FormulationType::BarycentricDEC;
+  bool factored = false;
+  // Acquired while the last factors are still held: an unchanged system is not refactored.
+  if (nvertexUnknowns > 0)
   {
-    cache.Complex = nullptr;
-    cache.HasExact = cache.HasCoexact = false;
-    if (nvertexUnknowns > 0)
+    cache.Exact = vtkDECFactorizationCache::Acquire(
+      vtkDECSystemKey::Make(complex, vtkDECSystemKey::Kind::Stiffness, options, 1.0, vertexIndex),
+      factored, error);
+    if (!cache.Exact)
     {
-      const SparseMatrix k = core.Stiffness(star1);
-      if (!cache.Exact.Factorize(vtkDECLaplaceSystem::Restrict(k, 1.0, Eigen::VectorXd(), vertexIndex, nvertexUnknowns), error))
-      {
-        vtkErrorMacro("exact part: " << error);
-        return 0;
-      }
-      ++this->NumberOfFactorizations;
-      cache.HasExact = true;
+      vtkErrorMacro("exact part: " << error);
+      return 0;
     }
-    this->UpdateProgress(0.3);
-    if (ntriangleUnknowns > 0)
+    this->NumberOfFactorizations += factored ? 1 : 0;
+  }
+  this->UpdateProgress(0.3);
+  if (ntriangleUnknowns > 0)
+  {
+    cache.Coexact = vtkDECFactorizationCache::Acquire(
+      vtkDECSystemKey::Make(
+        complex, vtkDECSystemKey::Kind::CoexactHodge, options, 1.0, triangleIndex),
+      factored, error);
+    if (!cache.Coexact)
     {
-      // S = d1 *1^-1 d1^T, assembled edge by edge.
-      std::vector<Triplet> triplets;
-      triplets.reserve(4 * ne);
-      for (vtkIdType e = 0; e < ne; ++e)
-      {
-        const vtkIdType h0 = core.EdgeTriangleOffsets[e];
-        const vtkIdType degree = core.EdgeDegree(e);
-        for (vtkIdType a = h0; a < h0 + degree; ++a)
-        {
-          const vtkIdType ta = core.EdgeTriangles[a];
-          const double sa = EdgeSign(core, ta, e);
-          for (vtkIdType b = h0; b < h0 + degree; ++b)
-          {
-            const vtkIdType tb = core.EdgeTriangles[b];
-            const int i = triangleIndex[ta], j = triangleIndex[tb];
-            if (i >= 0 && j >= 0)
-            {
-              triplets.emplace_back(i, j, sa * EdgeSign(core, tb, e) * inverseStar1[e]);
-            }
-          }
-        }
-      }
-      SparseMatrix s(ntriangleUnknowns, ntriangleUnknowns);
-      s.setFromTriplets(triplets.begin(), triplets.end());
-      if (!cache.Coexact.Factorize(s, error))
-      {
-        vtkErrorMacro("co-exact part: " << error);
-        return 0;
-      }
-      ++this->NumberOfFactorizations;
-      cache.HasCoexact = true;
+      vtkErrorMacro("co-exact part: " << error);
+      return 0;
     }
-    cache.Complex = complex;
-    cache.ComplexTime = complex->GetMTime();
-    cache.DualType = dualType;
+    this->NumberOfFactorizations += factored ? 1 : 0;
   }
   if (this->CheckAbort())
   {
@@ -316,7 +263,7 @@ int vtkDECHodgeDecomposition::RequestData(
   // ---- exact part ---------------------------------------------------------
   const Eigen::MatrixXd starOmega = star1.asDiagonal() * omega;
   Eigen::MatrixXd alpha =
-    vtkDECLaplaceSystem::SolveOnUnknowns(cache.Exact, d0.transpose() * starOmega, vertexIndex, nvertexUnknowns);
+    SolveWith(cache.Exact, d0.transpose() * starOmega, vertexIndex, nvertexUnknowns);
   {
     // Gauge: barycentric-area-weighted mean zero per component.
     const std::vector<double>& area = core.VertexDualAreas(vtkDECComplex::Barycentric);
@@ -348,7 +295,7 @@ int vtkDECHodgeDecomposition::RequestData(
   const Eigen::MatrixXd exact = d0 * alpha;
 
   // ---- co-exact part --------------------------------------------------------
-  Eigen::MatrixXd gamma = vtkDECLaplaceSystem::SolveOnUnknowns(cache.Coexact, d1 * omega, triangleIndex, ntriangleUnknowns);
+  Eigen::MatrixXd gamma = SolveWith(cache.Coexact, d1 * omega, triangleIndex, ntriangleUnknowns);
   const std::vector<double>& triangleArea = core.TriangleAreas();
   {
     // Gauge: sum_t gamma_t area_t = 0 per closed component.
@@ -394,11 +341,11 @@ int vtkDECHodgeDecomposition::RequestData(
   if (this->ComputeHarmonicBasis && harmonicSize > 0)
   {
     // Spanning forest T of the primal graph (all edges).
-    DisjointSets primal(nv);
+    vtkDECParitySets primal(nv);
     std::vector<unsigned char> inTree(ne, 0);
     for (vtkIdType e = 0; e < ne; ++e)
     {
-      inTree[e] = primal.Union(core.Edges[e][0], core.Edges[e][1]);
+      inTree[e] = primal.Union(core.Edges[e][0], core.Edges[e][1], 0) == 1;
     }
     // The dual graph: triangles, plus one exterior node nf + c for the boundary
     // of each component c with boundary; an interior edge joins its two
@@ -419,7 +366,7 @@ int vtkDECHodgeDecomposition::RequestData(
       return a < nf ? EdgeSign(core, a, f)
                     : -EdgeSign(core, core.EdgeTriangles[core.EdgeTriangleOffsets[f]], f);
     };
-    DisjointSets dual(ndual);
+    vtkDECParitySets dual(ndual);
     std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> adjacency(ndual);
     std::vector<vtkIdType> generators;
     for (vtkIdType e = 0; e < ne; ++e)
@@ -429,7 +376,7 @@ int vtkDECHodgeDecomposition::RequestData(
         continue;
       }
       const auto n = ends(e);
-      if (dual.Union(n.first, n.second))
+      if (dual.Union(n.first, n.second, 0) == 1)
       {
         adjacency[n.first].emplace_back(n.second, e);
         adjacency[n.second].emplace_back(n.first, e);
@@ -499,7 +446,7 @@ int vtkDECHodgeDecomposition::RequestData(
       }
     }
     // Remove the exact parts.
-    const Eigen::MatrixXd potentials = vtkDECLaplaceSystem::SolveOnUnknowns(
+    const Eigen::MatrixXd potentials = SolveWith(
       cache.Exact, d0.transpose() * (star1.asDiagonal() * cochains), vertexIndex, nvertexUnknowns);
     const Eigen::MatrixXd projected = cochains - d0 * potentials;
     for (vtkIdType g = 0; g < harmonicSize; ++g)

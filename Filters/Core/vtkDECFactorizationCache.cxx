@@ -28,6 +28,48 @@ std::vector<Entry>& Entries()
   return entries;
 }
 
+/// S = d1 *1^-1 d1^T on the unknown triangles, assembled edge by edge.
+vtkDECLaplaceSystem::SparseMatrix AssembleCoexact(const vtkDECSystemKey& key)
+{
+  auto& core = key.Complex->GetPrivate();
+  const int starType =
+    key.Laplace.Formulation == vtkDECLaplaceOptions::FormulationType::Cotan
+    ? vtkDECComplex::Circumcentric
+    : vtkDECComplex::Barycentric;
+  const Eigen::VectorXd inverseStar1 = core.Star1(starType).cwiseInverse();
+  // Sign of edge e in the boundary of triangle t (+1 where it runs i -> j).
+  auto edgeSign = [&core](vtkIdType t, vtkIdType e) -> double {
+    const auto& te = core.TriangleEdges[t];
+    const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
+    return core.TriangleEdgeSigns[t][k];
+  };
+  const std::vector<int>& index = key.Unknowns;
+  std::vector<vtkDECComplexPrivate::Triplet> triplets;
+  triplets.reserve(4 * core.NumberOfEdges());
+  for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
+  {
+    const vtkIdType h0 = core.EdgeTriangleOffsets[e];
+    const vtkIdType degree = core.EdgeDegree(e);
+    for (vtkIdType a = h0; a < h0 + degree; ++a)
+    {
+      const vtkIdType ta = core.EdgeTriangles[a];
+      const double sa = edgeSign(ta, e);
+      for (vtkIdType b = h0; b < h0 + degree; ++b)
+      {
+        const vtkIdType tb = core.EdgeTriangles[b];
+        const int i = index[ta], j = index[tb];
+        if (i >= 0 && j >= 0)
+        {
+          triplets.emplace_back(i, j, sa * edgeSign(tb, e) * inverseStar1[e]);
+        }
+      }
+    }
+  }
+  vtkDECLaplaceSystem::SparseMatrix s(key.NumberOfUnknowns, key.NumberOfUnknowns);
+  s.setFromTriplets(triplets.begin(), triplets.end());
+  return s;
+}
+
 void Combine(std::size_t& hash, std::size_t value)
 {
   hash ^= value + 0x9e3779b97f4a7c15ull + (hash << 6) + (hash >> 2);
@@ -43,9 +85,9 @@ vtkDECSystemKey vtkDECSystemKey::Make(vtkDECComplex* complex, Kind kind,
   key.MatrixKind = kind;
   key.Laplace = laplace;
   key.Shift = shift;
-  if (kind == Kind::Stiffness)
+  if (kind != Kind::ShiftedLaplace)
   {
-    // K alone: neither the mass nor a shift enters the matrix.
+    // Neither the mass nor a shift enters these matrices.
     key.Laplace.Mass = vtkDECLaplaceOptions::MassType::Mixed;
     key.Shift = 1.0;
   }
@@ -82,13 +124,18 @@ bool vtkDECSystemKey::operator==(const vtkDECSystemKey& o) const
 vtkDECLaplaceSystem::SparseMatrix vtkDECFactorizationCache::Assemble(
   const vtkDECSystemKey& key, std::string& error)
 {
-  vtkDECLaplaceSystem system;
-  if (!key.Complex || !system.Build(key.Complex->GetPrivate(), key.Laplace, error))
+  if (!key.Complex)
   {
-    if (!key.Complex)
-    {
-      error = "no complex";
-    }
+    error = "no complex";
+    return vtkDECLaplaceSystem::SparseMatrix();
+  }
+  if (key.MatrixKind == vtkDECSystemKey::Kind::CoexactHodge)
+  {
+    return AssembleCoexact(key);
+  }
+  vtkDECLaplaceSystem system;
+  if (!system.Build(key.Complex->GetPrivate(), key.Laplace, error))
+  {
     return vtkDECLaplaceSystem::SparseMatrix();
   }
   const bool withMass = key.MatrixKind == vtkDECSystemKey::Kind::ShiftedLaplace;

@@ -40,6 +40,7 @@ struct DECCORE_EXPORT vtkDECSystemKey
   {
     ShiftedLaplace, ///< M + Shift K on the unknowns (implicit heat steps)
     Stiffness,      ///< K on the unknowns (Poisson, pinned K; the mass does not enter)
+    CoexactHodge,   ///< d1 *1^-1 d1^T on the unknown triangles (Hodge; *1 of the formulation)
   };
 
   vtkDECComplex* Complex = nullptr; ///< identity only; the cache guards it with a weak pointer
@@ -53,8 +54,9 @@ struct DECCORE_EXPORT vtkDECSystemKey
 
   /**
    * The key of the matrix of `kind` for `complex`: options that do not change that kind of
-   * matrix are normalized away (the mass and the shift of Stiffness), so changing them
-   * shares the factor. `unknowns` as for vtkDECLaplaceSystem::Restrict().
+   * matrix are normalized away (the mass and the shift of Stiffness and CoexactHodge), so
+   * changing them shares the factor. `unknowns` as for vtkDECLaplaceSystem::Restrict(), over
+   * the vertices (over the triangles for CoexactHodge).
    */
   static vtkDECSystemKey Make(vtkDECComplex* complex, Kind kind,
     const vtkDECLaplaceOptions& laplace, double shift, std::vector<int> unknowns);

@@ -141,6 +141,30 @@ int TestDECFactorizationCache(int, char*[])
     Check((rowSums.array() > 0.0).all(), "(M + s K) 1 = M is positive");
   }
 
+  // The co-exact Hodge matrix d1 *1^-1 d1^T: the constants on the triangles of a closed oriented
+  // surface are its kernel (d1^T 1 = 0: every edge is crossed once each way).
+  {
+    std::vector<int> triangles(complex->GetNumberOfTriangles());
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      triangles[t] = static_cast<int>(t);
+    }
+    const Key coexact = Key::Make(complex, Key::Kind::CoexactHodge, base, 1.0, triangles);
+    std::string error;
+    const auto s = vtkDECFactorizationCache::Assemble(coexact, error);
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(s.cols());
+    Check(s.rows() == complex->GetNumberOfTriangles() && (s * ones).lpNorm<Eigen::Infinity>() <
+        1e-12 * s.diagonal().maxCoeff(),
+      "d1 *1^-1 d1^T 1 = 0 on a closed oriented surface");
+    triangles[0] = -1; // pinned: positive definite
+    for (std::size_t t = 1; t < triangles.size(); ++t)
+    {
+      triangles[t] = static_cast<int>(t) - 1;
+    }
+    Check(Factors(Key::Make(complex, Key::Kind::CoexactHodge, base, 1.0, triangles), held),
+      "key field MatrixKind: the co-exact Hodge matrix is its own system");
+  }
+
   // What is not in the key does not refactor: new right-hand sides and held values (Poisson).
   {
     auto disk = TestDEC::Grid(8);
