@@ -5,6 +5,7 @@
 #include "vtkCellArray.h"
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECGeodesicSolver.h"
 #include "vtkDECIntrinsicTriangulation.h"
 #include "vtkDECLinearSolver.h"
 #include "vtkDataArray.h"
@@ -35,53 +36,14 @@ using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
 
 namespace
 {
-/// Heat below this fraction of the largest heat of its solve is not used directly: it is
-/// recomputed by the next rescaled solve (see the class documentation).
-constexpr double ReliableHeat = 1e-8;
-/// The same when every cotan weight is non-negative (M + t K an M-matrix: the solves
-/// are accurate componentwise, see the class documentation).
-constexpr double ReliableHeatMMatrix = 1e-30;
-/// At most this many rescaled solves per heat computation.
-constexpr int MaxSolves = 10000;
 /// Below this TimeFactor the heat step is near its t -> 0 limit (see the class documentation).
 constexpr double SmallTimeFactor = 0.01;
 }
 
-/// Everything that depends only on the mesh and the parameters, kept between executions.
+/// The solver; it keeps the mesh-dependent pieces and holds its factors between executions.
 struct vtkDECGeodesicDistance::vtkInternals
 {
-  vtkWeakPointer<vtkDECComplex> Complex;
-  vtkMTimeType ComplexTime = 0;
-  bool IntrinsicDelaunay = false;
-  double TimeFactor = -1.0;
-  int BoundaryCondition = -1;
-
-  // The core's shared intrinsic Delaunay triangulation, or the mesh itself.
-  std::shared_ptr<const vtkDECIntrinsicTriangulation> Triangulation;
-  SparseMatrix Stiffness;
-  Eigen::VectorXd Mass;
-  std::vector<double> Cotangents; // 3F
-  std::vector<double> AngleSums;  // V: the sum of the corner angles at each vertex
-  std::vector<double> Layouts;    // 6F: corner k at (x, y) = Layouts[6t + 2k ..]
-  double Time = 0.0;              // t of level 0
-  bool HasBoundary = false;
-  bool IsMMatrix = false; // no positive off-diagonal entry in K
-  vtkIdType NegativeWeights = 0; // edges with a negative cotan weight (plain operator only)
-  std::vector<int> NeumannIndex, DirichletIndex, PoissonIndex; // vertex -> unknown, or -1
-  int NeumannSize = 0, DirichletSize = 0, PoissonSize = 0;
-
-  std::unique_ptr<vtkDECLinearSolver> Neumann, Dirichlet, Poisson;
-  // Poisson with phi = 0 at every source (several sources in a component), for these sources.
-  std::unique_ptr<vtkDECLinearSolver> SourcePoisson;
-  std::vector<unsigned char> PoissonSources;
-  std::vector<int> SourcePoissonIndex;
-  int SourcePoissonSize = 0;
-
-  bool Matches(vtkDECComplex* complex, bool intrinsic, double m, int bc) const
-  {
-    return this->Complex == complex && this->ComplexTime == complex->GetMTime() &&
-      this->IntrinsicDelaunay == intrinsic && this->TimeFactor == m && this->BoundaryCondition == bc;
-  }
+  vtkDECGeodesicSolver Solver;
 };
 
 vtkDECGeodesicDistance::vtkDECGeodesicDistance()
@@ -128,24 +90,6 @@ void vtkDECGeodesicDistance::ClearSourcePointIds()
     this->SourcePointIds.clear();
     this->Modified();
   }
-}
-
-namespace
-{
-/// Number the vertices with keep[v] != 0: index[v] = 0, 1, ... or -1.
-int NumberVertices(const std::vector<unsigned char>& keep, std::vector<int>& index)
-{
-  index.assign(keep.size(), -1);
-  int n = 0;
-  for (std::size_t v = 0; v < keep.size(); ++v)
-  {
-    if (keep[v])
-    {
-      index[v] = n++;
-    }
-  }
-  return n;
-}
 }
 
 int vtkDECGeodesicDistance::RequestData(
@@ -277,457 +221,52 @@ int vtkDECGeodesicDistance::RequestData(
                                      "less accurate than with TimeFactor 1 (the default)");
   }
 
-  // ---- mesh-dependent cache ---------------------------------------------
-  vtkInternals& cache = *this->Internals;
-  const bool rebuild =
-    !cache.Matches(complex, this->IntrinsicDelaunay, this->TimeFactor, this->BoundaryCondition);
-  if (rebuild)
-  {
-    cache.Neumann.reset();
-    cache.Dirichlet.reset();
-    cache.Poisson.reset();
-    cache.SourcePoisson.reset();
-    cache.PoissonSources.clear();
-    cache.Complex = nullptr;
-    if (this->IntrinsicDelaunay)
-    {
-      cache.Triangulation = core.IntrinsicDelaunayTriangulation();
-    }
-    else
-    {
-      auto plain = std::make_shared<vtkDECIntrinsicTriangulation>();
-      plain->Build(core, /*flip=*/false);
-      cache.Triangulation = std::move(plain);
-    }
-    const auto& tri = *cache.Triangulation;
-    cache.Stiffness = tri.Stiffness();
-    cache.Mass = tri.Mass(2);
-    cache.Cotangents = tri.CornerCotangents();
-    cache.AngleSums.assign(nv, 0.0);
-    for (vtkIdType t = 0; t < nf; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        cache.AngleSums[tri.Triangles[t][k]] += std::atan2(1.0, cache.Cotangents[3 * t + k]);
-      }
-    }
-    cache.IsMMatrix = true;
-    for (int col = 0; col < cache.Stiffness.outerSize() && cache.IsMMatrix; ++col)
-    {
-      for (SparseMatrix::InnerIterator it(cache.Stiffness, col); it; ++it)
-      {
-        if (it.row() != col && it.value() > 0.0)
-        {
-          cache.IsMMatrix = false;
-          break;
-        }
-      }
-    }
-    cache.NegativeWeights =
-      this->IntrinsicDelaunay ? 0 : vtkDECLaplaceSystem::CountNegativeWeights(cache.Stiffness);
-    cache.Layouts.assign(6 * nf, 0.0);
-    for (vtkIdType t = 0; t < nf; ++t)
-    {
-      double xy[3][2];
-      tri.Layout(t, xy);
-      std::copy(&xy[0][0], &xy[0][0] + 6, cache.Layouts.data() + 6 * t);
-    }
-    const auto& lengths = core.EdgeLengths();
-    double sum = 0.0;
-    for (double l : lengths)
-    {
-      sum += l;
-    }
-    const double hbar = lengths.empty() ? 0.0 : sum / static_cast<double>(lengths.size());
-    cache.Time = this->TimeFactor * hbar * hbar;
-    cache.HasBoundary = core.NumberOfBoundaryEdges > 0 && this->BoundaryCondition != NEUMANN;
-
-    std::vector<unsigned char> keep(nv, 0);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      keep[v] = core.VertexIsReferenced[v];
-      if (keep[v] && !(cache.Mass[v] > 0.0))
-      {
-        vtkErrorMacro("vertex " << v << " has a non-positive mass (" << cache.Mass[v] << ")");
-        return 0;
-      }
-    }
-    cache.NeumannSize = NumberVertices(keep, cache.NeumannIndex);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      keep[v] = core.VertexIsReferenced[v] && !core.VertexIsBoundary[v];
-    }
-    cache.DirichletSize = NumberVertices(keep, cache.DirichletIndex);
-    // Poisson: pin the first vertex of each component (phi is shifted afterwards).
-    const auto& components = core.VertexComponents();
-    std::vector<unsigned char> pinned(core.NumberOfComponents(), 0);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      keep[v] = core.VertexIsReferenced[v];
-      if (keep[v] && components[v] >= 0 && !pinned[components[v]])
-      {
-        pinned[components[v]] = 1;
-        keep[v] = 0;
-      }
-    }
-    cache.PoissonSize = NumberVertices(keep, cache.PoissonIndex);
-    cache.Complex = complex;
-    cache.ComplexTime = complex->GetMTime();
-    cache.IntrinsicDelaunay = this->IntrinsicDelaunay;
-    cache.TimeFactor = this->TimeFactor;
-    cache.BoundaryCondition = this->BoundaryCondition;
-  }
-  this->IntrinsicDelaunayFlips = cache.Triangulation->Flips;
-  utils::WarnNegativeWeights(this, cache.NegativeWeights, core.NumberOfEdges(),
+  // ---- the heat method ----------------------------------------------------
+  vtkDECGeodesicSolver::Options options;
+  options.TimeFactor = this->TimeFactor;
+  options.Boundary = this->BoundaryCondition == NEUMANN ? vtkDECGeodesicSolver::BoundaryType::Neumann
+    : this->BoundaryCondition == DIRICHLET            ? vtkDECGeodesicSolver::BoundaryType::Dirichlet
+                                                      : vtkDECGeodesicSolver::BoundaryType::Average;
+  options.IntrinsicDelaunay = this->IntrinsicDelaunay;
+  options.AvoidUnderflow = this->AvoidUnderflow;
+  vtkDECGeodesicSolver::Result result;
+  const bool ok = this->Internals->Solver.Compute(complex, options, isSource,
+    [this](double fraction) {
+      this->UpdateProgress(fraction);
+      return !this->CheckAbort();
+    },
+    result, error);
+  this->NumberOfFactorizations += result.Factorizations;
+  this->IntrinsicDelaunayFlips = result.Flips;
+  utils::WarnNegativeWeights(this, result.NegativeWeights, core.NumberOfEdges(),
     "the heat can go negative and the distance is wrong near such edges; turn on "
     "IntrinsicDelaunay (the default)");
-  const auto& tri = *cache.Triangulation;
-  this->UpdateProgress(0.1);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  const bool useNeumann = this->BoundaryCondition != DIRICHLET || !cache.HasBoundary;
-  const bool useDirichlet = cache.HasBoundary;
-  auto factor = [&](std::unique_ptr<vtkDECLinearSolver>& solver, const SparseMatrix& a) {
-    solver.reset(new vtkDECLinearSolver);
-    if (!solver->Factorize(a, error))
-    {
-      solver.reset();
-      return false;
-    }
-    ++this->NumberOfFactorizations;
-    return true;
-  };
-  if (useNeumann && !cache.Neumann &&
-    !factor(cache.Neumann,
-      vtkDECLaplaceSystem::Restrict(cache.Stiffness, cache.Time, cache.Mass, cache.NeumannIndex, cache.NeumannSize)))
+  if (!ok)
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  if (useDirichlet && !cache.Dirichlet && cache.DirichletSize > 0 &&
-    !factor(cache.Dirichlet,
-      vtkDECLaplaceSystem::Restrict(cache.Stiffness, cache.Time, cache.Mass, cache.DirichletIndex, cache.DirichletSize)))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-
-  // ---- heat, in rescaled pieces ------------------------------------------
-  const auto& components = core.VertexComponents();
-  std::vector<unsigned char> componentHasSource(core.NumberOfComponents(), 0);
-  Eigen::VectorXd u0 = Eigen::VectorXd::Zero(nv);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (isSource[v])
-    {
-      // The same heat per unit of angle at every source (see the class documentation).
-      u0[v] = cache.AngleSums[v] / (2.0 * vtkMath::Pi());
-      componentHasSource[components[v]] = 1;
-    }
-  }
-  const double minusInfinity = -std::numeric_limits<double>::infinity();
-  int solves = 0;
-  const double reliable = cache.IsMMatrix ? ReliableHeatMMatrix : ReliableHeat;
-  vtkIdType unresolved = 0;
-  // The heat u_v = mantissa_v exp(scale_v) of (M + t K) u = M u0 on the unknowns of `index`.
-  auto heat = [&](const vtkDECLinearSolver& solver, const std::vector<int>& index, int n,
-                std::vector<double>& mantissa, std::vector<double>& scale) {
-    mantissa.assign(nv, 0.0);
-    scale.assign(nv, minusInfinity);
-    std::vector<unsigned char> assigned(nv, 0);
-    Eigen::VectorXd rhs = u0;
-    double logScale = 0.0;
-    for (int solve = 0; solve < MaxSolves; ++solve)
-    {
-      const Eigen::VectorXd x = vtkDECLaplaceSystem::SolveOnUnknowns(solver, rhs, index, n).col(0);
-      ++solves;
-      double peak = 0.0;
-      for (vtkIdType v = 0; v < nv; ++v)
-      {
-        if (index[v] >= 0 && !assigned[v] && componentHasSource[components[v]])
-        {
-          peak = std::max(peak, x[v]);
-        }
-      }
-      // No positive heat left (negative cotan weights can make it negative): the rest
-      // keeps this solve's values, as in the plain method.
-      const bool rest = !(peak > 0.0) || !std::isfinite(peak) || solve + 1 == MaxSolves;
-      vtkIdType left = 0;
-      for (vtkIdType v = 0; v < nv; ++v)
-      {
-        if (index[v] < 0 || assigned[v] || !componentHasSource[components[v]])
-        {
-          continue;
-        }
-        if (rest || x[v] >= reliable * peak || !this->AvoidUnderflow ||
-          (solve == 0 && isSource[v]))
-        {
-          assigned[v] = 2; // assigned by this solve
-          mantissa[v] = x[v];
-          scale[v] = logScale;
-        }
-        else
-        {
-          ++left;
-        }
-      }
-      if (left == 0)
-      {
-        break;
-      }
-      // Exact continuation: with I the assigned and O the other unknowns, w = (0 on I, u on O)
-      // solves (M + t K) w = c, c = (A_IO u_O on I, -A_OI u_I on O), which needs u only on the
-      // two rings along the cut, where it is reliable (u_O from this solve, u_I assigned).
-      Eigen::VectorXd c = Eigen::VectorXd::Zero(nv);
-      const SparseMatrix& k = cache.Stiffness;
-      for (int col = 0; col < k.outerSize(); ++col)
-      {
-        if (index[col] < 0)
-        {
-          continue;
-        }
-        for (SparseMatrix::InnerIterator it(k, col); it; ++it)
-        {
-          const int row = static_cast<int>(it.row());
-          if (row == col || index[row] < 0 || (assigned[row] != 0) == (assigned[col] != 0))
-          {
-            continue;
-          }
-          const double a = cache.Time * it.value(); // A_(row, col), off the diagonal
-          if (assigned[row])
-          {
-            c[row] += a * x[col]; // row in I, col in O
-          }
-          else
-          {
-            c[row] -= a * mantissa[col] * std::exp(scale[col] - logScale); // row in O, col in I
-          }
-        }
-      }
-      const double sigma = c.cwiseAbs().maxCoeff();
-      if (!(sigma > 0.0) || !std::isfinite(sigma))
-      {
-        break;
-      }
-      rhs = c / sigma;
-      logScale += std::log(sigma);
-      for (vtkIdType v = 0; v < nv; ++v)
-      {
-        assigned[v] = assigned[v] ? 1 : 0;
-      }
-    }
-  };
-  std::vector<double> mantissa, scale, mantissaD, scaleD;
-  if (useNeumann)
-  {
-    heat(*cache.Neumann, cache.NeumannIndex, cache.NeumannSize, mantissa, scale);
-  }
-  if (useDirichlet && cache.Dirichlet)
-  {
-    heat(*cache.Dirichlet, cache.DirichletIndex, cache.DirichletSize, mantissaD, scaleD);
-    if (useNeumann)
-    {
-      // Average: (mN e^sN + mD e^sD) / 2 on the larger scale.
-      for (vtkIdType v = 0; v < nv; ++v)
-      {
-        const double top = std::max(scale[v], scaleD[v]);
-        if (top == minusInfinity)
-        {
-          continue;
-        }
-        mantissa[v] = 0.5 *
-          (mantissa[v] * std::exp(scale[v] - top) + mantissaD[v] * std::exp(scaleD[v] - top));
-        scale[v] = top;
-      }
-    }
-    else
-    {
-      mantissa.swap(mantissaD);
-      scale.swap(scaleD);
-    }
-  }
-  this->UpdateProgress(0.6);
-  if (this->CheckAbort())
+  if (result.Aborted)
   {
     vtkDECFilterUtilities::ReportAbort(this);
     return 1;
   }
-
-  // ---- unit directions X = -grad u / |grad u| ----------------------------
-  std::vector<double> direction(2 * nf, 0.0);
-  for (vtkIdType t = 0; t < nf; ++t)
+  this->NumberOfHeatSolves = result.HeatSolves;
+  this->NumberOfClampedPoints = result.Clamped;
+  if (result.Orphans > 0)
   {
-    const auto& f = tri.Triangles[t];
-    if (!componentHasSource[components[f[0]]])
-    {
-      continue;
-    }
-    const double top = std::max({ scale[f[0]], scale[f[1]], scale[f[2]] });
-    if (top == minusInfinity)
-    {
-      ++unresolved;
-      continue;
-    }
-    double value[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      value[i] = mantissa[f[i]] * std::exp(scale[f[i]] - top);
-    }
-    // grad u in the triangle's layout: sum_i u_i perp(p_(i+2) - p_(i+1)) / (2A).
-    const double* p = cache.Layouts.data() + 6 * t;
-    double g[2] = { 0.0, 0.0 };
-    for (int i = 0; i < 3; ++i)
-    {
-      const double* a = p + 2 * ((i + 1) % 3);
-      const double* b = p + 2 * ((i + 2) % 3);
-      g[0] += value[i] * -(b[1] - a[1]);
-      g[1] += value[i] * (b[0] - a[0]);
-    }
-    const double norm = std::hypot(g[0], g[1]);
-    if (norm > 0.0)
-    {
-      direction[2 * t] = -g[0] / norm;
-      direction[2 * t + 1] = -g[1] / norm;
-    }
-  }
-  this->NumberOfHeatSolves = solves;
-
-  // ---- divergence and Poisson --------------------------------------------
-  Eigen::VectorXd divergence = Eigen::VectorXd::Zero(nv);
-  for (vtkIdType t = 0; t < nf; ++t)
-  {
-    const auto& f = tri.Triangles[t];
-    const double* p = cache.Layouts.data() + 6 * t;
-    const double* x = direction.data() + 2 * t;
-    for (int i = 0; i < 3; ++i)
-    {
-      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-      // Edge (i, i1) is opposite corner i2, edge (i, i2) opposite corner i1.
-      const double e1 = (p[2 * i1] - p[2 * i]) * x[0] + (p[2 * i1 + 1] - p[2 * i + 1]) * x[1];
-      const double e2 = (p[2 * i2] - p[2 * i]) * x[0] + (p[2 * i2 + 1] - p[2 * i + 1]) * x[1];
-      divergence[f[i]] += 0.5 * (cache.Cotangents[3 * t + i2] * e1 + cache.Cotangents[3 * t + i1] * e2);
-    }
-  }
-  // Sources per component: one source is held by the pinned (Neumann) system and a shift;
-  // several are all held at phi = 0 (Dirichlet), which needs its own factorization.
-  const vtkIdType nc = core.NumberOfComponents();
-  std::vector<vtkIdType> count(nc, 0);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (isSource[v])
-    {
-      ++count[components[v]];
-    }
-  }
-  const bool severalSources = std::any_of(count.begin(), count.end(), [](vtkIdType n) { return n > 1; });
-  Eigen::VectorXd phi = Eigen::VectorXd::Zero(nv);
-  if (!severalSources)
-  {
-    if (!cache.Poisson && cache.PoissonSize > 0 &&
-      !factor(cache.Poisson,
-        vtkDECLaplaceSystem::Restrict(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.PoissonIndex, cache.PoissonSize)))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    if (cache.Poisson)
-    {
-      phi = vtkDECLaplaceSystem::SolveOnUnknowns(
-        *cache.Poisson, -divergence, cache.PoissonIndex, cache.PoissonSize).col(0);
-    }
-    // phi is defined up to a constant per component: make it 0 at the source.
-    std::vector<double> shift(nc, 0.0);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      if (isSource[v])
-      {
-        shift[components[v]] = phi[v];
-      }
-    }
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      if (components[v] >= 0)
-      {
-        phi[v] -= shift[components[v]];
-      }
-    }
-  }
-  else
-  {
-    // The unknowns: the points of components with a source, except the sources (phi = 0).
-    if (!cache.SourcePoisson || cache.PoissonSources != isSource)
-    {
-      cache.SourcePoisson.reset();
-      std::vector<unsigned char> keep(nv, 0);
-      for (vtkIdType v = 0; v < nv; ++v)
-      {
-        keep[v] = core.VertexIsReferenced[v] && components[v] >= 0 && count[components[v]] > 0 &&
-          !isSource[v];
-      }
-      cache.SourcePoissonSize = NumberVertices(keep, cache.SourcePoissonIndex);
-      cache.PoissonSources = isSource;
-      if (cache.SourcePoissonSize > 0 &&
-        !factor(cache.SourcePoisson,
-          vtkDECLaplaceSystem::Restrict(cache.Stiffness, 1.0, Eigen::VectorXd(), cache.SourcePoissonIndex,
-            cache.SourcePoissonSize)))
-      {
-        cache.PoissonSources.clear();
-        vtkErrorMacro(<< error);
-        return 0;
-      }
-    }
-    if (cache.SourcePoisson)
-    {
-      phi = vtkDECLaplaceSystem::SolveOnUnknowns(*cache.SourcePoisson, -divergence, cache.SourcePoissonIndex,
-        cache.SourcePoissonSize).col(0);
-    }
-  }
-  this->UpdateProgress(0.95);
-
-  // A distance: >= 0, and exactly 0 at every source.
-  vtkIdType orphans = 0, clamped = 0;
-  Eigen::MatrixXd distance(nv, 1);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    const vtkIdType c = components[v];
-    if (c < 0 || count[c] == 0)
-    {
-      distance(v, 0) = std::numeric_limits<double>::quiet_NaN();
-      orphans += c >= 0 ? 1 : 0;
-    }
-    else if (isSource[v])
-    {
-      distance(v, 0) = 0.0;
-    }
-    else if (phi[v] < 0.0)
-    {
-      distance(v, 0) = 0.0;
-      ++clamped;
-    }
-    else
-    {
-      distance(v, 0) = phi[v];
-    }
-  }
-  this->NumberOfClampedPoints = clamped;
-  if (orphans > 0)
-  {
-    vtkWarningMacro(<< orphans
+    vtkWarningMacro(<< result.Orphans
                     << " points are in connected components without a source; their distance is "
                        "NaN");
   }
-  if (unresolved > 0)
+  if (result.Unresolved > 0)
   {
-    vtkWarningMacro(<< unresolved
+    vtkWarningMacro(<< result.Unresolved
                     << " triangles of components with a source got no heat; their distance is "
                        "unreliable");
   }
 
-  utils::StoreForm(output, complex, utils::Element::Vertex, distance, this->OutputArrayName, 0, false);
+  utils::StoreForm(output, complex, utils::Element::Vertex, result.Distance, this->OutputArrayName, 0, false);
   // Points used by no triangle: NaN rather than StoreForm's 0.
   if (auto* array = vtkDoubleArray::SafeDownCast(
         output->GetPointData()->GetArray(this->OutputArrayName.c_str())))
@@ -741,8 +280,8 @@ int vtkDECGeodesicDistance::RequestData(
     }
   }
   utils::SetFieldValue<vtkStringArray>(output, "DECSolver", vtkDECLinearSolver::BackendName());
-  utils::SetFieldValue<vtkIdTypeArray>(output, "GeodesicClampedPoints", clamped);
-  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, tri.Flips);
+  utils::SetFieldValue<vtkIdTypeArray>(output, "GeodesicClampedPoints", result.Clamped);
+  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, result.Flips);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

@@ -8,6 +8,7 @@ set(classes
 set(private_headers
   vtkDECComplexPrivate.h
   vtkDECFactorizationCache.h
+  vtkDECGeodesicSolver.h
   vtkDECHeatSolver.h
   vtkDECIntrinsicTriangulation.h
   vtkDECLaplaceSystem.h
@@ -16,6 +17,7 @@ set(private_headers
   vtkDECPoissonSolver.h)
 set(private_sources
   vtkDECFactorizationCache.cxx
+  vtkDECGeodesicSolver.cxx
   vtkDECHeatSolver.cxx
   vtkDECIntrinsicTriangulation.cxx
   vtkDECLaplaceSystem.cxx

@@ -2,6 +2,7 @@
 #include "vtkDECFactorizationCache.h"
 
 #include "vtkDECComplex.h"
+#include "vtkDECIntrinsicTriangulation.h"
 #include "vtkDECLinearSolver.h"
 #include "vtkWeakPointer.h"
 
@@ -85,7 +86,13 @@ vtkDECSystemKey vtkDECSystemKey::Make(vtkDECComplex* complex, Kind kind,
   key.MatrixKind = kind;
   key.Laplace = laplace;
   key.Shift = shift;
-  if (kind != Kind::ShiftedLaplace)
+  if (kind == Kind::TriangulationShiftedLaplace || kind == Kind::TriangulationStiffness)
+  {
+    // The triangulation's operator: cotan weights, mixed mass.
+    key.Laplace.Formulation = vtkDECLaplaceOptions::FormulationType::Cotan;
+    key.Laplace.Mass = vtkDECLaplaceOptions::MassType::Mixed;
+  }
+  if (kind != Kind::ShiftedLaplace && kind != Kind::TriangulationShiftedLaplace)
   {
     // Neither the mass nor a shift enters these matrices.
     key.Laplace.Mass = vtkDECLaplaceOptions::MassType::Mixed;
@@ -132,6 +139,25 @@ vtkDECLaplaceSystem::SparseMatrix vtkDECFactorizationCache::Assemble(
   if (key.MatrixKind == vtkDECSystemKey::Kind::CoexactHodge)
   {
     return AssembleCoexact(key);
+  }
+  if (key.MatrixKind == vtkDECSystemKey::Kind::TriangulationShiftedLaplace ||
+    key.MatrixKind == vtkDECSystemKey::Kind::TriangulationStiffness)
+  {
+    auto& core = key.Complex->GetPrivate();
+    std::shared_ptr<const vtkDECIntrinsicTriangulation> triangulation;
+    if (key.Laplace.IntrinsicDelaunay)
+    {
+      triangulation = core.IntrinsicDelaunayTriangulation();
+    }
+    else
+    {
+      auto plain = std::make_shared<vtkDECIntrinsicTriangulation>();
+      plain->Build(core, /*flip=*/false);
+      triangulation = std::move(plain);
+    }
+    const bool withMass = key.MatrixKind == vtkDECSystemKey::Kind::TriangulationShiftedLaplace;
+    return vtkDECLaplaceSystem::Restrict(triangulation->Stiffness(), key.Shift,
+      withMass ? triangulation->Mass(2) : Eigen::VectorXd(), key.Unknowns, key.NumberOfUnknowns);
   }
   vtkDECLaplaceSystem system;
   if (!system.Build(key.Complex->GetPrivate(), key.Laplace, error))

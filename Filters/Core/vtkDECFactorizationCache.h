@@ -41,6 +41,11 @@ struct DECCORE_EXPORT vtkDECSystemKey
     ShiftedLaplace, ///< M + Shift K on the unknowns (implicit heat steps)
     Stiffness,      ///< K on the unknowns (Poisson, pinned K; the mass does not enter)
     CoexactHodge,   ///< d1 *1^-1 d1^T on the unknown triangles (Hodge; *1 of the formulation)
+    /// M + Shift K of the triangulation (vtkDECIntrinsicTriangulation: the intrinsic Delaunay
+    /// one with IntrinsicDelaunay, the mesh's own otherwise; cotangents from edge lengths,
+    /// mixed mass), as the heat method uses it
+    TriangulationShiftedLaplace,
+    TriangulationStiffness, ///< K of that triangulation on the unknowns
   };
 
   vtkDECComplex* Complex = nullptr; ///< identity only; the cache guards it with a weak pointer
