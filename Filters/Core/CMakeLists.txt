@@ -6,6 +6,7 @@ set(classes
 # Eigen stays in these private headers: wrapped headers never see templates.
 # They are used by DEC::Filters in the build tree (they are not installed).
 set(private_headers
+  vtkDECBettiNumbers.h
   vtkDECComplexPrivate.h
   vtkDECFactorizationCache.h
   vtkDECGeodesicSolver.h
@@ -16,6 +17,7 @@ set(private_headers
   vtkDECParitySets.h
   vtkDECPoissonSolver.h)
 set(private_sources
+  vtkDECBettiNumbers.cxx
   vtkDECFactorizationCache.cxx
   vtkDECGeodesicSolver.cxx
   vtkDECHeatSolver.cxx
