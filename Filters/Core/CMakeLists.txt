@@ -11,6 +11,7 @@ set(private_headers
   vtkDECFactorizationCache.h
   vtkDECGeodesicSolver.h
   vtkDECHeatSolver.h
+  vtkDECHodgeSolver.h
   vtkDECIntrinsicTriangulation.h
   vtkDECLaplaceSystem.h
   vtkDECLinearSolver.h
@@ -21,6 +22,7 @@ set(private_sources
   vtkDECFactorizationCache.cxx
   vtkDECGeodesicSolver.cxx
   vtkDECHeatSolver.cxx
+  vtkDECHodgeSolver.cxx
   vtkDECIntrinsicTriangulation.cxx
   vtkDECLaplaceSystem.cxx
   vtkDECLinearSolver.cxx
