@@ -14,33 +14,6 @@ using TestDEC::Check;
 
 namespace
 {
-/// A torus of n x m quads split into triangles (major radius 2, minor 0.5).
-vtkSmartPointer<vtkPolyData> Torus(int n, int m)
-{
-  std::vector<std::array<double, 3>> p;
-  std::vector<std::array<vtkIdType, 3>> t;
-  const double pi = 3.14159265358979323846;
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
-      p.push_back({ (2 + 0.5 * std::cos(v)) * std::cos(u), (2 + 0.5 * std::cos(v)) * std::sin(u),
-        0.5 * std::sin(v) });
-    }
-  }
-  auto id = [&](int i, int j) { return static_cast<vtkIdType>((i % n) * m + (j % m)); };
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      t.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
-      t.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
-    }
-  }
-  return TestDEC::FromArrays(p, t);
-}
-
 /// The disjoint union of meshes (points renumbered).
 vtkSmartPointer<vtkPolyData> Union(std::initializer_list<vtkPolyData*> meshes)
 {
@@ -86,7 +59,7 @@ void Expect(vtkPolyData* mesh, vtkIdType b0, vtkIdType b1, vtkIdType b2, vtkIdTy
 int main(int, char*[])
 {
   auto sphere = TestDEC::Icosphere(1);
-  auto torus = Torus(12, 8);
+  auto torus = TestDEC::Torus(12, 8);
   auto disk = TestDEC::Grid(4);
   Expect(sphere, 1, 0, 1, 0, 0, "sphere: b = (1, 0, 1), genus 0");
   Expect(torus, 1, 2, 1, 1, 0, "torus: b = (1, 2, 1), genus 1");

@@ -128,6 +128,33 @@ inline vtkSmartPointer<vtkPolyData> Grid(int n, double shear = 0.0)
   return FromArrays(p, t);
 }
 
+/// A torus of n x m quads split into triangles (major radius 2, minor 0.5).
+inline vtkSmartPointer<vtkPolyData> Torus(int n, int m)
+{
+  std::vector<std::array<double, 3>> p;
+  std::vector<std::array<vtkIdType, 3>> t;
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
+      p.push_back({ (2 + 0.5 * std::cos(v)) * std::cos(u), (2 + 0.5 * std::cos(v)) * std::sin(u),
+        0.5 * std::sin(v) });
+    }
+  }
+  auto id = [&](int i, int j) { return static_cast<vtkIdType>((i % n) * m + (j % m)); };
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      t.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      t.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  return FromArrays(p, t);
+}
+
 inline vtkSmartPointer<vtkDECComplex> Complex(vtkPolyData* mesh)
 {
   auto complex = vtkSmartPointer<vtkDECComplex>::New();
