@@ -92,39 +92,34 @@ void vtkDECGeodesicDistance::ClearSourcePointIds()
   }
 }
 
-int vtkDECGeodesicDistance::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/false, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
-  vtkPolyData* input = execution.Input;
-  vtkPolyData* output = execution.Output;
-  vtkDECComplex* complex = execution.Complex;
+/**
+ * The sources (isSource[v] != 0): SourcePointIds, the points where the selected point array is
+ * non-zero, and the points (or the points of the cells) of an id selection on port 1. False
+ * with `error` ("" when the error was reported through `self` already).
+ */
+bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionInput,
+  vtkPolyData* input, vtkDECComplex* complex, std::vector<unsigned char>& isSource,
+  std::string& error)
+{
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
-  const vtkIdType nf = core.NumberOfTriangles();
-  std::string error;
-
-  // ---- sources ---------------------------------------------------------
-  std::vector<unsigned char> isSource(nv, 0);
-  for (vtkIdType id : this->SourcePointIds)
+  isSource.assign(nv, 0);
+  for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
   {
+    const vtkIdType id = self->GetSourcePointId(k);
     if (id < 0 || id >= nv || !core.VertexIsReferenced[id])
     {
-      vtkErrorMacro("source point id " << id << " is not a point of a triangle (the mesh has "
-                                       << nv << " points)");
-      return 0;
+      error = "source point id " + std::to_string(id) + " is not a point of a triangle (the mesh has " +
+        std::to_string(nv) + " points)";
+      return false;
     }
     isSource[id] = 1;
   }
   // An array counts only when one was selected; ParaView's "None" (no array of that
   // name on the input) selects nothing.
-  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  vtkInformation* arrayInfo = self->GetInputArrayInformation(0);
   const char* arrayName = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
     ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
@@ -138,12 +133,11 @@ int vtkDECGeodesicDistance::RequestData(
     utils::InputForm form;
     if (!utils::ReadSelectedForm(arrayInfo, input, complex, form, error))
     {
-      vtkErrorMacro(<< error);
-      return 0;
+      return false;
     }
-    if (!utils::RequireElement(this, form, utils::Element::Vertex, "sources are points"))
+    if (!utils::RequireElement(self, form, utils::Element::Vertex, "sources are points"))
     {
-      return 0;
+      return false; // reported
     }
     for (vtkIdType v = 0; v < nv; ++v)
     {
@@ -153,7 +147,7 @@ int vtkDECGeodesicDistance::RequestData(
       }
     }
   }
-  if (vtkSelection* selection = vtkSelection::GetData(inputVector[1], 0))
+  if (vtkSelection* selection = vtkSelection::GetData(selectionInput, 0))
   {
     for (unsigned int n = 0; n < selection->GetNumberOfNodes(); ++n)
     {
@@ -164,7 +158,7 @@ int vtkDECGeodesicDistance::RequestData(
       if (node->GetContentType() != vtkSelectionNode::INDICES || !ids ||
         (field != vtkSelectionNode::POINT && field != vtkSelectionNode::CELL))
       {
-        vtkWarningMacro("selection node " << n
+        vtkWarningWithObjectMacro(self, "selection node " << n
                                           << " ignored: only id selections (INDICES) of points or "
                                              "cells can give sources");
         continue;
@@ -203,8 +197,39 @@ int vtkDECGeodesicDistance::RequestData(
   }
   if (numberOfSources == 0)
   {
-    vtkErrorMacro("no source point: give SourcePointIds, select a point array that is non-zero "
-                  "at the sources, or connect a selection");
+    error = "no source point: give SourcePointIds, select a point array that is non-zero "
+            "at the sources, or connect a selection";
+    return false;
+  }
+  return true;
+}
+}
+
+int vtkDECGeodesicDistance::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  utils::Execution execution;
+  const utils::Start start = utils::BeginExecution(
+    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/false, execution);
+  if (start != utils::Start::Proceed)
+  {
+    return start == utils::Start::Finished ? 1 : 0;
+  }
+  vtkPolyData* input = execution.Input;
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  auto& core = complex->GetPrivate();
+  const vtkIdType nv = core.NumberOfVertices;
+  std::string error;
+
+  // ---- sources ---------------------------------------------------------
+  std::vector<unsigned char> isSource;
+  if (!ReadSources(this, inputVector[1], input, complex, isSource, error))
+  {
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+    }
     return 0;
   }
   if (!(this->TimeFactor > 0.0) || !std::isfinite(this->TimeFactor))
