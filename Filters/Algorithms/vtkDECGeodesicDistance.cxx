@@ -6,7 +6,6 @@
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECGeodesicSolver.h"
-#include "vtkDECIntrinsicTriangulation.h"
 #include "vtkDECLinearSolver.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -23,7 +22,6 @@
 #include "vtkSelection.h"
 #include "vtkSelectionNode.h"
 #include "vtkStringArray.h"
-#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cmath>

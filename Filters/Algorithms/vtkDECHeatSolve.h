@@ -45,8 +45,10 @@
  * execution, reused for every step. The factor is kept between executions and
  * reused as long as the system matrix is the same: same mesh (complex), Mass,
  * Scheme, BoundaryCondition and alpha * dt. Changing u0, the output name,
- * or Time together with NumberOfSteps at a fixed step does not refactor.
- * GetNumberOfFactorizations() counts factorizations over the filter's life.
+ * or Time together with NumberOfSteps at a fixed step does not refactor. The
+ * factor is shared with every other filter solving the same system at the same
+ * time (vtkDECFactorizationCache). GetNumberOfFactorizations() counts the
+ * factorizations this filter had to do over its life.
  *
  * Animation (ReportTimeSteps on): the filter advertises the times
  * t_k = k dt, k = 0..NumberOfSteps, to the pipeline, so ParaView's animation

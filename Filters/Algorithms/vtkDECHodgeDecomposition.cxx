@@ -15,7 +15,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
-#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cmath>

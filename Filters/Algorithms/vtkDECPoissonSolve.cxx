@@ -17,7 +17,6 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
-#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cmath>

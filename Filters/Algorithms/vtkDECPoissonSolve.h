@@ -46,10 +46,13 @@
  * Factorization. One sparse Cholesky factorization (CHOLMOD when built with
  * it, Eigen's SimplicialLDLT otherwise; field data string "DECSolver" says
  * which) of K restricted to the free vertices. It is kept between executions
- * and reused while the mesh (complex and its MTime), Mass, Formulation,
- * IntrinsicDelaunay, BoundaryCondition and the fixed set are unchanged: new
- * sources f or new held values only cost two triangular solves.
- * GetNumberOfFactorizations() counts factorizations over the filter's life.
+ * and reused while the mesh (complex and its MTime), Formulation,
+ * IntrinsicDelaunay and the set of unknowns (from BoundaryCondition and the
+ * fixed set) are unchanged: new sources f, new held values or a new Mass (M
+ * enters the right-hand side only) cost two triangular solves. The factor is
+ * shared with every other filter solving the same system at the same time
+ * (vtkDECFactorizationCache). GetNumberOfFactorizations() counts the
+ * factorizations this filter had to do over its life.
  *
  * IntrinsicDelaunay (default off): build K from the cotan weights of the
  * intrinsic Delaunay triangulation of the mesh (Bobenko and Springborn 2007;
