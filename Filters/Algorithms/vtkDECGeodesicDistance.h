@@ -107,9 +107,10 @@
  * M + t K (Neumann, and Dirichlet when the mesh has a boundary and the
  * condition needs it) and of K (Poisson, one vertex per component pinned; the
  * discrete divergence sums to 0 on every component, so pinning is exact) are
- * kept between executions while the mesh (complex), TimeFactor,
- * BoundaryCondition and IntrinsicDelaunay stay the same: new single sources
- * only cost solves. Several sources in a component need one more
+ * kept between executions while their systems stay the same (the mesh and
+ * IntrinsicDelaunay; TimeFactor and BoundaryCondition for the heat), and are
+ * shared with other filters solving the same system (vtkDECFactorizationCache):
+ * new single sources only cost solves. Several sources in a component need one more
  * factorization, of K with all the sources held, kept while the set of
  * sources stays the same. GetNumberOfFactorizations() counts them over the filter's
  * life. The mass is the mixed one (vtkDECLaplacian), computed on the

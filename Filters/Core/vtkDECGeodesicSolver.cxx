@@ -106,10 +106,6 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
     !cache.Matches(complex, options.IntrinsicDelaunay, options.TimeFactor, static_cast<int>(options.Boundary));
   if (rebuild)
   {
-    cache.Neumann.reset();
-    cache.Dirichlet.reset();
-    cache.Poisson.reset();
-    cache.SourcePoisson.reset();
     cache.PoissonSources.clear();
     cache.Complex = nullptr;
     if (options.IntrinsicDelaunay)
@@ -221,15 +217,24 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
     result.Factorizations += factored ? 1 : 0;
     return solver != nullptr;
   };
-  if (useNeumann && !cache.Neumann &&
-    !factor(cache.Neumann, vtkDECSystemKey::Kind::TriangulationShiftedLaplace, cache.Time, cache.NeumannIndex))
+  // Acquired on every call: the system key decides whether a held factor still applies.
+  if (useNeumann &&
+    !factor(cache.Neumann, vtkDECSystemKey::Kind::TriangulationShiftedLaplace, cache.Time,
+      cache.NeumannIndex))
   {
     return false;
   }
-  if (useDirichlet && !cache.Dirichlet && cache.DirichletSize > 0 &&
-    !factor(cache.Dirichlet, vtkDECSystemKey::Kind::TriangulationShiftedLaplace, cache.Time, cache.DirichletIndex))
+  if (useDirichlet && cache.DirichletSize > 0)
   {
-    return false;
+    if (!factor(cache.Dirichlet, vtkDECSystemKey::Kind::TriangulationShiftedLaplace, cache.Time,
+          cache.DirichletIndex))
+    {
+      return false;
+    }
+  }
+  else
+  {
+    cache.Dirichlet.reset();
   }
 
   // ---- heat, in rescaled pieces ------------------------------------------
@@ -442,10 +447,17 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
   Eigen::VectorXd phi = Eigen::VectorXd::Zero(nv);
   if (!severalSources)
   {
-    if (!cache.Poisson && cache.PoissonSize > 0 &&
-      !factor(cache.Poisson, vtkDECSystemKey::Kind::TriangulationStiffness, 1.0, cache.PoissonIndex))
+    if (cache.PoissonSize > 0)
     {
-      return false;
+      if (!factor(cache.Poisson, vtkDECSystemKey::Kind::TriangulationStiffness, 1.0,
+            cache.PoissonIndex))
+      {
+        return false;
+      }
+    }
+    else
+    {
+      cache.Poisson.reset();
     }
     if (cache.Poisson)
     {
@@ -472,9 +484,8 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
   else
   {
     // The unknowns: the points of components with a source, except the sources (phi = 0).
-    if (!cache.SourcePoisson || cache.PoissonSources != isSource)
+    if (cache.PoissonSources != isSource)
     {
-      cache.SourcePoisson.reset();
       std::vector<unsigned char> keep(nv, 0);
       for (vtkIdType v = 0; v < nv; ++v)
       {
@@ -483,12 +494,19 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
       }
       cache.SourcePoissonSize = NumberVertices(keep, cache.SourcePoissonIndex);
       cache.PoissonSources = isSource;
-      if (cache.SourcePoissonSize > 0 &&
-        !factor(cache.SourcePoisson, vtkDECSystemKey::Kind::TriangulationStiffness, 1.0, cache.SourcePoissonIndex))
+    }
+    if (cache.SourcePoissonSize > 0)
+    {
+      if (!factor(cache.SourcePoisson, vtkDECSystemKey::Kind::TriangulationStiffness, 1.0,
+            cache.SourcePoissonIndex))
       {
         cache.PoissonSources.clear();
         return false;
       }
+    }
+    else
+    {
+      cache.SourcePoisson.reset();
     }
     if (cache.SourcePoisson)
     {

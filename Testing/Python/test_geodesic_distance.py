@@ -151,10 +151,12 @@ def test_factorizations_are_reused_when_only_the_sources_change():
     distance(pd, [40, 7], filter=f)
     distance(pd, [100], filter=f)
     assert f.GetNumberOfFactorizations() == first + 1
+    # A new time step: the two heat systems (the pinned K of the Poisson step keeps its factor).
     distance(pd, [100], filter=f, TimeFactor=2.0)
-    assert f.GetNumberOfFactorizations() == first + 4
+    assert f.GetNumberOfFactorizations() == first + 3
+    # Another operator: all three.
     distance(pd, [100], filter=f, IntrinsicDelaunay=False, expect_warnings=True)
-    assert f.GetNumberOfFactorizations() == first + 7
+    assert f.GetNumberOfFactorizations() == first + 6
 
 
 def test_sources_from_ids_array_and_selection_agree():
