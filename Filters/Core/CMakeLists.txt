@@ -7,13 +7,27 @@ set(classes
 # Eigen stays in these private headers: wrapped headers never see templates.
 # They are used by DEC::Filters in the build tree (they are not installed).
 set(private_headers
+  vtkDECBettiNumbers.h
   vtkDECComplexPrivate.h
+  vtkDECFactorizationCache.h
+  vtkDECGeodesicSolver.h
+  vtkDECHeatSolver.h
+  vtkDECHodgeSolver.h
   vtkDECIntrinsicTriangulation.h
+  vtkDECLaplaceSystem.h
   vtkDECLinearSolver.h
-  vtkDECParitySets.h)
+  vtkDECParitySets.h
+  vtkDECPoissonSolver.h)
 set(private_sources
+  vtkDECBettiNumbers.cxx
+  vtkDECFactorizationCache.cxx
+  vtkDECGeodesicSolver.cxx
+  vtkDECHeatSolver.cxx
+  vtkDECHodgeSolver.cxx
   vtkDECIntrinsicTriangulation.cxx
-  vtkDECLinearSolver.cxx)
+  vtkDECLaplaceSystem.cxx
+  vtkDECLinearSolver.cxx
+  vtkDECPoissonSolver.cxx)
 
 vtk_module_add_module(DEC::Core
   CLASSES ${classes}
