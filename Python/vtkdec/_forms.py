@@ -9,7 +9,7 @@ stars, the Laplacian's sign, the masses, where each k-form is stored) are
 stated once in ``docs/conventions.md``; the matrices returned here follow
 them exactly (E x V ``d0``, F x E ``d1``, ``d1 @ d0 == 0``, ``laplacian`` =
 ``-d0.T @ star1 @ d0``).
-
+"""
 
 from collections import namedtuple
 
