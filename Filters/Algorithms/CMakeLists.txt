@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
+  vtkDECAlgorithm
   vtkDECDualMesh
   vtkDECExteriorDerivative
   vtkDECHodgeStar

@@ -21,17 +21,8 @@ vtkDECSetEnumPropertyMacro(vtkDECAngleDefect, DualType, vtkDECComplex::Barycentr
 
 namespace utils = vtkDECFilterUtilities;
 
-int vtkDECAngleDefect::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECAngleDefect::Execute(vtkDECExecution& execution)
 {
-  // Angles exist for zero-area triangles too (0, 0, pi): no metric needed.
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/false, /*readForm=*/false, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   auto& core = complex->GetPrivate();

@@ -39,13 +39,13 @@
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECAngleDefect : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECAngleDefect : public vtkDECAlgorithm
 {
 public:
   static vtkDECAngleDefect* New();
-  vtkTypeMacro(vtkDECAngleDefect, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECAngleDefect, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -61,7 +61,10 @@ protected:
   vtkDECAngleDefect() = default;
   ~vtkDECAngleDefect() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
+  // Angles exist for zero-area triangles too (0, 0, pi): no metric needed.
+  bool NeedsMetric() override { return false; }
+  bool ReadsInputForm() override { return false; }
 
   int DualType = vtkDECComplex::Barycentric;
 

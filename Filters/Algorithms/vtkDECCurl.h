@@ -45,13 +45,13 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECCurl : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECCurl : public vtkDECAlgorithm
 {
 public:
   static vtkDECCurl* New();
-  vtkTypeMacro(vtkDECCurl, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECCurl, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum LocationTypes
@@ -115,7 +115,7 @@ protected:
   vtkDECCurl();
   ~vtkDECCurl() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   int Location = VERTICES;
   int Mass = MASS_MIXED;

@@ -27,16 +27,8 @@ vtkDECSetClampedPropertyMacro(vtkDECCurvature, ClampWarningTolerance, double, 0.
 
 namespace utils = vtkDECFilterUtilities;
 
-int vtkDECCurvature::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECCurvature::Execute(vtkDECExecution& execution)
 {
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/false, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   auto& core = complex->GetPrivate();

@@ -102,13 +102,13 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECCurvature : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECCurvature : public vtkDECAlgorithm
 {
 public:
   static vtkDECCurvature* New();
-  vtkTypeMacro(vtkDECCurvature, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECCurvature, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
@@ -158,7 +158,8 @@ protected:
   vtkDECCurvature() = default;
   ~vtkDECCurvature() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
+  bool ReadsInputForm() override { return false; }
 
   int Mass = MASS_MIXED;
   int BoundaryHandling = BOUNDARY_INTERIOR_AVERAGE;

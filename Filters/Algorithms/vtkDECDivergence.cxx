@@ -26,16 +26,8 @@ vtkDECDivergence::vtkDECDivergence()
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
 }
 
-int vtkDECDivergence::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECDivergence::Execute(vtkDECExecution& execution)
 {
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   auto& core = complex->GetPrivate();

@@ -43,13 +43,13 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECDivergence : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECDivergence : public vtkDECAlgorithm
 {
 public:
   static vtkDECDivergence* New();
-  vtkTypeMacro(vtkDECDivergence, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECDivergence, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
@@ -100,7 +100,7 @@ protected:
   vtkDECDivergence();
   ~vtkDECDivergence() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   int Mass = MASS_MIXED;
   int Formulation = COTAN;

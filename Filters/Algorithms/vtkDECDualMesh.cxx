@@ -253,19 +253,9 @@ vtkIdType WalkFan(const Core& core, const vtkIdType* vertexCorners, vtkIdType co
 }
 
 //------------------------------------------------------------------------------
-int vtkDECDualMesh::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECDualMesh::Execute(vtkDECExecution& execution)
 {
   const int dualType = this->DualType;
-  // Circumcenters need a metric; barycenters and incenters exist on any triangle.
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(this, inputVector, outputVector,
-    /*needMetric=*/dualType == vtkDECComplex::Circumcentric, /*readForm=*/false, execution,
-    /*copyInput=*/false);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* input = execution.Input;
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;

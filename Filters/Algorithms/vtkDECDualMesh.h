@@ -80,13 +80,13 @@
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECDualMesh : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECDualMesh : public vtkDECAlgorithm
 {
 public:
   static vtkDECDualMesh* New();
-  vtkTypeMacro(vtkDECDualMesh, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECDualMesh, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -109,7 +109,11 @@ protected:
   vtkDECDualMesh() = default;
   ~vtkDECDualMesh() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
+  // Circumcenters need a metric; barycenters and incenters exist on any triangle.
+  bool NeedsMetric() override { return this->DualType == vtkDECComplex::Circumcentric; }
+  bool ReadsInputForm() override { return false; }
+  bool CopiesInput() override { return false; }
 
   int DualType = vtkDECComplex::Circumcentric;
   bool OutputDualEdges = false;

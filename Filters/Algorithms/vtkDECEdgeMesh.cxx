@@ -162,20 +162,10 @@ void MapPointData(vtkPointData* inPD, vtkPointData* outPD, const Core& core)
 }
 
 //------------------------------------------------------------------------------
-int vtkDECEdgeMesh::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECEdgeMesh::Execute(vtkDECExecution& execution)
 {
   const bool dual = this->IncludeDualEdges;
   const int dualType = this->DualType;
-  utils::Execution execution;
-  // Only circumcenters need a metric; the primal edges are pure topology.
-  const utils::Start start = utils::BeginExecution(this, inputVector, outputVector,
-    /*needMetric=*/dual && dualType == vtkDECComplex::Circumcentric, /*readForm=*/false,
-    execution, /*copyInput=*/false);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* input = execution.Input;
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;

@@ -49,13 +49,13 @@
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECEdgeMesh : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECEdgeMesh : public vtkDECAlgorithm
 {
 public:
   static vtkDECEdgeMesh* New();
-  vtkTypeMacro(vtkDECEdgeMesh, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECEdgeMesh, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -78,7 +78,14 @@ protected:
   vtkDECEdgeMesh() = default;
   ~vtkDECEdgeMesh() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
+  // Only circumcenters need a metric; the primal edges are pure topology.
+  bool NeedsMetric() override
+  {
+    return this->IncludeDualEdges && this->DualType == vtkDECComplex::Circumcentric;
+  }
+  bool ReadsInputForm() override { return false; }
+  bool CopiesInput() override { return false; }
 
   bool IncludeDualEdges = false;
   int DualType = vtkDECComplex::Circumcentric;

@@ -19,17 +19,8 @@ vtkDECExteriorDerivative::vtkDECExteriorDerivative()
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
-int vtkDECExteriorDerivative::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECExteriorDerivative::Execute(vtkDECExecution& execution)
 {
-  // d is topological: no metric needed, zero-area triangles are fine.
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/false, /*readForm=*/true, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   const utils::InputForm& form = execution.Form;

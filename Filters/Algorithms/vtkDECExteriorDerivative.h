@@ -34,15 +34,15 @@
 #define vtkDECExteriorDerivative_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECExteriorDerivative : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECExteriorDerivative : public vtkDECAlgorithm
 {
 public:
   static vtkDECExteriorDerivative* New();
-  vtkTypeMacro(vtkDECExteriorDerivative, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECExteriorDerivative, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -62,7 +62,9 @@ protected:
   vtkDECExteriorDerivative();
   ~vtkDECExteriorDerivative() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
+  // d is topological: no metric needed, zero-area triangles are fine.
+  bool NeedsMetric() override { return false; }
 
   bool Dual = false;
   std::string OutputArrayName = "ExteriorDerivative";

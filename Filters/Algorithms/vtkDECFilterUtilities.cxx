@@ -219,6 +219,8 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, bool needMetric, bool readForm, Execution& execution,
   bool copyInput)
 {
+  execution.InputVector = inputVector;
+  execution.OutputVector = outputVector;
   execution.Input = vtkPolyData::GetData(inputVector[0], 0);
   execution.Output = vtkPolyData::GetData(outputVector, 0);
   if (!execution.Input || !execution.Output)

@@ -81,13 +81,22 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
   vtkAlgorithm* self, vtkPolyData* input, bool needMetric, std::string& error);
 
 /// What the common start of a DEC filter's RequestData found.
-struct Execution
+} // namespace vtkDECFilterUtilities
+
+/// What the common start of a DEC filter's RequestData found (see vtkDECAlgorithm).
+struct vtkDECExecution
 {
   vtkPolyData* Input = nullptr;
   vtkPolyData* Output = nullptr;
   vtkSmartPointer<vtkDECComplex> Complex;
-  InputForm Form; // the selected input array, when one was read
+  vtkDECFilterUtilities::InputForm Form; // the selected input array, when one was read
+  vtkInformationVector** InputVector = nullptr;
+  vtkInformationVector* OutputVector = nullptr;
 };
+
+namespace vtkDECFilterUtilities
+{
+using Execution = vtkDECExecution;
 
 /// How a filter goes on after BeginExecution.
 enum class Start

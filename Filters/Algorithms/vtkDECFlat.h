@@ -31,13 +31,13 @@
 #define vtkDECFlat_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECFlat : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECFlat : public vtkDECAlgorithm
 {
 public:
   static vtkDECFlat* New();
-  vtkTypeMacro(vtkDECFlat, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECFlat, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -50,7 +50,7 @@ protected:
   vtkDECFlat();
   ~vtkDECFlat() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   std::string OutputArrayName = "Flat";
 

@@ -203,16 +203,8 @@ bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionIn
 }
 }
 
-int vtkDECGeodesicDistance::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
 {
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/false, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* input = execution.Input;
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
@@ -222,7 +214,7 @@ int vtkDECGeodesicDistance::RequestData(
 
   // ---- sources ---------------------------------------------------------
   std::vector<unsigned char> isSource;
-  if (!ReadSources(this, inputVector[1], input, complex, isSource, error))
+  if (!ReadSources(this, execution.InputVector[1], input, complex, isSource, error))
   {
     if (!error.empty())
     {

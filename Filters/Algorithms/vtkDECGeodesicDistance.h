@@ -129,7 +129,7 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
@@ -137,11 +137,11 @@
 
 class vtkIdList;
 
-class DECFILTERS_EXPORT vtkDECGeodesicDistance : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECGeodesicDistance : public vtkDECAlgorithm
 {
 public:
   static vtkDECGeodesicDistance* New();
-  vtkTypeMacro(vtkDECGeodesicDistance, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECGeodesicDistance, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum BoundaryConditionTypes
@@ -222,7 +222,8 @@ protected:
   ~vtkDECGeodesicDistance() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
+  bool ReadsInputForm() override { return false; }
 
   double TimeFactor = 1.0;
   int BoundaryCondition = AVERAGE;

@@ -33,13 +33,13 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECGradient : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECGradient : public vtkDECAlgorithm
 {
 public:
   static vtkDECGradient* New();
-  vtkTypeMacro(vtkDECGradient, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECGradient, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum LocationTypes
@@ -68,7 +68,7 @@ protected:
   vtkDECGradient();
   ~vtkDECGradient() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   int Location = TRIANGLES;
   std::string OutputArrayName = "Gradient";

@@ -132,16 +132,8 @@ int vtkDECHeatSolve::RequestInformation(
   return 1;
 }
 
-int vtkDECHeatSolve::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
 {
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   const utils::InputForm& form = execution.Form;
@@ -175,7 +167,7 @@ int vtkDECHeatSolve::RequestData(
   Eigen::MatrixXd u = form.Values;
   const double dt = options.TimeStep;
   int steps = this->Time > 0.0 ? this->NumberOfSteps : 0;
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* outInfo = execution.OutputVector->GetInformationObject(0);
   const bool animated =
     this->ReportTimeSteps && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   int firstStep = 0;

@@ -77,16 +77,16 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECHeatSolve : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECHeatSolve : public vtkDECAlgorithm
 {
 public:
   static vtkDECHeatSolve* New();
-  vtkTypeMacro(vtkDECHeatSolve, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECHeatSolve, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum SchemeTypes
@@ -183,7 +183,7 @@ protected:
   ~vtkDECHeatSolve() override;
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   double Time = 0.01;
   int NumberOfSteps = 10;

@@ -62,16 +62,8 @@ void AddNorms(vtkFieldData* fd, const char* name, const Eigen::MatrixXd& form, c
 }
 }
 
-int vtkDECHodgeDecomposition::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECHodgeDecomposition::Execute(vtkDECExecution& execution)
 {
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   const utils::InputForm& form = execution.Form;

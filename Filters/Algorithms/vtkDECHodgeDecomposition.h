@@ -72,15 +72,15 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
 
-class DECFILTERS_EXPORT vtkDECHodgeDecomposition : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECHodgeDecomposition : public vtkDECAlgorithm
 {
 public:
   static vtkDECHodgeDecomposition* New();
-  vtkTypeMacro(vtkDECHodgeDecomposition, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECHodgeDecomposition, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum DualTypes
@@ -113,7 +113,7 @@ protected:
   vtkDECHodgeDecomposition();
   ~vtkDECHodgeDecomposition() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   int DualType = CIRCUMCENTRIC;
   bool ComputeHarmonicBasis = false;

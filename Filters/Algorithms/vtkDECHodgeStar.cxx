@@ -24,16 +24,8 @@ vtkDECHodgeStar::vtkDECHodgeStar()
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
-int vtkDECHodgeStar::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECHodgeStar::Execute(vtkDECExecution& execution)
 {
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/true, /*readForm=*/true, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   const utils::InputForm& form = execution.Form;

@@ -32,15 +32,15 @@
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECHodgeStar : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECHodgeStar : public vtkDECAlgorithm
 {
 public:
   static vtkDECHodgeStar* New();
-  vtkTypeMacro(vtkDECHodgeStar, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECHodgeStar, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -69,7 +69,7 @@ protected:
   vtkDECHodgeStar();
   ~vtkDECHodgeStar() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   bool Inverse = false;
   int DualType = vtkDECComplex::Circumcentric;

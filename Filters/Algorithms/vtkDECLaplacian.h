@@ -51,13 +51,13 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECLaplacian : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECLaplacian : public vtkDECAlgorithm
 {
 public:
   static vtkDECLaplacian* New();
-  vtkTypeMacro(vtkDECLaplacian, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECLaplacian, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
@@ -115,7 +115,7 @@ protected:
   vtkDECLaplacian();
   ~vtkDECLaplacian() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   int Mass = MASS_MIXED;
   int Formulation = COTAN;

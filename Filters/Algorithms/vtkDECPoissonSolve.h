@@ -80,7 +80,7 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <memory> // For std::unique_ptr
@@ -88,11 +88,11 @@
 
 class vtkIdList;
 
-class DECFILTERS_EXPORT vtkDECPoissonSolve : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECPoissonSolve : public vtkDECAlgorithm
 {
 public:
   static vtkDECPoissonSolve* New();
-  vtkTypeMacro(vtkDECPoissonSolve, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECPoissonSolve, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum BoundaryConditionTypes
@@ -172,7 +172,7 @@ protected:
   vtkDECPoissonSolve();
   ~vtkDECPoissonSolve() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   int BoundaryCondition = DIRICHLET;
   int Mass = MASS_MIXED;

@@ -48,13 +48,13 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h" // For the option codes
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECSharp : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECSharp : public vtkDECAlgorithm
 {
 public:
   static vtkDECSharp* New();
-  vtkTypeMacro(vtkDECSharp, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECSharp, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum LocationTypes
@@ -83,7 +83,7 @@ protected:
   vtkDECSharp();
   ~vtkDECSharp() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
 
   int Location = TRIANGLES;
   std::string OutputArrayName = "Sharp";

@@ -106,17 +106,8 @@ std::string Plural(vtkIdType n, const char* singular, const char* plural)
 }
 
 //------------------------------------------------------------------------------
-int vtkDECTopology::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDECTopology::Execute(vtkDECExecution& execution)
 {
-  utils::Execution execution;
-  // Topology needs no metric; zero-area triangles are reported, not refused.
-  const utils::Start start = utils::BeginExecution(
-    this, inputVector, outputVector, /*needMetric=*/false, /*readForm=*/false, execution);
-  if (start != utils::Start::Proceed)
-  {
-    return start == utils::Start::Finished ? 1 : 0;
-  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   Core& core = complex->GetPrivate();

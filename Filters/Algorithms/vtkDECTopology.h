@@ -134,13 +134,13 @@
 #define vtkDECTopology_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECTopology : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECTopology : public vtkDECAlgorithm
 {
 public:
   static vtkDECTopology* New();
-  vtkTypeMacro(vtkDECTopology, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECTopology, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -158,7 +158,10 @@ protected:
   vtkDECTopology() = default;
   ~vtkDECTopology() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
+  // Topology needs no metric; zero-area triangles are reported, not refused.
+  bool NeedsMetric() override { return false; }
+  bool ReadsInputForm() override { return false; }
 
   vtkIdType MaximumRankWork = 100000000;
 

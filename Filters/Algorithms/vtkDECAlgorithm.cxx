@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECAlgorithm.h"
+
+#include "vtkDECFilterUtilities.h"
+
+namespace utils = vtkDECFilterUtilities;
+
+int vtkDECAlgorithm::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDECExecution execution;
+  const utils::Start start = utils::BeginExecution(this, inputVector, outputVector,
+    this->NeedsMetric(), this->ReadsInputForm(), execution, this->CopiesInput());
+  if (start != utils::Start::Proceed)
+  {
+    return start == utils::Start::Finished ? 1 : 0;
+  }
+  return this->Execute(execution);
+}
+
+void vtkDECAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

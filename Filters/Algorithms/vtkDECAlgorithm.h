@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDECAlgorithm
+ * @brief   abstract base of the DEC filters: the common start of every execution
+ *
+ * Every DEC filter starts the same way: typed input and output (the output a
+ * shallow copy of the input unless the filter builds new geometry), empty
+ * input passed through with a warning, strips and other impossible input
+ * refused, the shared vtkDECComplex acquired (refusing zero-area triangles
+ * when the filter needs a metric), and the array selected with
+ * SetInputArrayToProcess(0, ...) read as a form when the filter takes one.
+ * vtkDECAlgorithm::RequestData does that once and hands the result to the
+ * subclass's Execute(); subclasses say what they need by overriding
+ * NeedsMetric(), ReadsInputForm() and CopiesInput().
+ *
+ * @sa vtkDECComplex
+ */
+
+#ifndef vtkDECAlgorithm_h
+#define vtkDECAlgorithm_h
+
+#include "DECFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+struct vtkDECExecution;
+
+class DECFILTERS_EXPORT vtkDECAlgorithm : public vtkPolyDataAlgorithm
+{
+public:
+  vtkTypeMacro(vtkDECAlgorithm, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+protected:
+  vtkDECAlgorithm() = default;
+  ~vtkDECAlgorithm() override = default;
+
+  /// The common start, then Execute(); returns 1 for empty input (warned), 0 on error.
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The filter's own work on what the common start found.
+  virtual int Execute(vtkDECExecution& execution) = 0;
+
+  /// True (default) when the filter refuses meshes without a metric (zero-area triangles).
+  virtual bool NeedsMetric() { return true; }
+  /// True (default) when the filter reads the array selected with SetInputArrayToProcess(0, ...).
+  virtual bool ReadsInputForm() { return true; }
+  /// True (default) when the output starts as a shallow copy of the input.
+  virtual bool CopiesInput() { return true; }
+
+private:
+  vtkDECAlgorithm(const vtkDECAlgorithm&) = delete;
+  void operator=(const vtkDECAlgorithm&) = delete;
+};
+
+#endif
