@@ -103,111 +103,25 @@ std::string Plural(vtkIdType n, const char* singular, const char* plural)
 {
   return std::to_string(n) + " " + (n == 1 ? singular : plural);
 }
-}
-
-//------------------------------------------------------------------------------
-int vtkDECTopology::Execute(vtkDECExecution& execution)
+/// What the summary and the field data report.
+struct TopologyFacts
 {
-  vtkPolyData* output = execution.Output;
-  vtkDECComplex* complex = execution.Complex;
-  Core& core = complex->GetPrivate();
-  const vtkIdType nv = core.NumberOfVertices;
-  const vtkIdType ne = core.NumberOfEdges();
+  vtkIdType Vertices = 0, Isolated = 0, Edges = 0, Triangles = 0, Components = 0;
+  vtkIdType BoundaryLoops = 0, NonManifoldEdges = 0, NonManifoldVertices = 0;
+  vtkIdType BowTies = 0, FirstBowTie = -1, Conflicts = 0, Chi = 0, Genus = -1;
+  vtkIdType B0 = 0, B1 = 0, B2 = 0;
+  vtkIdType Obtuse = 0, Degenerate = 0, FirstDegenerate = -1, NonDelaunay = 0,
+            NonDelaunayInterior = 0;
+  double MinAngle = 0.0, MaxAngle = 0.0, MeanValence = 0.0;
+  bool Manifold = true, Orientable = true;
+};
+
+/// Cell data of the triangles: IsObtuse, IsWellCentered, Minimum/MaximumAngle, Area, ComponentId.
+void AddTriangleArrays(Core& core, vtkPolyData* output, TopologyFacts& facts)
+{
   const vtkIdType nf = core.NumberOfTriangles();
-  const vtkIdType nref = core.NumberOfReferencedVertices;
   const vtkIdType offset = core.CellOffset;
-
-  // ---- components, boundary loops, Euler characteristic, genus, Betti numbers ----
   const std::vector<vtkIdType>& component = core.VertexComponents();
-  const vtkIdType ncomp = core.NumberOfComponents();
-  const vtkDECBettiNumbers topology = vtkDECBettiNumbers::Compute(core, this->MaximumRankWork);
-  const vtkIdType boundaryLoops = topology.BoundaryLoops;
-  this->UpdateProgress(0.1);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  // ---- valence and fans ------------------------------------------------------
-  std::vector<vtkIdType> valence(nv, 0);
-  for (const auto& edge : core.Edges)
-  {
-    ++valence[edge[0]];
-    ++valence[edge[1]];
-  }
-  const vtkDECComplexPrivate::Defects& defects = core.MeshDefects();
-  std::vector<unsigned char> onNonManifoldEdge(nv, 0);
-  for (vtkIdType e = 0; e < ne; ++e)
-  {
-    if (core.EdgeDegree(e) > 2)
-    {
-      onNonManifoldEdge[core.Edges[e][0]] = onNonManifoldEdge[core.Edges[e][1]] = 1;
-    }
-  }
-  const vtkIdType bowTies = defects.NonManifoldVertices;
-  const vtkIdType firstBowTie = defects.FirstNonManifoldVertex;
-  vtkIdType nonManifoldVertices = 0;
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (defects.VertexIsNonManifold[v] || onNonManifoldEdge[v])
-    {
-      ++nonManifoldVertices;
-    }
-  }
-  this->UpdateProgress(0.25);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  // ---- orientation (from the core's defect pass) -------------------------------
-  const std::vector<unsigned char>& compOrientable = defects.ComponentIsOrientable;
-  const std::vector<unsigned char>& edgeConflict = defects.EdgeHasOrientationConflict;
-  vtkIdType conflicts = 0;
-  for (vtkIdType e = 0; e < ne; ++e)
-  {
-    // Counted per extra same-direction crossing, as SOURCES.md counts directed duplicates.
-    if (edgeConflict[e])
-    {
-      int forward = 0, backward = 0;
-      for (vtkIdType h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)
-      {
-        (EdgeSign(core, core.EdgeTriangles[h], e) > 0 ? forward : backward)++;
-      }
-      conflicts += (forward > 1 ? 1 : 0) + (backward > 1 ? 1 : 0);
-    }
-  }
-  const bool orientable =
-    std::find(compOrientable.begin(), compOrientable.end(), 0) == compOrientable.end();
-  const vtkIdType nonManifoldEdges = core.NumberOfNonManifoldEdges;
-  const bool manifold = nonManifoldEdges == 0 && bowTies == 0;
-  const vtkIdType chi = topology.EulerCharacteristic;
-  const vtkIdType genus = topology.Genus;
-  this->UpdateProgress(0.35);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  // ---- Betti numbers --------------------------------------------------------------
-  const vtkIdType b0 = topology.B0, b1 = topology.B1, b2 = topology.B2;
-  if (b2 < 0)
-  {
-    vtkWarningMacro("the exact rank computation for the Betti numbers at the non-manifold edges "
-                    "needs more than MaximumRankWork = "
-      << this->MaximumRankWork << " operations; b1 and b2 are reported as -1");
-  }
-  this->UpdateProgress(0.5);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  // ---- triangle quality ---------------------------------------------------------
   const std::vector<double>& angles = core.CornerAngles();
   const std::vector<double>& cots = core.CornerCotangents();
   const std::vector<double>& areas = core.TriangleAreas();
@@ -243,9 +157,13 @@ int vtkDECTopology::Execute(vtkDECExecution& execution)
       cellComponent->SetValue(cell, static_cast<int>(component[core.Triangles[t][0]]));
     }
   });
-  vtkIdType obtuse = 0, degenerateCount = 0, firstDegenerate = -1;
-  double minAngle = std::numeric_limits<double>::infinity();
-  double maxAngle = -std::numeric_limits<double>::infinity();
+  vtkIdType& obtuse = facts.Obtuse;
+  vtkIdType& degenerateCount = facts.Degenerate;
+  vtkIdType& firstDegenerate = facts.FirstDegenerate;
+  double& minAngle = facts.MinAngle;
+  double& maxAngle = facts.MaxAngle;
+  minAngle = std::numeric_limits<double>::infinity();
+  maxAngle = -std::numeric_limits<double>::infinity();
   // The range is over every triangle, the zero-area ones included (their
   // angles are near 0, 0 and 180 degrees).
   for (vtkIdType t = 0; t < nf; ++t)
@@ -271,14 +189,17 @@ int vtkDECTopology::Execute(vtkDECExecution& execution)
   {
     Add(cd, array);
   }
-  this->UpdateProgress(0.7);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
+}
 
-  // ---- edge quality ---------------------------------------------------------------
+/// Field data per edge: CotanWeight(Sign), EdgeIsLocallyDelaunay, EdgeIsBoundary,
+/// EdgeIsNonManifold, EdgeIsOrientationConflict.
+void AddEdgeArrays(Core& core, vtkPolyData* output, TopologyFacts& facts)
+{
+  const vtkIdType ne = core.NumberOfEdges();
+  const std::vector<double>& angles = core.CornerAngles();
+  const std::vector<double>& cots = core.CornerCotangents();
+  const std::vector<unsigned char>& degenerate = core.TriangleIsDegenerate();
+  const std::vector<unsigned char>& edgeConflict = core.MeshDefects().EdgeHasOrientationConflict;
   auto* weightArray = NewArray<vtkDoubleArray>("CotanWeight", ne);
   auto* signArray = NewArray<vtkSignedCharArray>("CotanWeightSign", ne);
   auto* delaunayArray = NewArray<vtkUnsignedCharArray>("EdgeIsLocallyDelaunay", ne);
@@ -317,7 +238,8 @@ int vtkDECTopology::Execute(vtkDECExecution& execution)
       edgeConflictArray->SetValue(e, edgeConflict[e]);
     }
   });
-  vtkIdType nonDelaunay = 0, nonDelaunayInterior = 0;
+  vtkIdType& nonDelaunay = facts.NonDelaunay;
+  vtkIdType& nonDelaunayInterior = facts.NonDelaunayInterior;
   for (vtkIdType e = 0; e < ne; ++e)
   {
     if (!delaunayArray->GetValue(e))
@@ -338,16 +260,21 @@ int vtkDECTopology::Execute(vtkDECExecution& execution)
   {
     Add(fd, array);
   }
-  if (degenerateCount > 0)
-  {
-    vtkWarningMacro(<< degenerateCount << " triangles have zero area (first: triangle "
-                    << firstDegenerate << ", cell " << offset + firstDegenerate
-                    << "): they have no cotangents, so CotanWeight and CotanWeightSign are 0 on "
-                       "their edges; their angles are 0 or 180 degrees");
-  }
-  this->UpdateProgress(0.85);
+}
 
-  // ---- point data -----------------------------------------------------------------
+/// Point data: Valence, IsRegular, IsBoundary, IsNonManifold, ComponentId.
+void AddPointArrays(
+  Core& core, vtkPolyData* output, const std::vector<unsigned char>& onNonManifoldEdge)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  const std::vector<vtkIdType>& component = core.VertexComponents();
+  const vtkDECComplexPrivate::Defects& defects = core.MeshDefects();
+  std::vector<vtkIdType> valence(nv, 0);
+  for (const auto& edge : core.Edges)
+  {
+    ++valence[edge[0]];
+    ++valence[edge[1]];
+  }
   auto* valenceArray = NewArray<vtkIntArray>("Valence", nv);
   auto* regularArray = NewArray<vtkUnsignedCharArray>("IsRegular", nv);
   auto* boundaryArray = NewArray<vtkUnsignedCharArray>("IsBoundary", nv);
@@ -373,108 +300,216 @@ int vtkDECTopology::Execute(vtkDECExecution& execution)
     Add(pd, array);
   }
 
-  // ---- field data ------------------------------------------------------------------
-  const double meanValence = nref > 0 ? 2.0 * static_cast<double>(ne) / nref : 0.0;
-  AddValue<vtkIdTypeArray>(fd, "NumberOfVertices", nref);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfIsolatedVertices", nv - nref);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfEdges", ne);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfTriangles", nf);
-  AddValue<vtkIdTypeArray>(fd, "EulerCharacteristic", chi);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfComponents", ncomp);
-  AddValue<vtkIdTypeArray>(fd, "BoundaryLoops", boundaryLoops);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfBoundaryEdges", core.NumberOfBoundaryEdges);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfNonManifoldEdges", nonManifoldEdges);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfNonManifoldVertices", nonManifoldVertices);
-  AddValue<vtkIdTypeArray>(fd, "Genus", genus);
+}
+
+/// The one-value field arrays of the topology.
+void AddFieldArrays(vtkFieldData* fd, const TopologyFacts& facts, vtkIdType boundaryEdges)
+{
+  AddValue<vtkIdTypeArray>(fd, "NumberOfVertices", facts.Vertices);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfIsolatedVertices", facts.Isolated);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfEdges", facts.Edges);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfTriangles", facts.Triangles);
+  AddValue<vtkIdTypeArray>(fd, "EulerCharacteristic", facts.Chi);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfComponents", facts.Components);
+  AddValue<vtkIdTypeArray>(fd, "BoundaryLoops", facts.BoundaryLoops);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfBoundaryEdges", boundaryEdges);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfNonManifoldEdges", facts.NonManifoldEdges);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfNonManifoldVertices", facts.NonManifoldVertices);
+  AddValue<vtkIdTypeArray>(fd, "Genus", facts.Genus);
   {
     auto* betti = NewArray<vtkIdTypeArray>("BettiNumbers", 1, 3);
     betti->SetComponentName(0, "b0");
     betti->SetComponentName(1, "b1");
     betti->SetComponentName(2, "b2");
-    betti->SetTypedComponent(0, 0, b0);
-    betti->SetTypedComponent(0, 1, b1);
-    betti->SetTypedComponent(0, 2, b2);
+    betti->SetTypedComponent(0, 0, facts.B0);
+    betti->SetTypedComponent(0, 1, facts.B1);
+    betti->SetTypedComponent(0, 2, facts.B2);
     Add(fd, betti);
   }
-  AddValue<vtkIdTypeArray>(fd, "NumberOfOrientationConflicts", conflicts);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfDegenerateTriangles", degenerateCount);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfObtuseTriangles", obtuse);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfNonDelaunayEdges", nonDelaunay);
-  AddValue<vtkIdTypeArray>(fd, "NumberOfNonDelaunayInteriorEdges", nonDelaunayInterior);
-  AddValue<vtkIntArray>(fd, "IsManifold", manifold ? 1 : 0);
-  AddValue<vtkIntArray>(fd, "IsOrientable", orientable ? 1 : 0);
-  AddValue<vtkIntArray>(fd, "IsConsistentlyOriented", conflicts == 0 ? 1 : 0);
-  AddValue<vtkDoubleArray>(fd, "MeanValence", meanValence);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfOrientationConflicts", facts.Conflicts);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfDegenerateTriangles", facts.Degenerate);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfObtuseTriangles", facts.Obtuse);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfNonDelaunayEdges", facts.NonDelaunay);
+  AddValue<vtkIdTypeArray>(fd, "NumberOfNonDelaunayInteriorEdges", facts.NonDelaunayInterior);
+  AddValue<vtkIntArray>(fd, "IsManifold", facts.Manifold ? 1 : 0);
+  AddValue<vtkIntArray>(fd, "IsOrientable", facts.Orientable ? 1 : 0);
+  AddValue<vtkIntArray>(fd, "IsConsistentlyOriented", facts.Conflicts == 0 ? 1 : 0);
+  AddValue<vtkDoubleArray>(fd, "MeanValence", facts.MeanValence);
   {
     auto* range = NewArray<vtkDoubleArray>("AngleRange", 1, 2);
     range->SetComponentName(0, "Minimum");
     range->SetComponentName(1, "Maximum");
-    range->SetTypedComponent(0, 0, minAngle);
-    range->SetTypedComponent(0, 1, maxAngle);
+    range->SetTypedComponent(0, 0, facts.MinAngle);
+    range->SetTypedComponent(0, 1, facts.MaxAngle);
     Add(fd, range);
   }
 
-  // ---- summary -----------------------------------------------------------------------
+}
+
+/// The summary string (three or four lines).
+std::string Summary(const TopologyFacts& facts)
+{
   std::ostringstream text;
   text << std::fixed;
-  text << "V " << nref;
-  if (nv > nref)
+  text << "V " << facts.Vertices;
+  if (facts.Isolated > 0)
   {
-    text << " (+" << nv - nref << " isolated)";
+    text << " (+" << facts.Isolated << " isolated)";
   }
-  text << ", E " << ne << ", F " << nf << ", chi " << chi << ", "
-       << Plural(ncomp, "component", "components") << ", genus ";
-  if (genus >= 0)
+  text << ", E " << facts.Edges << ", F " << facts.Triangles << ", chi " << facts.Chi << ", "
+       << Plural(facts.Components, "component", "components") << ", genus ";
+  if (facts.Genus >= 0)
   {
-    text << genus;
+    text << facts.Genus;
   }
   else
   {
-    text << "n/a (" << (!manifold ? "non-manifold" : "non-orientable") << ")";
+    text << "n/a (" << (!facts.Manifold ? "non-manifold" : "non-orientable") << ")";
   }
-  text << ", " << Plural(boundaryLoops, "boundary loop", "boundary loops") << "\n";
-  if (manifold)
+  text << ", " << Plural(facts.BoundaryLoops, "boundary loop", "boundary loops") << "\n";
+  if (facts.Manifold)
   {
     text << "manifold";
   }
   else
   {
-    text << "non-manifold (" << Plural(nonManifoldEdges, "edge", "edges")
-         << " with more than 2 triangles, " << Plural(bowTies, "vertex", "vertices")
+    text << "non-manifold (" << Plural(facts.NonManifoldEdges, "edge", "edges")
+         << " with more than 2 triangles, " << Plural(facts.BowTies, "vertex", "vertices")
          << " with more than one fan";
-    if (bowTies > 0)
+    if (facts.BowTies > 0)
     {
-      text << ", first " << firstBowTie;
+      text << ", first " << facts.FirstBowTie;
     }
     text << ")";
   }
-  text << ", " << (orientable ? "orientable" : "non-orientable");
-  if (conflicts == 0)
+  text << ", " << (facts.Orientable ? "orientable" : "non-orientable");
+  if (facts.Conflicts == 0)
   {
     text << ", consistently oriented";
   }
   else
   {
-    text << ", not consistently oriented (" << Plural(conflicts, "conflict", "conflicts") << ")";
+    text << ", not consistently oriented (" << Plural(facts.Conflicts, "conflict", "conflicts") << ")";
   }
-  text << "; Betti numbers " << b0 << ", " << b1 << ", " << b2;
-  text << "; mean valence " << std::setprecision(2) << meanValence << "\n";
-  text << Plural(obtuse, "obtuse triangle", "obtuse triangles") << " (" << std::setprecision(1)
-       << (nf > 0 ? 100.0 * obtuse / nf : 0.0) << "%), angles " << FormatAngle(minAngle)
-       << " to " << FormatAngle(maxAngle) << " deg, " << nonDelaunayInterior
-       << " non-Delaunay interior edges (" << nonDelaunay - nonDelaunayInterior << " other)";
-  if (degenerateCount > 0)
+  text << "; Betti numbers " << facts.B0 << ", " << facts.B1 << ", " << facts.B2;
+  text << "; mean valence " << std::setprecision(2) << facts.MeanValence << "\n";
+  text << Plural(facts.Obtuse, "obtuse triangle", "obtuse triangles") << " (" << std::setprecision(1)
+       << (facts.Triangles > 0 ? 100.0 * facts.Obtuse / facts.Triangles : 0.0) << "%), angles " << FormatAngle(facts.MinAngle)
+       << " to " << FormatAngle(facts.MaxAngle) << " deg, " << facts.NonDelaunayInterior
+       << " non-Delaunay interior edges (" << facts.NonDelaunay - facts.NonDelaunayInterior << " other)";
+  if (facts.Degenerate > 0)
   {
-    text << "\n" << Plural(degenerateCount, "zero-area triangle", "zero-area triangles")
-         << " (first: " << firstDegenerate << "), angles near 0, 0 and 180 deg";
+    text << "\n" << Plural(facts.Degenerate, "zero-area triangle", "zero-area triangles")
+         << " (first: " << facts.FirstDegenerate << "), angles near 0, 0 and 180 deg";
   }
+  return text.str();
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkDECTopology::Execute(vtkDECExecution& execution)
+{
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  Core& core = complex->GetPrivate();
+  const vtkIdType nv = core.NumberOfVertices;
+  const vtkIdType ne = core.NumberOfEdges();
+  TopologyFacts facts;
+  facts.Vertices = core.NumberOfReferencedVertices;
+  facts.Isolated = nv - facts.Vertices;
+  facts.Edges = ne;
+  facts.Triangles = core.NumberOfTriangles();
+  facts.MeanValence = facts.Vertices > 0 ? 2.0 * static_cast<double>(ne) / facts.Vertices : 0.0;
+
+  // Components, boundary loops, Euler characteristic, genus, Betti numbers.
+  facts.Components = core.NumberOfComponents();
+  const vtkDECBettiNumbers topology = vtkDECBettiNumbers::Compute(core, this->MaximumRankWork);
+  facts.BoundaryLoops = topology.BoundaryLoops;
+  facts.Chi = topology.EulerCharacteristic;
+  facts.Genus = topology.Genus;
+  facts.B0 = topology.B0;
+  facts.B1 = topology.B1;
+  facts.B2 = topology.B2;
+  if (facts.B2 < 0)
+  {
+    vtkWarningMacro("the exact rank computation for the Betti numbers at the non-manifold edges "
+                    "needs more than MaximumRankWork = "
+      << this->MaximumRankWork << " operations; b1 and b2 are reported as -1");
+  }
+  this->UpdateProgress(0.25);
+  if (this->CheckAbort())
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+
+  // Manifoldness and orientation, from the core's defect pass.
+  const vtkDECComplexPrivate::Defects& defects = core.MeshDefects();
+  std::vector<unsigned char> onNonManifoldEdge(nv, 0);
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    if (core.EdgeDegree(e) > 2)
+    {
+      onNonManifoldEdge[core.Edges[e][0]] = onNonManifoldEdge[core.Edges[e][1]] = 1;
+    }
+  }
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    facts.NonManifoldVertices += defects.VertexIsNonManifold[v] || onNonManifoldEdge[v] ? 1 : 0;
+  }
+  facts.BowTies = defects.NonManifoldVertices;
+  facts.FirstBowTie = defects.FirstNonManifoldVertex;
+  facts.NonManifoldEdges = core.NumberOfNonManifoldEdges;
+  facts.Manifold = facts.NonManifoldEdges == 0 && facts.BowTies == 0;
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    // Counted per extra same-direction crossing, as SOURCES.md counts directed duplicates.
+    if (defects.EdgeHasOrientationConflict[e])
+    {
+      int forward = 0, backward = 0;
+      for (vtkIdType h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)
+      {
+        (EdgeSign(core, core.EdgeTriangles[h], e) > 0 ? forward : backward)++;
+      }
+      facts.Conflicts += (forward > 1 ? 1 : 0) + (backward > 1 ? 1 : 0);
+    }
+  }
+  const auto& orientable = defects.ComponentIsOrientable;
+  facts.Orientable = std::find(orientable.begin(), orientable.end(), 0) == orientable.end();
+  this->UpdateProgress(0.5);
+  if (this->CheckAbort())
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+
+  AddTriangleArrays(core, output, facts);
+  this->UpdateProgress(0.7);
+  if (this->CheckAbort())
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+  AddEdgeArrays(core, output, facts);
+  if (facts.Degenerate > 0)
+  {
+    vtkWarningMacro(<< facts.Degenerate << " triangles have zero area (first: triangle "
+                    << facts.FirstDegenerate << ", cell " << core.CellOffset + facts.FirstDegenerate
+                    << "): they have no cotangents, so CotanWeight and CotanWeightSign are 0 on "
+                       "their edges; their angles are 0 or 180 degrees");
+  }
+  this->UpdateProgress(0.85);
+  AddPointArrays(core, output, onNonManifoldEdge);
+  vtkFieldData* fd = output->GetFieldData();
+  AddFieldArrays(fd, facts, core.NumberOfBoundaryEdges);
   auto* summary = NewArray<vtkStringArray>("Summary", 1);
-  summary->SetValue(0, text.str());
+  summary->SetValue(0, Summary(facts));
   Add(fd, summary);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;
 }
+
 
 //------------------------------------------------------------------------------
 void vtkDECTopology::PrintSelf(ostream& os, vtkIndent indent)
