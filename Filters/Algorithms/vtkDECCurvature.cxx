@@ -27,55 +27,30 @@ vtkDECSetClampedPropertyMacro(vtkDECCurvature, ClampWarningTolerance, double, 0.
 
 namespace utils = vtkDECFilterUtilities;
 
-int vtkDECCurvature::Execute(vtkDECExecution& execution)
+namespace
 {
-  vtkPolyData* output = execution.Output;
-  vtkDECComplex* complex = execution.Complex;
-  auto& core = complex->GetPrivate();
+/// H, K, the principal curvatures and what was clamped, per vertex (see the class documentation).
+struct VertexCurvatures
+{
+  Eigen::VectorXd H, K, K1, K2;
+  Eigen::MatrixXd MeanNormal; // Hn, divided by the mass here
+  vtkIdType NonPositive = 0, FirstNonPositive = -1, Clamped = 0, WorstClamped = -1;
+  double MaxClamp = 0.0, MaxInteriorClamp = 0.0;
+};
+
+/// From the mean curvature normal K x / 2 (not yet divided by the mass), the
+/// unit vertex normals and the angle defects; `computeBoundary` counts clamps
+/// on the boundary too.
+VertexCurvatures ComputeCurvatures(vtkDECComplexPrivate& core, const Eigen::VectorXd& mass,
+  Eigen::MatrixXd meanNormal, const vtkDECVectorFields::Field& normals,
+  const std::vector<double>& defect, bool computeBoundary)
+{
   const vtkIdType nv = core.NumberOfVertices;
-
-  utils::LaplaceOptions options;
-  options.Formulation = vtkDECOptions::Circumcentric; // cotan
-  options.Mass = this->Mass;
-  // The mean curvature normal is defined by the plain cotan Laplacian of the coordinates (the
-  // intrinsic Delaunay triangulation does not carry the embedding); only new triangles help.
-  options.NegativeWeightsRemedy = "the mean curvature normal is the standard cotan one all the "
-                                  "same; only remeshing the input removes them (DEC Prepare Mesh "
-                                  "keeps the triangles' shapes)";
-  utils::LaplaceSystem system;
-  std::string error;
-  if (!utils::BuildLaplaceSystem(this, core, options, system, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  this->UpdateProgress(0.2);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  // Hn = -(1/2) Delta x = (1/2) M^-1 K x.
-  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> x(
-    core.Points.data(), nv, 3);
-  Eigen::MatrixXd meanNormal = 0.5 * (system.Stiffness * x);
-
-  // Unit area-weighted vertex normals from the triangles' vertex order (0 where they cancel).
-  const vtkDECVectorFields::Field normals = vtkDECVectorFields::VertexNormals(core);
-  const std::vector<double>& defect = core.VertexAngleDefects(); // as vtkDECAngleDefect
-  this->UpdateProgress(0.5);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  const Eigen::VectorXd& mass = system.Mass;
-  Eigen::VectorXd H = Eigen::VectorXd::Zero(nv), K = Eigen::VectorXd::Zero(nv);
-  Eigen::VectorXd k1 = Eigen::VectorXd::Zero(nv), k2 = Eigen::VectorXd::Zero(nv);
-  vtkIdType nonPositive = 0, firstNonPositive = -1;
-  vtkIdType clamped = 0, worstClamped = -1;
+  VertexCurvatures c;
+  c.H = c.K = c.K1 = c.K2 = Eigen::VectorXd::Zero(nv);
+  Eigen::VectorXd &H = c.H, &K = c.K, &k1 = c.K1, &k2 = c.K2;
+  vtkIdType &nonPositive = c.NonPositive, &firstNonPositive = c.FirstNonPositive;
+  vtkIdType &clamped = c.Clamped, &worstClamped = c.WorstClamped;
   // Where H^2 and |K| are both below flat = 1e-10 / (mean edge length)^2 the
   // vertex is flat up to rounding: H^2 - K is taken as 0 (its square root would
   // magnify rounding noise to ~1e-8 / length) and no clamp is counted.
@@ -90,8 +65,7 @@ int vtkDECCurvature::Execute(vtkDECExecution& execution)
     const double mean = lengths.empty() ? 0.0 : sum / static_cast<double>(lengths.size());
     flat = mean > 0.0 ? 1e-10 / (mean * mean) : 0.0;
   }
-  double maxClamp = 0.0, maxInteriorClamp = 0.0;
-  const bool computeBoundary = this->BoundaryHandling == BOUNDARY_COMPUTE;
+  double &maxClamp = c.MaxClamp, &maxInteriorClamp = c.MaxInteriorClamp;
   for (vtkIdType v = 0; v < nv; ++v)
   {
     if (!core.VertexIsReferenced[v])
@@ -129,22 +103,19 @@ int vtkDECCurvature::Execute(vtkDECExecution& execution)
     k1[v] = H[v] + root;
     k2[v] = H[v] - root;
   }
-  if (nonPositive > 0)
-  {
-    vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive
-                    << ") " << utils::NonPositiveMassAdvice(this->Mass)
-                    << "; their curvatures are set to 0");
-  }
-  if (clamped > 0 && maxInteriorClamp > this->ClampWarningTolerance)
-  {
-    vtkWarningMacro(<< clamped << " vertices have H^2 < K; the largest relative difference (K - "
-                       "H^2) / max(H^2, |K|) at an interior vertex = "
-                    << maxInteriorClamp << " (vertex " << worstClamped
-                    << ") exceeds ClampWarningTolerance; principal curvatures there are set to H");
-  }
-  this->UpdateProgress(0.7);
+  c.MeanNormal = std::move(meanNormal);
+  return c;
+}
 
-  // Boundary vertices.
+/// Replace the values at boundary vertices by the average over their interior
+/// neighbours (BOUNDARY_INTERIOR_AVERAGE), 0 (BOUNDARY_ZERO) or NaN
+/// (BOUNDARY_NAN). Returns the number of boundary vertices.
+vtkIdType ReplaceBoundaryValues(vtkDECComplexPrivate& core, int handling, VertexCurvatures& c)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  Eigen::VectorXd &H = c.H, &K = c.K, &k1 = c.K1, &k2 = c.K2;
+  Eigen::MatrixXd& meanNormal = c.MeanNormal;
+  const bool computeBoundary = handling == vtkDECCurvature::BOUNDARY_COMPUTE;
   vtkIdType nBoundary = 0;
   for (vtkIdType v = 0; v < nv; ++v)
   {
@@ -155,7 +126,7 @@ int vtkDECCurvature::Execute(vtkDECExecution& execution)
     Eigen::MatrixXd scalars(nv, 4);
     scalars << H, K, k1, k2;
     Eigen::MatrixXd replaced = Eigen::MatrixXd::Zero(nv, 7);
-    if (this->BoundaryHandling == BOUNDARY_INTERIOR_AVERAGE)
+    if (handling == vtkDECCurvature::BOUNDARY_INTERIOR_AVERAGE)
     {
       Eigen::VectorXd count = Eigen::VectorXd::Zero(nv);
       for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
@@ -179,11 +150,9 @@ int vtkDECCurvature::Execute(vtkDECExecution& execution)
         }
       }
     }
-    else if (this->BoundaryHandling == BOUNDARY_NAN)
+    else if (handling == vtkDECCurvature::BOUNDARY_NAN)
     {
       replaced.setConstant(std::numeric_limits<double>::quiet_NaN());
-      vtkWarningMacro(<< nBoundary
-                      << " boundary vertices get NaN curvatures (BoundaryHandling NaN)");
     }
     for (vtkIdType v = 0; v < nv; ++v)
     {
@@ -197,6 +166,82 @@ int vtkDECCurvature::Execute(vtkDECExecution& execution)
       }
     }
   }
+  return nBoundary;
+}
+}
+
+int vtkDECCurvature::Execute(vtkDECExecution& execution)
+{
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  auto& core = complex->GetPrivate();
+  const vtkIdType nv = core.NumberOfVertices;
+
+  utils::LaplaceOptions options;
+  options.Formulation = vtkDECOptions::Circumcentric; // cotan
+  options.Mass = this->Mass;
+  // The mean curvature normal is defined by the plain cotan Laplacian of the coordinates (the
+  // intrinsic Delaunay triangulation does not carry the embedding); only new triangles help.
+  options.NegativeWeightsRemedy = "the mean curvature normal is the standard cotan one all the "
+                                  "same; only remeshing the input removes them (DEC Prepare Mesh "
+                                  "keeps the triangles' shapes)";
+  utils::LaplaceSystem system;
+  std::string error;
+  if (!utils::BuildLaplaceSystem(this, core, options, system, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  this->UpdateProgress(0.2);
+  if (this->CheckAbort())
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+
+  // Hn = -(1/2) Delta x = (1/2) M^-1 K x.
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> x(
+    core.Points.data(), nv, 3);
+  Eigen::MatrixXd meanNormalSum = 0.5 * (system.Stiffness * x);
+
+  // Unit area-weighted vertex normals from the triangles' vertex order (0 where they cancel).
+  const vtkDECVectorFields::Field normals = vtkDECVectorFields::VertexNormals(core);
+  const std::vector<double>& defect = core.VertexAngleDefects(); // as vtkDECAngleDefect
+  this->UpdateProgress(0.5);
+  if (this->CheckAbort())
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+
+  VertexCurvatures curvatures = ComputeCurvatures(core, system.Mass, std::move(meanNormalSum),
+    normals, defect, this->BoundaryHandling == BOUNDARY_COMPUTE);
+  const vtkIdType nonPositive = curvatures.NonPositive, firstNonPositive = curvatures.FirstNonPositive;
+  const vtkIdType clamped = curvatures.Clamped, worstClamped = curvatures.WorstClamped;
+  const double maxClamp = curvatures.MaxClamp, maxInteriorClamp = curvatures.MaxInteriorClamp;
+  if (nonPositive > 0)
+  {
+    vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive
+                    << ") " << utils::NonPositiveMassAdvice(this->Mass)
+                    << "; their curvatures are set to 0");
+  }
+  if (clamped > 0 && maxInteriorClamp > this->ClampWarningTolerance)
+  {
+    vtkWarningMacro(<< clamped << " vertices have H^2 < K; the largest relative difference (K - "
+                       "H^2) / max(H^2, |K|) at an interior vertex = "
+                    << maxInteriorClamp << " (vertex " << worstClamped
+                    << ") exceeds ClampWarningTolerance; principal curvatures there are set to H");
+  }
+  this->UpdateProgress(0.7);
+
+  const vtkIdType nBoundary = ReplaceBoundaryValues(core, this->BoundaryHandling, curvatures);
+  if (nBoundary > 0 && this->BoundaryHandling == BOUNDARY_NAN)
+  {
+    vtkWarningMacro(<< nBoundary << " boundary vertices get NaN curvatures (BoundaryHandling NaN)");
+  }
+  const Eigen::VectorXd &H = curvatures.H, &K = curvatures.K, &k1 = curvatures.K1,
+                        &k2 = curvatures.K2;
+  const Eigen::MatrixXd& meanNormal = curvatures.MeanNormal;
   if (this->CheckAbort())
   {
     vtkDECFilterUtilities::ReportAbort(this);
