@@ -253,85 +253,95 @@ vtkIdType WalkFan(const Core& core, const vtkIdType* vertexCorners, vtkIdType co
 }
 
 //------------------------------------------------------------------------------
-int vtkDECDualMesh::Execute(vtkDECExecution& execution)
+namespace
 {
-  const int dualType = this->DualType;
+/// OutputDualEdges: one polyline per edge, triangle data on the dual vertices,
+/// 1-forms and DualLength as cell data.
+int WriteDualEdges(vtkAlgorithm* self, vtkDECExecution& execution, int dualType,
+  const std::vector<double>& centers)
+{
   vtkPolyData* input = execution.Input;
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   Core& core = complex->GetPrivate();
+  const vtkIdType ne = core.NumberOfEdges();
+  const vtkIdType nf = core.NumberOfTriangles();
+  // ---- one polyline per edge ---------------------------------------------
+  const std::vector<vtkIdType> noCopies, noOffsets, noCorners;
+  output->SetPoints(MakePoints(core, centers, noCopies));
+  // Line e = dual edge of e, then one segment per further triangle of a
+  // non-manifold edge (the convention shared with vtkDECEdgeMesh).
+  std::vector<vtkIdType> extraEdges;
+  vtkSmartPointer<vtkCellArray> lines =
+    utils::DualEdgeLines(self, core, /*centerOffset=*/0, /*midpointOffset=*/nf, extraEdges);
+  if (!lines)
+  {
+    vtkDECFilterUtilities::ReportAbort(self);
+    return 1;
+  }
+  const vtkIdType nlines = lines->GetNumberOfCells();
+  output->SetLines(lines);
+  self->UpdateProgress(0.75);
+
+  // Point data from the triangles.
+  std::string skipped;
+  if (MapTriangleData(
+        input->GetCellData(), output->GetPointData(), core, noCopies, noOffsets, noCorners,
+        skipped) > 0)
+  {
+    vtkWarningWithObjectMacro(self, "cell arrays " << skipped
+                                   << " have fewer tuples than cells and were not mapped");
+  }
+  self->UpdateProgress(0.9);
+
+  // 1-forms (E tuples in field data) become cell data of the lines.
+  vtkFieldData* fd = input->GetFieldData();
+  vtkCellData* outCD = output->GetCellData();
+  for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = fd->GetAbstractArray(a);
+    if (array && array->GetName() && array->GetNumberOfTuples() == ne &&
+      std::string(array->GetName()) != vtkDECComplex::EdgesArrayName())
+    {
+      outCD->AddArray(utils::EdgeArrayToCells(array, nlines, 1, nullptr));
+    }
+  }
+  const std::vector<double>* lengths = &core.EdgeDualLengths(dualType);
+  vtkNew<vtkDoubleArray> dualLength;
+  dualLength->SetName("DualLength");
+  dualLength->SetNumberOfTuples(nlines);
+  dualLength->Fill(0.0);
+  std::copy(lengths->begin(), lengths->end(), dualLength->GetPointer(0));
+  vtkDECComplex::MarkForm(dualLength, 1, true);
+  outCD->AddArray(dualLength);
+  outCD->SetActiveScalars("DualLength");
+  utils::AddEdgesArray(output, complex);
+  self->UpdateProgress(1.0);
+  return 1;
+}
+
+/// The corners of each vertex (counting sort, in triangle order) and the
+/// vertices that are a corner of their own dual cell (on an edge with other
+/// than two triangles, or isolated), which get a copy of themselves as a point.
+struct DualCellLayout
+{
+  std::vector<vtkIdType> CornerOffsets, Corners, Copies, CopyId, Capacity;
+  std::vector<unsigned char> OpenEdge;
+};
+
+DualCellLayout LayOutDualCells(const Core& core)
+{
   const vtkIdType nv = core.NumberOfVertices;
   const vtkIdType ne = core.NumberOfEdges();
   const vtkIdType nf = core.NumberOfTriangles();
-
-  const std::vector<double>& centers = core.TriangleDualPoints(dualType);
-  this->UpdateProgress(0.1);
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
-
-  if (this->OutputDualEdges)
-  {
-    // ---- one polyline per edge ---------------------------------------------
-    const std::vector<vtkIdType> noCopies, noOffsets, noCorners;
-    output->SetPoints(MakePoints(core, centers, noCopies));
-    // Line e = dual edge of e, then one segment per further triangle of a
-    // non-manifold edge (the convention shared with vtkDECEdgeMesh).
-    std::vector<vtkIdType> extraEdges;
-    vtkSmartPointer<vtkCellArray> lines =
-      utils::DualEdgeLines(this, core, /*centerOffset=*/0, /*midpointOffset=*/nf, extraEdges);
-    if (!lines)
-    {
-      vtkDECFilterUtilities::ReportAbort(this);
-      return 1;
-    }
-    const vtkIdType nlines = lines->GetNumberOfCells();
-    output->SetLines(lines);
-    this->UpdateProgress(0.75);
-
-    // Point data from the triangles.
-    std::string skipped;
-    if (MapTriangleData(
-          input->GetCellData(), output->GetPointData(), core, noCopies, noOffsets, noCorners,
-          skipped) > 0)
-    {
-      vtkWarningMacro("cell arrays " << skipped
-                                     << " have fewer tuples than cells and were not mapped");
-    }
-    this->UpdateProgress(0.9);
-
-    // 1-forms (E tuples in field data) become cell data of the lines.
-    vtkFieldData* fd = input->GetFieldData();
-    vtkCellData* outCD = output->GetCellData();
-    for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
-    {
-      vtkAbstractArray* array = fd->GetAbstractArray(a);
-      if (array && array->GetName() && array->GetNumberOfTuples() == ne &&
-        std::string(array->GetName()) != vtkDECComplex::EdgesArrayName())
-      {
-        outCD->AddArray(utils::EdgeArrayToCells(array, nlines, 1, nullptr));
-      }
-    }
-    const std::vector<double>* lengths = &core.EdgeDualLengths(dualType);
-    vtkNew<vtkDoubleArray> dualLength;
-    dualLength->SetName("DualLength");
-    dualLength->SetNumberOfTuples(nlines);
-    dualLength->Fill(0.0);
-    std::copy(lengths->begin(), lengths->end(), dualLength->GetPointer(0));
-    vtkDECComplex::MarkForm(dualLength, 1, true);
-    outCD->AddArray(dualLength);
-    outCD->SetActiveScalars("DualLength");
-    utils::AddEdgesArray(output, complex);
-    this->UpdateProgress(1.0);
-    return 1;
-  }
-
-  // ---- one polygon per vertex -------------------------------------------------
-  // Vertex -> corners (3t + k) by counting sort; corners of v in triangle order.
-  std::vector<vtkIdType> cornerOffsets(nv + 1, 0);
+  DualCellLayout layout;
+  std::vector<vtkIdType>& cornerOffsets = layout.CornerOffsets;
+  std::vector<vtkIdType>& corners = layout.Corners;
+  std::vector<vtkIdType>& copies = layout.Copies;
+  std::vector<vtkIdType>& copyId = layout.CopyId;
+  std::vector<vtkIdType>& capacity = layout.Capacity;
+  std::vector<unsigned char>& openEdge = layout.OpenEdge;
+  cornerOffsets.assign(nv + 1, 0);
   for (const auto& tri : core.Triangles)
   {
     ++cornerOffsets[tri[0] + 1];
@@ -342,7 +352,7 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
   {
     cornerOffsets[v + 1] += cornerOffsets[v];
   }
-  std::vector<vtkIdType> corners(3 * nf);
+  corners.resize(3 * nf);
   {
     std::vector<vtkIdType> cursor(cornerOffsets.begin(), cornerOffsets.end() - 1);
     for (vtkIdType t = 0; t < nf; ++t)
@@ -356,7 +366,7 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
   // Vertices that are a corner of their own dual cell: on an edge with other
   // than two triangles (boundary or non-manifold), or isolated.
   std::vector<unsigned char> needsCopy(nv, 0);
-  std::vector<unsigned char> openEdge(ne, 0);
+  openEdge.assign(ne, 0);
   for (vtkIdType e = 0; e < ne; ++e)
   {
     if (core.EdgeDegree(e) != 2)
@@ -365,20 +375,14 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
       needsCopy[core.Edges[e][0]] = needsCopy[core.Edges[e][1]] = 1;
     }
   }
-  std::vector<vtkIdType> copies;
-  std::vector<vtkIdType> copyId(nv, -1);
-  std::vector<vtkIdType> capacity(nv + 1, 0);
-  vtkIdType isolated = 0, firstIsolated = -1;
+  copyId.assign(nv, -1);
+  capacity.assign(nv + 1, 0);
   for (vtkIdType v = 0; v < nv; ++v)
   {
     const vtkIdType count = cornerOffsets[v + 1] - cornerOffsets[v];
     if (count == 0)
     {
       needsCopy[v] = 1;
-      if (isolated++ == 0)
-      {
-        firstIsolated = v;
-      }
     }
     if (needsCopy[v])
     {
@@ -387,9 +391,19 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
     }
     capacity[v + 1] = capacity[v] + (count == 0 ? 1 : 2 * count + (needsCopy[v] ? 2 : 0));
   }
-  output->SetPoints(MakePoints(core, centers, copies));
-  this->UpdateProgress(0.2);
+  return layout;
+}
 
+/// The dual polygons (one per vertex, walking its fan); false when aborted.
+bool WriteDualPolygons(vtkAlgorithm* self, const Core& core, const DualCellLayout& layout,
+  vtkPolyData* output, vtkIdType& nonManifold, vtkIdType& firstNonManifold)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  const std::vector<vtkIdType>& cornerOffsets = layout.CornerOffsets;
+  const std::vector<vtkIdType>& corners = layout.Corners;
+  const std::vector<vtkIdType>& copyId = layout.CopyId;
+  const std::vector<vtkIdType>& capacity = layout.Capacity;
+  const std::vector<unsigned char>& openEdge = layout.OpenEdge;
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfTuples(nv + 1);
   connectivity->SetNumberOfTuples(capacity[nv]);
@@ -401,11 +415,11 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
   {
     if (block > 0)
     {
-      this->UpdateProgress(0.2 + 0.5 * block / nv);
-      if (this->CheckAbort())
+      self->UpdateProgress(0.2 + 0.5 * block / nv);
+      if (self->CheckAbort())
       {
-        vtkDECFilterUtilities::ReportAbort(this);
-        return 1;
+        vtkDECFilterUtilities::ReportAbort(self);
+        return false;
       }
     }
     vtkSMPTools::For(block, std::min(nv, block + VertexBlock), [&](vtkIdType begin, vtkIdType end) {
@@ -428,7 +442,9 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
     });
   }
   // Compact the polygons (each moves left or stays).
-  vtkIdType pos = 0, nonManifold = 0, firstNonManifold = -1;
+  vtkIdType pos = 0;
+  nonManifold = 0;
+  firstNonManifold = -1;
   for (vtkIdType v = 0; v < nv; ++v)
   {
     off[v] = pos;
@@ -445,22 +461,25 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, connectivity);
   output->SetPolys(polys);
-  this->UpdateProgress(0.75);
-  if (this->CheckAbort())
+  self->UpdateProgress(0.75);
+  if (self->CheckAbort())
   {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
+    vtkDECFilterUtilities::ReportAbort(self);
+    return false;
   }
 
-  if (nonManifold > 0)
-  {
-    vtkWarningMacro(<< nonManifold << " vertices (first: " << firstNonManifold
-                    << ") are non-manifold (more than one fan of triangles, or on an edge of "
-                       "more than two triangles); their dual polygon covers one fan only. "
-                       "DECPrepareMesh (SplitNonManifold, on by default) gives each fan its own "
-                       "point");
-  }
+  return true;
+}
 
+/// Point data (0-forms) become cell data (dual 2-forms), triangle data the
+/// point data of the dual vertices, and DualArea is added.
+void MapDualCellData(vtkAlgorithm* self, vtkPolyData* input, vtkPolyData* output, Core& core,
+  const DualCellLayout& layout, int dualType)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  const std::vector<vtkIdType>& copies = layout.Copies;
+  const std::vector<vtkIdType>& cornerOffsets = layout.CornerOffsets;
+  const std::vector<vtkIdType>& corners = layout.Corners;
   // Point data (a 0-form) -> cell data (the dual 2-form): ids match one to one.
   vtkPointData* inPD = input->GetPointData();
   vtkCellData* outCD = output->GetCellData();
@@ -471,7 +490,7 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
     vtkAbstractArray* array = outCD->GetAbstractArray(a);
     if (array && array->GetNumberOfTuples() != nv)
     {
-      vtkWarningMacro("point array '" << (array->GetName() ? array->GetName() : "")
+      vtkWarningWithObjectMacro(self, "point array '" << (array->GetName() ? array->GetName() : "")
                                       << "' has " << array->GetNumberOfTuples()
                                       << " tuples for " << nv << " points; not mapped");
       outCD->RemoveArray(a);
@@ -483,10 +502,9 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
         input->GetCellData(), output->GetPointData(), core, copies, cornerOffsets, corners,
         skipped) > 0)
   {
-    vtkWarningMacro("cell arrays " << skipped
+    vtkWarningWithObjectMacro(self, "cell arrays " << skipped
                                    << " have fewer tuples than cells and were not mapped");
   }
-  this->UpdateProgress(0.9);
 
   const std::vector<double>* areas = &core.VertexDualAreas(dualType);
   vtkNew<vtkDoubleArray> dualArea;
@@ -499,6 +517,47 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
   {
     outCD->SetActiveScalars("DualArea");
   }
+}
+}
+
+int vtkDECDualMesh::Execute(vtkDECExecution& execution)
+{
+  const int dualType = this->DualType;
+  vtkPolyData* input = execution.Input;
+  vtkPolyData* output = execution.Output;
+  Core& core = execution.Complex->GetPrivate();
+  const std::vector<double>& centers = core.TriangleDualPoints(dualType);
+  this->UpdateProgress(0.1);
+  if (this->CheckAbort())
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  if (this->OutputDualEdges)
+  {
+    return WriteDualEdges(this, execution, dualType, centers);
+  }
+
+  // One polygon per vertex.
+  const DualCellLayout layout = LayOutDualCells(core);
+  output->SetPoints(MakePoints(core, centers, layout.Copies));
+  this->UpdateProgress(0.2);
+  vtkIdType nonManifold = 0, firstNonManifold = -1;
+  if (!WriteDualPolygons(this, core, layout, output, nonManifold, firstNonManifold))
+  {
+    return 1; // aborted, reported
+  }
+  if (nonManifold > 0)
+  {
+    vtkWarningMacro(<< nonManifold << " vertices (first: " << firstNonManifold
+                    << ") are non-manifold (more than one fan of triangles, or on an edge of "
+                       "more than two triangles); their dual polygon covers one fan only. "
+                       "DECPrepareMesh (SplitNonManifold, on by default) gives each fan its own "
+                       "point");
+  }
+
+  MapDualCellData(this, input, output, core, layout, dualType);
   this->UpdateProgress(1.0);
   return 1;
 }
