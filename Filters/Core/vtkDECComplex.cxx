@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECComplex.h"
 #include "vtkDECComplexPrivate.h"
+#include "vtkDECOptions.h"
 #include "vtkDECIntrinsicTriangulation.h"
 #include "vtkDECParitySets.h"
 
@@ -1370,17 +1371,7 @@ void vtkDECComplex::MarkForm(vtkDataArray* array, int degree, bool dual)
 
 const char* vtkDECComplex::GetDualTypeName(int dualType)
 {
-  switch (dualType)
-  {
-    case Barycentric:
-      return "Barycentric";
-    case Circumcentric:
-      return "Circumcentric";
-    case Incentric:
-      return "Incentric";
-    default:
-      return "Unknown";
-  }
+  return vtkDECOptions::IsDualType(dualType) ? vtkDECOptions::GetGeometryName(dualType) : "Unknown";
 }
 
 void vtkDECComplex::PrintSelf(ostream& os, vtkIndent indent)
