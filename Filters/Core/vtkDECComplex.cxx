@@ -1066,7 +1066,11 @@ struct CacheEntry
   vtkIdType CellOffset = 0;
   std::uint64_t Fingerprint = 0;
   vtkSmartPointer<vtkDECComplex> Complex;
+  // Data sets (at their MTime) whose contents matched the fingerprint: asking
+  // again for the same, unmodified data set needs no new fingerprint.
+  std::vector<std::pair<vtkWeakPointer<vtkPolyData>, vtkMTimeType>> Verified;
 };
+constexpr std::size_t MaximumVerifiedMeshes = 16;
 constexpr std::size_t MaximumCachedComplexes = 4;
 std::mutex CacheMutex;
 std::vector<CacheEntry>& Cache()
@@ -1088,6 +1092,28 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
   const vtkMTimeType pointsTime = points ? points->GetMTime() : 0;
   const vtkMTimeType polysTime = polys ? polys->GetMTime() : 0;
   const vtkIdType offset = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  const vtkMTimeType meshTime = mesh->GetMTime();
+  auto sameObjects = [&](const CacheEntry& entry) {
+    return entry.Points == points && entry.Polys == polys && entry.PointsTime == pointsTime &&
+      entry.PolysTime == polysTime && entry.CellOffset == offset;
+  };
+  {
+    // The same data set, unmodified since its contents were checked: no fingerprint.
+    std::lock_guard<std::mutex> lock(CacheMutex);
+    for (const CacheEntry& entry : Cache())
+    {
+      if (points && polys && sameObjects(entry))
+      {
+        for (const auto& seen : entry.Verified)
+        {
+          if (seen.first == mesh && seen.second == meshTime)
+          {
+            return entry.Complex;
+          }
+        }
+      }
+    }
+  }
   const std::uint64_t fingerprint = MeshFingerprint(mesh);
   std::lock_guard<std::mutex> lock(CacheMutex);
   auto& cache = Cache();
@@ -1101,11 +1127,18 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
       const CacheEntry& entry = cache[i];
       if (entry.Points == points && entry.Polys == polys)
       {
-        if (entry.PointsTime == pointsTime && entry.PolysTime == polysTime &&
-          entry.CellOffset == offset && entry.Fingerprint == fingerprint)
+        if (sameObjects(entry) && entry.Fingerprint == fingerprint)
         {
           CacheEntry hit = entry;
           cache.erase(cache.begin() + i);
+          hit.Verified.erase(std::remove_if(hit.Verified.begin(), hit.Verified.end(),
+                               [](const auto& seen) { return !seen.first; }),
+            hit.Verified.end());
+          if (hit.Verified.size() >= MaximumVerifiedMeshes)
+          {
+            hit.Verified.erase(hit.Verified.begin());
+          }
+          hit.Verified.emplace_back(mesh, meshTime);
           cache.push_back(hit); // most recently used last
           return hit.Complex;
         }
@@ -1126,7 +1159,8 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
     {
       cache.erase(cache.begin());
     }
-    cache.push_back({ points, polys, pointsTime, polysTime, offset, fingerprint, complex });
+    cache.push_back({ points, polys, pointsTime, polysTime, offset, fingerprint, complex,
+      { { vtkWeakPointer<vtkPolyData>(mesh), meshTime } } });
   }
   return complex;
 }

@@ -15,8 +15,9 @@
  * (coordinates, offsets and connectivity) are unchanged, so coordinates or
  * cells edited in place (vtkPoints::SetPoint, writes into the arrays through
  * numpy) are seen as soon as the pipeline re-executes (the data set's
- * Modified()); the fingerprint costs one pass over the arrays per request
- * (8 ms at 327k triangles, 3 % of a build).
+ * Modified()); the fingerprint costs one pass over the arrays (8 ms at 327k
+ * triangles, 3 % of a build), and only when a data set asks that was not
+ * checked at its current modification time.
  *
  * Building is O(V + E + F) in memory and O(F log F) in time (one sort of the
  * 3F half-edges); there is no per-element search.

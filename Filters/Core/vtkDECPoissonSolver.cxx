@@ -11,12 +11,21 @@
 bool vtkDECPoissonSolver::SetSystem(
   vtkDECComplex* complex, const vtkDECLaplaceOptions& options, std::string& error)
 {
+  auto& core = complex->GetPrivate();
+  const bool same = this->HasSystem && this->SystemComplex == complex &&
+    this->SystemTime == complex->GetMTime() && this->Options == options;
   this->Complex = complex;
   this->Options = options;
-  auto& core = complex->GetPrivate();
-  if (!this->System.Build(core, options, error))
+  if (!same)
   {
-    return false;
+    this->HasSystem = false;
+    if (!this->System.Build(core, options, error))
+    {
+      return false;
+    }
+    this->SystemComplex = complex;
+    this->SystemTime = complex->GetMTime();
+    this->HasSystem = true;
   }
   const Eigen::VectorXd& mass = this->System.Mass;
   for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)

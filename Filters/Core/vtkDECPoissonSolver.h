@@ -19,6 +19,7 @@
 #include "DECCoreModule.h" // For export macro
 
 #include "vtkDECLaplaceSystem.h"
+#include "vtkWeakPointer.h" // For SystemComplex
 
 #include <memory>
 #include <string>
@@ -60,6 +61,10 @@ private:
   vtkDECComplex* Complex = nullptr;
   vtkDECLaplaceOptions Options;
   vtkDECLaplaceSystem System;
+  // K and M are kept while the complex (same object, unchanged) and the options are.
+  vtkWeakPointer<vtkDECComplex> SystemComplex;
+  vtkMTimeType SystemTime = 0;
+  bool HasSystem = false;
   std::shared_ptr<const vtkDECLinearSolver> Factor;
 };
 
