@@ -984,6 +984,20 @@ public:
   void AddBytes(const unsigned char* bytes, std::size_t size)
   {
     std::size_t i = 0;
+    if (this->Next == 0)
+    {
+      // Four words per step, one per lane: the lanes' rounds run in parallel.
+      for (; i + 32 <= size; i += 32)
+      {
+        std::uint64_t words[4];
+        std::memcpy(words, bytes + i, 32);
+        for (int k = 0; k < 4; ++k)
+        {
+          this->Lanes[k] = Rotate(this->Lanes[k] + words[k] * Prime2, 31) * Prime1;
+        }
+        this->Count += 4;
+      }
+    }
     for (; i + 8 <= size; i += 8)
     {
       std::uint64_t word;
