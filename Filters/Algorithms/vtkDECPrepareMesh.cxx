@@ -1369,6 +1369,96 @@ vtkIdType WriteOutput(vtkPolyData* input, vtkPolyData* output, const Faces& face
   outFD->AddArray(outputPointIds);
   return numOutPolys;
 }
+/// Which of steps 3 to 7 run.
+struct RepairSteps
+{
+  bool RemoveDegenerate, RemoveDuplicates, SplitNonManifold, Orient, RemoveUnused;
+};
+
+/**
+ * Steps 3 to 6 on the faces (degenerate and duplicate triangles, non-manifold
+ * splits, orientation) and step 7: newId, the output id of every input point
+ * and split copy (-1 where merged away or unused); copySource, the point each
+ * copy (ids numInPoints and up) copies. False when aborted (reported).
+ */
+bool RepairFaces(vtkAlgorithm* self, const RepairSteps& steps, const InputPoints& points,
+  const std::vector<vtkIdType>& rep, Faces& faces, std::vector<vtkIdType>& copySource,
+  std::vector<vtkIdType>& newId, vtkIdType& numOutPoints, PreparationCounts& counts)
+{
+  const vtkIdType numInPoints = points.Size();
+  auto aborted = [self](double progress) {
+    self->UpdateProgress(progress);
+    if (self->CheckAbort())
+    {
+      vtkDECFilterUtilities::ReportAbort(self);
+      return true;
+    }
+    return false;
+  };
+  // Steps 3 to 6: degenerate and duplicate triangles, non-manifold splits, orientation.
+  if (steps.RemoveDegenerate)
+  {
+    counts.Degenerate = RemoveDegenerate(faces, points.P);
+  }
+  if (aborted(0.5))
+  {
+    return false;
+  }
+  if (steps.RemoveDuplicates)
+  {
+    counts.Duplicates = RemoveDuplicates(faces, numInPoints);
+  }
+  if (aborted(0.6))
+  {
+    return false;
+  }
+  // Points numInPoints and up are the copies made by step 5; copySource holds
+  // the point each one copies.
+  if (steps.SplitNonManifold)
+  {
+    SplitIntoFans(faces, numInPoints, copySource, counts.SplitEdges, counts.SplitVertices);
+    counts.AddedPoints = static_cast<vtkIdType>(copySource.size());
+  }
+  const vtkIdType numWorkPoints = numInPoints + counts.AddedPoints;
+  if (aborted(0.65))
+  {
+    return false;
+  }
+  if (steps.Orient)
+  {
+    Orient(faces, numWorkPoints, counts.Flipped, counts.NonOrientable);
+  }
+  if (aborted(0.75))
+  {
+    return false;
+  }
+
+  // Step 7: unused points; the point maps.
+  std::vector<unsigned char> used(numWorkPoints, 0);
+  for (vtkIdType id : faces.Ids)
+  {
+    used[id] = 1;
+  }
+  newId.assign(numWorkPoints, -1);
+  numOutPoints = 0;
+  for (vtkIdType i = 0; i < numWorkPoints; ++i)
+  {
+    if (i < numInPoints && rep[i] != i)
+    {
+      continue;
+    }
+    if (steps.RemoveUnused && !used[i])
+    {
+      ++counts.Unused;
+      counts.NonFinite += i < numInPoints && !points.Finite[i] ? 1 : 0;
+      continue;
+    }
+    newId[i] = numOutPoints++;
+  }
+
+  return true;
+}
+
 } // namespace
 
 int vtkDECPrepareMesh::RequestData(
@@ -1451,68 +1541,15 @@ int vtkDECPrepareMesh::RequestData(
     return 1;
   }
 
-  // Steps 3 to 6: degenerate and duplicate triangles, non-manifold splits, orientation.
-  if (this->RemoveDegenerateTriangles)
-  {
-    counts.Degenerate = RemoveDegenerate(faces, points.P);
-  }
-  if (aborted(0.5))
-  {
-    return 1;
-  }
-  if (this->RemoveDuplicateTriangles)
-  {
-    counts.Duplicates = RemoveDuplicates(faces, numInPoints);
-  }
-  if (aborted(0.6))
-  {
-    return 1;
-  }
-  // Points numInPoints and up are the copies made by step 5; copySource holds
-  // the point each one copies.
-  std::vector<vtkIdType> copySource;
-  if (this->SplitNonManifold)
-  {
-    SplitIntoFans(faces, numInPoints, copySource, counts.SplitEdges, counts.SplitVertices);
-    counts.AddedPoints = static_cast<vtkIdType>(copySource.size());
-  }
-  const vtkIdType numWorkPoints = numInPoints + counts.AddedPoints;
-  if (aborted(0.65))
-  {
-    return 1;
-  }
-  if (this->OrientConsistently)
-  {
-    Orient(faces, numWorkPoints, counts.Flipped, counts.NonOrientable);
-  }
-  if (aborted(0.75))
-  {
-    return 1;
-  }
-
-  // Step 7: unused points; the point maps.
-  std::vector<unsigned char> used(numWorkPoints, 0);
-  for (vtkIdType id : faces.Ids)
-  {
-    used[id] = 1;
-  }
-  std::vector<vtkIdType> newId(numWorkPoints, -1);
+  // Steps 3 to 7: repairs on the faces, then the point maps.
+  std::vector<vtkIdType> copySource, newId;
   vtkIdType numOutPoints = 0;
-  for (vtkIdType i = 0; i < numWorkPoints; ++i)
+  const RepairSteps steps{ this->RemoveDegenerateTriangles, this->RemoveDuplicateTriangles,
+    this->SplitNonManifold, this->OrientConsistently, this->RemoveUnusedPoints };
+  if (!RepairFaces(this, steps, points, rep, faces, copySource, newId, numOutPoints, counts))
   {
-    if (i < numInPoints && rep[i] != i)
-    {
-      continue;
-    }
-    if (this->RemoveUnusedPoints && !used[i])
-    {
-      ++counts.Unused;
-      counts.NonFinite += i < numInPoints && !points.Finite[i] ? 1 : 0;
-      continue;
-    }
-    newId[i] = numOutPoints++;
+    return 1; // aborted, reported
   }
-
   const vtkIdType numOutPolys =
     WriteOutput(input, output, faces, rep, newId, copySource, numOutPoints, counts);
   counts.Write(output->GetFieldData());

@@ -1,4 +1,7 @@
-"""The shared complex cache never serves stale geometry (issue 7, item 4).
+"""vtkDECComplex: the shared complex cache never serves stale geometry.
+
+(The identities of its operators are in test_complex_identities.py, its
+solvers in Testing/Cxx.)
 
 Every modification a VTK user can announce (the data set's Modified(), the
 points', their data array's, the cells') must invalidate the cached complex,
