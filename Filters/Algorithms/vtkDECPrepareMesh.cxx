@@ -746,28 +746,8 @@ void Orient(Faces& faces, vtkIdType numPoints, vtkIdType& flipped, vtkIdType& no
   auto isOrientable = [&faces](vtkIdType f) {
     return !faces.IsStrip[f] && faces.Count(f) >= 3;
   };
-  std::vector<vtkIdType> bucket(numPoints + 1, 0);
-  for (vtkIdType f = 0; f < nf; ++f)
-  {
-    if (!isOrientable(f))
-    {
-      continue;
-    }
-    const vtkIdType n = faces.Count(f);
-    const vtkIdType* ids = faces.Ids.data() + faces.Offsets[f];
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      const vtkIdType u = ids[k], v = ids[(k + 1) % n];
-      if (u != v)
-      {
-        ++bucket[std::min(u, v) + 1];
-      }
-    }
-  }
-  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
-  std::vector<HalfEdge> halfEdges(bucket[numPoints]);
-  {
-    std::vector<vtkIdType> fill(bucket.begin(), bucket.end() - 1);
+  // Every side (u, v), u != v, of every orientable face, in face order.
+  auto forEachSide = [&](auto&& visit) {
     for (vtkIdType f = 0; f < nf; ++f)
     {
       if (!isOrientable(f))
@@ -781,10 +761,21 @@ void Orient(Faces& faces, vtkIdType numPoints, vtkIdType& flipped, vtkIdType& no
         const vtkIdType u = ids[k], v = ids[(k + 1) % n];
         if (u != v)
         {
-          halfEdges[fill[std::min(u, v)]++] = { std::max(u, v), f, u < v };
+          visit(u, v, f);
         }
       }
     }
+  };
+  // Counting sort of the sides by their smaller end.
+  std::vector<vtkIdType> bucket(numPoints + 1, 0);
+  forEachSide([&](vtkIdType u, vtkIdType v, vtkIdType) { ++bucket[std::min(u, v) + 1]; });
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+  std::vector<HalfEdge> halfEdges(bucket[numPoints]);
+  {
+    std::vector<vtkIdType> fill(bucket.begin(), bucket.end() - 1);
+    forEachSide([&](vtkIdType u, vtkIdType v, vtkIdType f) {
+      halfEdges[fill[std::min(u, v)]++] = { std::max(u, v), f, u < v };
+    });
   }
   // Face adjacency through manifold edges (exactly two faces), in compressed
   // rows; Same is true when both faces traverse the edge the same way.
