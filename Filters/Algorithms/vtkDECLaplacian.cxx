@@ -60,23 +60,9 @@ int vtkDECLaplacian::Execute(vtkDECExecution& execution)
 
   if (!this->Weak)
   {
-    const Eigen::VectorXd& mass = system.Mass;
-    vtkIdType nonPositive = 0, firstNonPositive = -1;
-    for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)
-    {
-      if (mass[v] > 0.0)
-      {
-        result.row(v) /= mass[v];
-      }
-      else
-      {
-        if (core.VertexIsReferenced[v] && nonPositive++ == 0)
-        {
-          firstNonPositive = v;
-        }
-        result.row(v).setZero();
-      }
-    }
+    vtkIdType firstNonPositive = -1;
+    const vtkIdType nonPositive =
+      vtkDECLaplaceSystem::DivideByMass(core, system.Mass, result, firstNonPositive);
     if (nonPositive > 0)
     {
       vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive

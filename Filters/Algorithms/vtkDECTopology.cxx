@@ -52,19 +52,6 @@ using Core = vtkDECComplexPrivate;
  */
 constexpr double ZeroCotangent = 1e-12;
 
-/// Slot k of edge e in triangle t (TriangleEdges[t][k] == e).
-inline int EdgeSlot(const Core& core, vtkIdType t, vtkIdType e)
-{
-  const auto& te = core.TriangleEdges[t];
-  return te[0] == e ? 0 : (te[1] == e ? 1 : 2);
-}
-
-/// Sign of edge e in triangle t: +1 where the triangle runs it i -> j.
-inline int EdgeSign(const Core& core, vtkIdType t, vtkIdType e)
-{
-  return core.TriangleEdgeSigns[t][EdgeSlot(core, t, e)];
-}
-
 template <typename ArrayT>
 ArrayT* NewArray(const char* name, vtkIdType tuples, int components = 1)
 {
@@ -216,7 +203,7 @@ void AddEdgeArrays(Core& core, vtkPolyData* output, TopologyFacts& facts)
       for (vtkIdType h = h0; h < h0 + degree; ++h)
       {
         const vtkIdType t = core.EdgeTriangles[h];
-        const int k = EdgeSlot(core, t, e);
+        const int k = core.EdgeSlot(t, e);
         sum += cots[3 * t + k];
         angleSum += angles[3 * t + k];
         touchesDegenerate = touchesDegenerate || degenerate[t];
@@ -469,7 +456,7 @@ int vtkDECTopology::Execute(vtkDECExecution& execution)
       int forward = 0, backward = 0;
       for (vtkIdType h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)
       {
-        (EdgeSign(core, core.EdgeTriangles[h], e) > 0 ? forward : backward)++;
+        (core.EdgeSign(core.EdgeTriangles[h], e) > 0 ? forward : backward)++;
       }
       facts.Conflicts += (forward > 1 ? 1 : 0) + (backward > 1 ? 1 : 0);
     }

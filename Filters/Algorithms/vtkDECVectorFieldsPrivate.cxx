@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECVectorFieldsPrivate.h"
+#include "vtkDECLaplaceSystem.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDECComplex.h"
@@ -225,27 +226,10 @@ Eigen::VectorXd WeakDivergence(vtkDECComplexPrivate& core, const Eigen::VectorXd
 
 vtkIdType DivideByMass(vtkDECComplexPrivate& core, int mass, Eigen::VectorXd& values, vtkIdType& first)
 {
-  const std::vector<double>& m = mass == vtkDECOptions::Mixed
-    ? core.VertexMixedAreas()
-    : core.VertexDualAreas(mass);
-  vtkIdType bad = 0;
-  first = -1;
-  for (vtkIdType v = 0; v < core.NumberOfVertices; ++v)
-  {
-    if (m[v] > 0.0)
-    {
-      values[v] /= m[v];
-    }
-    else
-    {
-      if (core.VertexIsReferenced[v] && bad++ == 0)
-      {
-        first = v;
-      }
-      values[v] = 0.0;
-    }
-  }
-  return bad;
+  const std::vector<double>& m =
+    mass == vtkDECOptions::Mixed ? core.VertexMixedAreas() : core.VertexDualAreas(mass);
+  const Eigen::Map<const Eigen::VectorXd> masses(m.data(), static_cast<Eigen::Index>(m.size()));
+  return vtkDECLaplaceSystem::DivideByMass(core, masses, values, first);
 }
 
 bool RequireComponents(vtkAlgorithm* self, int have, int components, const char* operation)

@@ -13,19 +13,6 @@ namespace
 {
 using Core = vtkDECComplexPrivate;
 
-/// Slot k of edge e in triangle t (TriangleEdges[t][k] == e).
-inline int EdgeSlot(const Core& core, vtkIdType t, vtkIdType e)
-{
-  const auto& te = core.TriangleEdges[t];
-  return te[0] == e ? 0 : (te[1] == e ? 1 : 2);
-}
-
-/// Sign of edge e in triangle t: +1 where the triangle runs it i -> j.
-inline int EdgeSign(const Core& core, vtkIdType t, vtkIdType e)
-{
-  return core.TriangleEdgeSigns[t][EdgeSlot(core, t, e)];
-}
-
 using SparseRow = std::vector<std::pair<vtkIdType, std::uint64_t>>;
 
 std::uint64_t PowerMod(std::uint64_t base, std::uint64_t exponent, std::uint64_t p)
@@ -184,8 +171,8 @@ vtkIdType CycleDimension(const Core& core, vtkIdType budget)
       if (degree[e] == 2)
       {
         aliveTriangles(e, incident);
-        const int s1 = EdgeSign(core, incident[0], e);
-        const int s2 = EdgeSign(core, incident[1], e);
+        const int s1 = core.EdgeSign(incident[0], e);
+        const int s2 = core.EdgeSign(incident[1], e);
         patches.Union(incident[0], incident[1], s1 == s2 ? 1 : 0);
       }
     }
@@ -231,7 +218,7 @@ vtkIdType CycleDimension(const Core& core, vtkIdType budget)
       std::vector<std::pair<vtkIdType, std::int64_t>> row;
       for (vtkIdType t : incident)
       {
-        row.emplace_back(patchId[t], EdgeSign(core, t, e) * orientation[t]);
+        row.emplace_back(patchId[t], core.EdgeSign(t, e) * orientation[t]);
       }
       std::sort(row.begin(), row.end());
       std::vector<std::pair<vtkIdType, std::int64_t>> combined;

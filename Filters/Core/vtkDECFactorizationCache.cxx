@@ -39,12 +39,6 @@ vtkDECLaplaceSystem::SparseMatrix AssembleCoexact(const vtkDECSystemKey& key)
     ? vtkDECComplex::Circumcentric
     : vtkDECComplex::Barycentric;
   const Eigen::VectorXd inverseStar1 = core.Star1(starType).cwiseInverse();
-  // Sign of edge e in the boundary of triangle t (+1 where it runs i -> j).
-  auto edgeSign = [&core](vtkIdType t, vtkIdType e) -> double {
-    const auto& te = core.TriangleEdges[t];
-    const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
-    return core.TriangleEdgeSigns[t][k];
-  };
   const std::vector<int>& index = key.Unknowns;
   std::vector<vtkDECComplexPrivate::Triplet> triplets;
   triplets.reserve(4 * core.NumberOfEdges());
@@ -55,14 +49,15 @@ vtkDECLaplaceSystem::SparseMatrix AssembleCoexact(const vtkDECSystemKey& key)
     for (vtkIdType a = h0; a < h0 + degree; ++a)
     {
       const vtkIdType ta = core.EdgeTriangles[a];
-      const double sa = edgeSign(ta, e);
+      const double sa = static_cast<double>(core.EdgeSign(ta, e));
       for (vtkIdType b = h0; b < h0 + degree; ++b)
       {
         const vtkIdType tb = core.EdgeTriangles[b];
         const int i = index[ta], j = index[tb];
         if (i >= 0 && j >= 0)
         {
-          triplets.emplace_back(i, j, sa * edgeSign(tb, e) * inverseStar1[e]);
+          triplets.emplace_back(
+            i, j, sa * static_cast<double>(core.EdgeSign(tb, e)) * inverseStar1[e]);
         }
       }
     }

@@ -25,13 +25,6 @@ Eigen::MatrixXd SolveWith(const std::shared_ptr<const vtkDECLinearSolver>& facto
                : Eigen::MatrixXd::Zero(rhs.rows(), rhs.cols());
 }
 
-/// Sign of edge e in the boundary of triangle t (+1 where it runs i -> j).
-double EdgeSign(const vtkDECComplexPrivate& core, vtkIdType t, vtkIdType e)
-{
-  const auto& te = core.TriangleEdges[t];
-  const int k = te[0] == e ? 0 : (te[1] == e ? 1 : 2);
-  return core.TriangleEdgeSigns[t][k];
-}
 
 }
 
@@ -274,8 +267,8 @@ bool vtkDECHodgeSolver::Decompose(vtkDECComplex* complex, int requestedDualType,
     // Crossing edge f from dual node a to the other end adds this to gamma(f):
     // sign(a, f) out of a triangle, minus the sign in the triangle entered from outside.
     auto crossing = [&](vtkIdType a, vtkIdType f) {
-      return a < nf ? EdgeSign(core, a, f)
-                    : -EdgeSign(core, core.EdgeTriangles[core.EdgeTriangleOffsets[f]], f);
+      return a < nf ? core.EdgeSign(a, f)
+                    : -core.EdgeSign(core.EdgeTriangles[core.EdgeTriangleOffsets[f]], f);
     };
     vtkDECParitySets dual(ndual);
     std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> adjacency(ndual);

@@ -52,17 +52,25 @@ bool vtkDECLaplaceSystem::Build(
   return true;
 }
 
-Eigen::MatrixXd vtkDECLaplaceSystem::DivideByMass(const Eigen::MatrixXd& x) const
+vtkIdType vtkDECLaplaceSystem::DivideByMass(const vtkDECComplexPrivate& core,
+  const Eigen::Ref<const Eigen::VectorXd>& mass, Eigen::Ref<Eigen::MatrixXd> x, vtkIdType& first)
 {
-  Eigen::MatrixXd result = Eigen::MatrixXd::Zero(x.rows(), x.cols());
+  vtkIdType nonPositive = 0;
+  first = -1;
   for (Eigen::Index v = 0; v < x.rows(); ++v)
   {
-    if (this->Mass[v] != 0.0)
+    if (mass[v] > 0.0)
     {
-      result.row(v) = x.row(v) / this->Mass[v];
+      x.row(v) /= mass[v];
+      continue;
     }
+    if (core.VertexIsReferenced[v] && nonPositive++ == 0)
+    {
+      first = v;
+    }
+    x.row(v).setZero();
   }
-  return result;
+  return nonPositive;
 }
 
 vtkDECLaplaceSystem::SparseMatrix vtkDECLaplaceSystem::Restrict(const SparseMatrix& k,

@@ -74,8 +74,15 @@ public:
    */
   bool Build(vtkDECComplexPrivate& core, const vtkDECLaplaceOptions& options, std::string& error);
 
-  /// M^-1 x row by row (rows of x: vertices); 0 where the mass is 0 (isolated points).
-  Eigen::MatrixXd DivideByMass(const Eigen::MatrixXd& x) const;
+  /**
+   * x = M^-1 x in place, row by row (rows: vertices) where the mass is positive;
+   * rows with a non-positive mass become 0. Returns how many of those are
+   * vertices of the complex (isolated points have mass 0 and are not counted),
+   * the first in `first` (-1 if none).
+   */
+  static vtkIdType DivideByMass(const vtkDECComplexPrivate& core,
+    const Eigen::Ref<const Eigen::VectorXd>& mass,
+    Eigen::Ref<Eigen::MatrixXd> x, vtkIdType& first);
 
   /**
    * shift * k + diag(mass) restricted to the unknowns: the rows and columns v with
