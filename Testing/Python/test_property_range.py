@@ -1,5 +1,8 @@
 """Out-of-range properties are clamped with a warning, never silently (issue 7, item 8).
 
+The setters are those of vtkDECPropertyRange.h (vtkDECSetClampedPropertyMacro);
+the enum-coded ones (vtkDECSetEnumPropertyMacro) are in test_options.py.
+
 Each clamped property of every DEC filter, set below and above its documented
 range and to NaN: the value is clamped to the range (NaN keeps the old value)
 and a warning names the property. The ranges are the ones the headers and the

@@ -1,4 +1,5 @@
-"""Intrinsic Delaunay cotan operator: flips, non-negative weights, planar Delaunay reference.
+"""vtkDECIntrinsicTriangulation (the core's intrinsic Delaunay cotan operator):
+flips, non-negative weights, planar Delaunay reference.
 
 On a flat mesh of a convex region the intrinsic Delaunay triangulation is the
 planar Delaunay triangulation of its points, so the flipped stiffness must be
@@ -6,8 +7,8 @@ the cotan stiffness of scipy's Delaunay triangulation, computed here from the
 coordinates. The stiffness is read through the weak Laplacian of the V unit
 vectors (one V-component point array: column j is -K e_j).
 
-The flips are done by the private vtkDECIntrinsicDelaunay, reached here
-through the filters' IntrinsicDelaunay option.
+The flips are done by the private vtkDECIntrinsicTriangulation (DEC::Core),
+reached here through the filters' IntrinsicDelaunay option.
 """
 import numpy as np
 import pytest
