@@ -40,15 +40,7 @@ int vtkDECSharp::Execute(vtkDECExecution& execution)
     return 1;
   }
   this->UpdateProgress(0.6);
-  if (this->Location != VERTICES)
-  {
-    vf::StoreVectors(output, complex, utils::Element::Triangle, cells, this->OutputArrayName);
-  }
-  if (this->Location != TRIANGLES)
-  {
-    vf::StoreVectors(output, complex, utils::Element::Vertex, vf::TrianglesToVertices(core, cells),
-      this->OutputArrayName);
-  }
+  vf::StoreVectorsAt(output, complex, core, cells, this->Location, this->OutputArrayName);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

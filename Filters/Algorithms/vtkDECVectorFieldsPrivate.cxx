@@ -308,4 +308,18 @@ bool FlatOfSelected(vtkAlgorithm* self, vtkDECComplexPrivate& core,
   }
   return true;
 }
+
+void StoreVectorsAt(vtkPolyData* output, vtkDECComplex* complex, vtkDECComplexPrivate& core,
+  const Field& cells, int location, const std::string& name)
+{
+  if (location != vtkDECOptions::Vertices)
+  {
+    StoreVectors(output, complex, vtkDECFilterUtilities::Element::Triangle, cells, name);
+  }
+  if (location != vtkDECOptions::Triangles)
+  {
+    StoreVectors(output, complex, vtkDECFilterUtilities::Element::Vertex,
+      TrianglesToVertices(core, cells), name);
+  }
+}
 }

@@ -105,6 +105,12 @@ vtkIdType DivideByMass(vtkDECComplexPrivate& core, int mass, Eigen::VectorXd& va
 void StoreVectors(vtkPolyData* output, vtkDECComplex* complex, vtkDECFilterUtilities::Element where,
   const Field& values, const std::string& name);
 
+/// Store per-triangle vectors at `location` (vtkDECOptions::Triangles, Vertices
+/// or Both): on the triangles as they are, on the vertices area-averaged
+/// (TrianglesToVertices).
+void StoreVectorsAt(vtkPolyData* output, vtkDECComplex* complex, vtkDECComplexPrivate& core,
+  const Field& cells, int location, const std::string& name);
+
 /// Error (through `self`) when the array carries form keys other than
 /// (degree, primal/dual); arrays without keys pass.
 bool RequireFormKind(vtkAlgorithm* self, vtkDataArray* array, int degree, bool dual, const char* operation);
