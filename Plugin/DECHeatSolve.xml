@@ -14,7 +14,7 @@
         dt = Time / Number Of Steps of the chosen scheme. One sparse Cholesky
         factorization (CHOLMOD when available, Eigen otherwise; the field
         array "DECSolver" names it) serves every step, and is kept between
-        updates while the mesh, Mass, Scheme, Boundary Condition and c dt are
+        updates while the mesh, Mass, Formulation, Scheme, Boundary Condition and c dt are
         unchanged. With Neumann boundaries (and on closed surfaces) the
         mass-weighted sum of u is conserved; with Dirichlet boundaries the
         boundary vertices keep their initial values. The result u(Time) is a
@@ -132,6 +132,21 @@
           Laplacian: Barycentric, Circumcentric (signed Voronoi areas) or Mixed
           (default; Voronoi areas clamped on obtuse triangles, always
           positive).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Formulation"
+                         command="SetFormulation"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Cotan" />
+          <Entry value="0" text="Barycentric DEC" />
+        </EnumerationDomain>
+        <Documentation>
+          Which Hodge star *1 builds the stiffness d0^T *1 d0, as in DEC
+          Laplacian. Cotan (default): the circumcentric star, weights
+          (cot a + cot b) / 2. Barycentric DEC: *1 from barycentric dual edge
+          lengths. Part of the factorization's key.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="IntrinsicDelaunay"

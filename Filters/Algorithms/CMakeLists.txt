@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
   vtkDECAlgorithm
+  vtkDECLaplaceAlgorithm
+  vtkDECDualAlgorithm
   vtkDECDualMesh
   vtkDECExteriorDerivative
   vtkDECHodgeStar

@@ -16,8 +16,6 @@
 
 vtkStandardNewMacro(vtkDECAngleDefect);
 
-vtkDECSetEnumPropertyMacro(vtkDECAngleDefect, DualType, vtkDECComplex::Barycentric, vtkDECComplex::Circumcentric,
-  vtkDECComplex::Incentric);
 
 namespace utils = vtkDECFilterUtilities;
 
@@ -96,5 +94,4 @@ int vtkDECAngleDefect::Execute(vtkDECExecution& execution)
 void vtkDECAngleDefect::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DualType: " << vtkDECComplex::GetDualTypeName(this->DualType) << "\n";
 }

@@ -38,27 +38,20 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECDualAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECAngleDefect : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECAngleDefect : public vtkDECDualAlgorithm
 {
 public:
   static vtkDECAngleDefect* New();
-  vtkTypeMacro(vtkDECAngleDefect, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECAngleDefect, vtkDECDualAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  ///@{
-  /// Dual cells whose area divides the defect in GaussianCurvature. Default Barycentric.
-  virtual void SetDualType(int value); // Barycentric, Circumcentric or Incentric; else a warning, unchanged
-  vtkGetMacro(DualType, int);
-  void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
-  void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }
-  void SetDualTypeToIncentric() { this->SetDualType(vtkDECComplex::Incentric); }
-  ///@}
-
 protected:
-  vtkDECAngleDefect() = default;
+  vtkDECAngleDefect()
+    : vtkDECDualAlgorithm(BARYCENTRIC)
+  {
+  }
   ~vtkDECAngleDefect() override = default;
 
   int Execute(vtkDECExecution& execution) override;
@@ -66,7 +59,6 @@ protected:
   bool NeedsMetric() override { return false; }
   bool ReadsInputForm() override { return false; }
 
-  int DualType = vtkDECComplex::Barycentric;
 
 private:
   vtkDECAngleDefect(const vtkDECAngleDefect&) = delete;

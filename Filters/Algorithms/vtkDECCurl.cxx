@@ -14,8 +14,6 @@
 vtkStandardNewMacro(vtkDECCurl);
 
 vtkDECSetClampedPropertyMacro(vtkDECCurl, Location, int, TRIANGLES, VERTICES);
-vtkDECSetEnumPropertyMacro(vtkDECCurl, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
-vtkDECSetEnumPropertyMacro(vtkDECCurl, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace utils = vtkDECFilterUtilities;
 namespace vf = vtkDECVectorFields;
@@ -55,13 +53,7 @@ int vtkDECCurl::Execute(vtkDECExecution& execution)
     if (!this->Weak)
     {
       vtkIdType first = -1;
-      const vtkIdType bad = vf::DivideByMass(core, this->Mass, result, first);
-      if (bad > 0)
-      {
-        vtkWarningMacro(<< bad << " vertices (first: " << first
-                        << ") " << utils::NonPositiveMassAdvice(this->Mass)
-                      << "; their curl is set to 0");
-      }
+      this->WarnNonPositiveMass(vf::DivideByMass(core, this->Mass, result, first), first, "curl");
     }
     utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,
       this->Weak ? 2 : 0, this->Weak);
@@ -94,8 +86,6 @@ void vtkDECCurl::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Location: " << this->Location << "\n";
-  os << indent << "Mass: " << this->Mass << "\n";
-  os << indent << "Formulation: " << this->Formulation << "\n";
   os << indent << "Weak: " << this->Weak << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
 }

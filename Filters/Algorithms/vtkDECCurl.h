@@ -44,33 +44,19 @@
 #define vtkDECCurl_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECLaplaceAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECCurl : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECCurl : public vtkDECLaplaceAlgorithm
 {
 public:
   static vtkDECCurl* New();
-  vtkTypeMacro(vtkDECCurl, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECCurl, vtkDECLaplaceAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum LocationTypes
   {
     TRIANGLES = vtkDECOptions::Triangles,
     VERTICES = vtkDECOptions::Vertices
-  };
-  /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
-  enum MassTypes
-  {
-    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
-    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
-    MASS_MIXED = vtkDECOptions::Mixed
-  };
-  /// Formulation codes: the dual of *1, aliases of vtkDECOptions (cotan = circumcentric *1).
-  enum FormulationTypes
-  {
-    BARYCENTRIC_DEC = vtkDECOptions::Barycentric,
-    COTAN = vtkDECOptions::Circumcentric
   };
 
   ///@{
@@ -79,23 +65,6 @@ public:
   vtkGetMacro(Location, int);
   void SetLocationToTriangles() { this->SetLocation(TRIANGLES); }
   void SetLocationToVertices() { this->SetLocation(VERTICES); }
-  ///@}
-
-  ///@{
-  /// Lumped mass of the pointwise vertex curl. Default MASS_MIXED.
-  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
-  vtkGetMacro(Mass, int);
-  void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
-  void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
-  void SetMassToMixed() { this->SetMass(MASS_MIXED); }
-  ///@}
-
-  ///@{
-  /// Which *1 for the vertex curl: COTAN (circumcentric, default) or BARYCENTRIC_DEC.
-  virtual void SetFormulation(int value); // COTAN or BARYCENTRIC_DEC; else a warning, unchanged
-  vtkGetMacro(Formulation, int);
-  void SetFormulationToCotan() { this->SetFormulation(COTAN); }
-  void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }
   ///@}
 
   ///@{
@@ -118,8 +87,6 @@ protected:
   int Execute(vtkDECExecution& execution) override;
 
   int Location = VERTICES;
-  int Mass = MASS_MIXED;
-  int Formulation = COTAN;
   bool Weak = false;
   std::string OutputArrayName = "Curl";
 

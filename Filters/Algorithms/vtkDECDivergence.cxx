@@ -13,8 +13,6 @@
 
 vtkStandardNewMacro(vtkDECDivergence);
 
-vtkDECSetEnumPropertyMacro(vtkDECDivergence, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
-vtkDECSetEnumPropertyMacro(vtkDECDivergence, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace utils = vtkDECFilterUtilities;
 namespace vf = vtkDECVectorFields;
@@ -50,13 +48,8 @@ int vtkDECDivergence::Execute(vtkDECExecution& execution)
   if (!this->Weak)
   {
     vtkIdType first = -1;
-    const vtkIdType bad = vf::DivideByMass(core, this->Mass, result, first);
-    if (bad > 0)
-    {
-      vtkWarningMacro(<< bad << " vertices (first: " << first
-                      << ") " << utils::NonPositiveMassAdvice(this->Mass)
-                      << "; their divergence is set to 0");
-    }
+    this->WarnNonPositiveMass(
+      vf::DivideByMass(core, this->Mass, result, first), first, "divergence");
   }
   utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,
     this->Weak ? 2 : 0, this->Weak);
@@ -68,8 +61,6 @@ int vtkDECDivergence::Execute(vtkDECExecution& execution)
 void vtkDECDivergence::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mass: " << this->Mass << "\n";
-  os << indent << "Formulation: " << this->Formulation << "\n";
   os << indent << "Weak: " << this->Weak << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
 }

@@ -28,8 +28,6 @@
 
 vtkStandardNewMacro(vtkDECDualMesh);
 
-vtkDECSetEnumPropertyMacro(vtkDECDualMesh, DualType, vtkDECComplex::Barycentric, vtkDECComplex::Circumcentric,
-  vtkDECComplex::Incentric);
 
 namespace
 {
@@ -566,7 +564,5 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
 void vtkDECDualMesh::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DualType: " << vtkDECComplex::GetDualTypeName(this->DualType) << " ("
-     << this->DualType << ")\n";
   os << indent << "OutputDualEdges: " << (this->OutputDualEdges ? "On" : "Off") << "\n";
 }

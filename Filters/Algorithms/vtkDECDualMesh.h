@@ -71,6 +71,9 @@
  *
  * The work is linear in the mesh size (no search), parallel with vtkSMPTools.
  *
+ * DualType (vtkDECDualAlgorithm): dual vertices at barycenters, circumcenters
+ * or incenters. Default CIRCUMCENTRIC.
+ *
  * @sa vtkDECComplex vtkDECHodgeStar
  */
 
@@ -79,24 +82,14 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECDualAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECDualMesh : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECDualMesh : public vtkDECDualAlgorithm
 {
 public:
   static vtkDECDualMesh* New();
-  vtkTypeMacro(vtkDECDualMesh, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECDualMesh, vtkDECDualAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// Dual vertices at barycenters, circumcenters or incenters. Default Circumcentric.
-  virtual void SetDualType(int value); // Barycentric, Circumcentric or Incentric; else a warning, unchanged
-  vtkGetMacro(DualType, int);
-  void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
-  void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }
-  void SetDualTypeToIncentric() { this->SetDualType(vtkDECComplex::Incentric); }
-  ///@}
 
   ///@{
   /// Output the dual edges (one polyline per primal edge) instead of the dual cells. Default off.
@@ -111,11 +104,10 @@ protected:
 
   int Execute(vtkDECExecution& execution) override;
   // Circumcenters need a metric; barycenters and incenters exist on any triangle.
-  bool NeedsMetric() override { return this->DualType == vtkDECComplex::Circumcentric; }
+  bool NeedsMetric() override { return this->DualType == CIRCUMCENTRIC; }
   bool ReadsInputForm() override { return false; }
   bool CopiesInput() override { return false; }
 
-  int DualType = vtkDECComplex::Circumcentric;
   bool OutputDualEdges = false;
 
 private:

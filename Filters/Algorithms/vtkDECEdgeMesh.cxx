@@ -26,8 +26,6 @@
 
 vtkStandardNewMacro(vtkDECEdgeMesh);
 
-vtkDECSetEnumPropertyMacro(vtkDECEdgeMesh, DualType, vtkDECComplex::Barycentric, vtkDECComplex::Circumcentric,
-  vtkDECComplex::Incentric);
 
 namespace
 {
@@ -266,6 +264,4 @@ void vtkDECEdgeMesh::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "IncludeDualEdges: " << (this->IncludeDualEdges ? "On" : "Off") << "\n";
-  os << indent << "DualType: " << vtkDECComplex::GetDualTypeName(this->DualType) << " ("
-     << this->DualType << ")\n";
 }

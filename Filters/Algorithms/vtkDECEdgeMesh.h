@@ -40,6 +40,9 @@
  * triangles are an error only with IncludeDualEdges and the circumcentric
  * dual (no circumcenter).
  *
+ * DualType (vtkDECDualAlgorithm): where the dual edges' vertices are
+ * (barycenters, circumcenters or incenters). Default CIRCUMCENTRIC.
+ *
  * @sa vtkDECTopology vtkDECDualMesh vtkDECComplex
  */
 
@@ -48,14 +51,13 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECDualAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECEdgeMesh : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECEdgeMesh : public vtkDECDualAlgorithm
 {
 public:
   static vtkDECEdgeMesh* New();
-  vtkTypeMacro(vtkDECEdgeMesh, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECEdgeMesh, vtkDECDualAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -63,15 +65,6 @@ public:
   vtkSetMacro(IncludeDualEdges, bool);
   vtkGetMacro(IncludeDualEdges, bool);
   vtkBooleanMacro(IncludeDualEdges, bool);
-  ///@}
-
-  ///@{
-  /// Dual vertices of the dual edges: barycenters, circumcenters or incenters. Default Circumcentric.
-  virtual void SetDualType(int value); // Barycentric, Circumcentric or Incentric; else a warning, unchanged
-  vtkGetMacro(DualType, int);
-  void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
-  void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }
-  void SetDualTypeToIncentric() { this->SetDualType(vtkDECComplex::Incentric); }
   ///@}
 
 protected:
@@ -82,13 +75,12 @@ protected:
   // Only circumcenters need a metric; the primal edges are pure topology.
   bool NeedsMetric() override
   {
-    return this->IncludeDualEdges && this->DualType == vtkDECComplex::Circumcentric;
+    return this->IncludeDualEdges && this->DualType == CIRCUMCENTRIC;
   }
   bool ReadsInputForm() override { return false; }
   bool CopiesInput() override { return false; }
 
   bool IncludeDualEdges = false;
-  int DualType = vtkDECComplex::Circumcentric;
 
 private:
   vtkDECEdgeMesh(const vtkDECEdgeMesh&) = delete;

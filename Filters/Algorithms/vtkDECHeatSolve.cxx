@@ -28,7 +28,6 @@ vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, NumberOfSteps, int, 1, VTK_INT_MA
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, DiffusionCoefficient, double, 0.0, VTK_DOUBLE_MAX);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Scheme, int, BACKWARD_EULER, CRANK_NICOLSON);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
-vtkDECSetEnumPropertyMacro(vtkDECHeatSolve, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
@@ -46,7 +45,7 @@ struct vtkDECHeatSolve::vtkInternals
     vtkDataArray* Array = nullptr;
     vtkMTimeType ArrayTime = 0;
     double Dt = 0, Alpha = 0;
-    int Scheme = -1, BoundaryCondition = -1, Mass = -1;
+    int Scheme = -1, BoundaryCondition = -1, Mass = -1, Formulation = -1;
     bool IntrinsicDelaunay = false;
     bool operator==(const StateKey& o) const
     {
@@ -54,6 +53,7 @@ struct vtkDECHeatSolve::vtkInternals
         this->Array == o.Array && this->ArrayTime == o.ArrayTime && this->Dt == o.Dt &&
         this->Alpha == o.Alpha && this->Scheme == o.Scheme &&
         this->BoundaryCondition == o.BoundaryCondition && this->Mass == o.Mass &&
+        this->Formulation == o.Formulation &&
         this->IntrinsicDelaunay == o.IntrinsicDelaunay;
     }
   };
@@ -97,6 +97,7 @@ bool SolverOptions(vtkDECHeatSolve* self, vtkDECHeatSolver::Options& options, st
 {
   vtkDECFilterUtilities::LaplaceOptions laplace;
   laplace.Mass = self->GetMass();
+  laplace.Formulation = self->GetFormulation();
   laplace.IntrinsicDelaunay = self->GetIntrinsicDelaunay();
   options.Scheme = self->GetScheme() == vtkDECHeatSolve::FORWARD_EULER
     ? vtkDECHeatSolver::SchemeType::ForwardEuler
@@ -173,7 +174,7 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
   int firstStep = 0;
   const vtkInternals::StateKey key{ complex, complex->GetMTime(), form.Array,
     form.Array->GetMTime(), dt, this->DiffusionCoefficient, this->Scheme,
-    this->BoundaryCondition, this->Mass, this->IntrinsicDelaunay };
+    this->BoundaryCondition, this->Mass, this->Formulation, this->IntrinsicDelaunay };
   if (animated)
   {
     const double requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -250,7 +251,6 @@ void vtkDECHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DiffusionCoefficient: " << this->DiffusionCoefficient << "\n";
   os << indent << "Scheme: " << this->Scheme << "\n";
   os << indent << "BoundaryCondition: " << this->BoundaryCondition << "\n";
-  os << indent << "Mass: " << this->Mass << "\n";
   os << indent << "IntrinsicDelaunay: " << this->IntrinsicDelaunay << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
   os << indent << "ReportTimeSteps: " << this->ReportTimeSteps << "\n";

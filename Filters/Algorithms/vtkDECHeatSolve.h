@@ -5,9 +5,10 @@
  *
  * Integrates M du/dt = -alpha K u from u(0) = u0 (the selected point array,
  * any number of components) to t = Time in NumberOfSteps equal steps
- * dt = Time / NumberOfSteps. K = d0^T *1 d0 is the cotan stiffness (circumcentric
- * *1) and M the lumped mass chosen by Mass (default Mixed, always positive; see
- * vtkDECLaplacian), so Delta = -M^-1 K has the analyst's sign and u = z on the
+ * dt = Time / NumberOfSteps. K = d0^T *1 d0 is the stiffness built with the *1
+ * chosen by Formulation (default Cotan, the circumcentric *1; BarycentricDEC as
+ * in vtkDECLaplacian) and M the lumped mass chosen by Mass (default Mixed,
+ * always positive; see vtkDECLaplaceAlgorithm), so Delta = -M^-1 K has the analyst's sign and u = z on the
  * unit sphere decays like exp(-2 alpha t) z.
  *
  * Schemes:
@@ -44,7 +45,7 @@
  * SimplicialLDLT otherwise; field data string "DECSolver" says which) per
  * execution, reused for every step. The factor is kept between executions and
  * reused as long as the system matrix is the same: same mesh (complex), Mass,
- * Scheme, BoundaryCondition and alpha * dt. Changing u0, the output name,
+ * Formulation, Scheme, BoundaryCondition and alpha * dt. Changing u0, the output name,
  * or Time together with NumberOfSteps at a fixed step does not refactor. The
  * factor is shared with every other filter solving the same system at the same
  * time (vtkDECFactorizationCache). GetNumberOfFactorizations() counts the
@@ -76,17 +77,16 @@
 #define vtkDECHeatSolve_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECLaplaceAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECHeatSolve : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECHeatSolve : public vtkDECLaplaceAlgorithm
 {
 public:
   static vtkDECHeatSolve* New();
-  vtkTypeMacro(vtkDECHeatSolve, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECHeatSolve, vtkDECLaplaceAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum SchemeTypes
@@ -99,13 +99,6 @@ public:
   {
     NEUMANN = vtkDECOptions::Neumann,
     DIRICHLET = vtkDECOptions::Dirichlet
-  };
-  /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
-  enum MassTypes
-  {
-    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
-    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
-    MASS_MIXED = vtkDECOptions::Mixed
   };
 
   ///@{
@@ -141,15 +134,6 @@ public:
   vtkGetMacro(BoundaryCondition, int);
   void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(NEUMANN); }
   void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(DIRICHLET); }
-  ///@}
-
-  ///@{
-  /// Lumped mass. Default MASS_MIXED (must be positive: signed circumcentric areas may fail).
-  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
-  vtkGetMacro(Mass, int);
-  void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
-  void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
-  void SetMassToMixed() { this->SetMass(MASS_MIXED); }
   ///@}
 
   ///@{
@@ -190,7 +174,6 @@ protected:
   double DiffusionCoefficient = 1.0;
   int Scheme = BACKWARD_EULER;
   int BoundaryCondition = NEUMANN;
-  int Mass = MASS_MIXED;
   bool IntrinsicDelaunay = false;
   std::string OutputArrayName = "Heat";
   bool ReportTimeSteps = false;

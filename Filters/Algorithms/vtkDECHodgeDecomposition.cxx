@@ -24,7 +24,6 @@
 
 vtkStandardNewMacro(vtkDECHodgeDecomposition);
 
-vtkDECSetEnumPropertyMacro(vtkDECHodgeDecomposition, DualType, BARYCENTRIC, CIRCUMCENTRIC, INCENTRIC);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
@@ -172,7 +171,6 @@ int vtkDECHodgeDecomposition::Execute(vtkDECExecution& execution)
 void vtkDECHodgeDecomposition::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DualType: " << this->DualType << "\n";
   os << indent << "ComputeHarmonicBasis: " << this->ComputeHarmonicBasis << "\n";
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
   os << indent << "Solver: " << vtkDECLinearSolver::BackendName() << "\n";

@@ -71,33 +71,16 @@
 #define vtkDECHodgeDecomposition_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECDualAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
 
-class DECFILTERS_EXPORT vtkDECHodgeDecomposition : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECHodgeDecomposition : public vtkDECDualAlgorithm
 {
 public:
   static vtkDECHodgeDecomposition* New();
-  vtkTypeMacro(vtkDECHodgeDecomposition, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECHodgeDecomposition, vtkDECDualAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  enum DualTypes
-  {
-    BARYCENTRIC = vtkDECOptions::Barycentric,
-    CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
-    INCENTRIC = vtkDECOptions::Incentric
-  };
-
-  ///@{
-  /// Dual of the Hodge star *1. Default CIRCUMCENTRIC (falls back to BARYCENTRIC when not positive).
-  virtual void SetDualType(int value); // BARYCENTRIC, CIRCUMCENTRIC or INCENTRIC; else a warning, unchanged
-  vtkGetMacro(DualType, int);
-  void SetDualTypeToBarycentric() { this->SetDualType(BARYCENTRIC); }
-  void SetDualTypeToCircumcentric() { this->SetDualType(CIRCUMCENTRIC); }
-  void SetDualTypeToIncentric() { this->SetDualType(INCENTRIC); }
-  ///@}
 
   ///@{
   /// Output a basis of the harmonic 1-forms ("HarmonicBasis0", ...). Default off.
@@ -115,7 +98,6 @@ protected:
 
   int Execute(vtkDECExecution& execution) override;
 
-  int DualType = CIRCUMCENTRIC;
   bool ComputeHarmonicBasis = false;
   int NumberOfFactorizations = 0;
 

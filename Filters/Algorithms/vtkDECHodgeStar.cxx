@@ -13,8 +13,6 @@
 
 vtkStandardNewMacro(vtkDECHodgeStar);
 
-vtkDECSetEnumPropertyMacro(vtkDECHodgeStar, DualType, vtkDECComplex::Barycentric, vtkDECComplex::Circumcentric,
-  vtkDECComplex::Incentric);
 
 namespace utils = vtkDECFilterUtilities;
 
@@ -98,6 +96,5 @@ void vtkDECHodgeStar::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Inverse: " << this->Inverse << "\n";
-  os << indent << "DualType: " << vtkDECComplex::GetDualTypeName(this->DualType) << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
 }

@@ -23,6 +23,9 @@
  * Inverse) and FORM_IS_DUAL(). When the input carries FORM_IS_DUAL and it
  * contradicts Inverse, a warning says so.
  *
+ * DualType (vtkDECDualAlgorithm): dual vertices at barycenters, circumcenters
+ * or incenters. Default CIRCUMCENTRIC.
+ *
  * @sa vtkDECComplex vtkDECExteriorDerivative vtkDECDualMesh
  */
 
@@ -31,16 +34,15 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECComplex.h"    // For DualTypes
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECDualAlgorithm.h"
 
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECHodgeStar : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECHodgeStar : public vtkDECDualAlgorithm
 {
 public:
   static vtkDECHodgeStar* New();
-  vtkTypeMacro(vtkDECHodgeStar, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECHodgeStar, vtkDECDualAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -48,15 +50,6 @@ public:
   vtkSetMacro(Inverse, bool);
   vtkGetMacro(Inverse, bool);
   vtkBooleanMacro(Inverse, bool);
-  ///@}
-
-  ///@{
-  /// Dual vertices at barycenters, circumcenters or incenters. Default Circumcentric.
-  virtual void SetDualType(int value); // Barycentric, Circumcentric or Incentric; else a warning, unchanged
-  vtkGetMacro(DualType, int);
-  void SetDualTypeToBarycentric() { this->SetDualType(vtkDECComplex::Barycentric); }
-  void SetDualTypeToCircumcentric() { this->SetDualType(vtkDECComplex::Circumcentric); }
-  void SetDualTypeToIncentric() { this->SetDualType(vtkDECComplex::Incentric); }
   ///@}
 
   ///@{
@@ -72,7 +65,6 @@ protected:
   int Execute(vtkDECExecution& execution) override;
 
   bool Inverse = false;
-  int DualType = vtkDECComplex::Circumcentric;
   std::string OutputArrayName = "HodgeStar";
 
 private:

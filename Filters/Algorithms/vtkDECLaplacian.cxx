@@ -15,8 +15,6 @@
 
 vtkStandardNewMacro(vtkDECLaplacian);
 
-vtkDECSetEnumPropertyMacro(vtkDECLaplacian, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
-vtkDECSetEnumPropertyMacro(vtkDECLaplacian, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace utils = vtkDECFilterUtilities;
 
@@ -60,15 +58,9 @@ int vtkDECLaplacian::Execute(vtkDECExecution& execution)
 
   if (!this->Weak)
   {
-    vtkIdType firstNonPositive = -1;
-    const vtkIdType nonPositive =
-      vtkDECLaplaceSystem::DivideByMass(core, system.Mass, result, firstNonPositive);
-    if (nonPositive > 0)
-    {
-      vtkWarningMacro(<< nonPositive << " vertices (first: " << firstNonPositive
-                      << ") " << utils::NonPositiveMassAdvice(this->Mass)
-                      << "; their Laplacian is set to 0");
-    }
+    vtkIdType first = -1;
+    this->WarnNonPositiveMass(
+      vtkDECLaplaceSystem::DivideByMass(core, system.Mass, result, first), first, "Laplacian");
   }
   utils::StoreForm(output, complex, utils::Element::Vertex, result, this->OutputArrayName,
     this->Weak ? 2 : 0, this->Weak);
@@ -81,8 +73,6 @@ int vtkDECLaplacian::Execute(vtkDECExecution& execution)
 void vtkDECLaplacian::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mass: " << this->Mass << "\n";
-  os << indent << "Formulation: " << this->Formulation << "\n";
   os << indent << "Weak: " << this->Weak << "\n";
   os << indent << "IntrinsicDelaunay: " << this->IntrinsicDelaunay << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";

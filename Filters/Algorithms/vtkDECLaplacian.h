@@ -50,46 +50,15 @@
 #define vtkDECLaplacian_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECLaplaceAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECLaplacian : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECLaplacian : public vtkDECLaplaceAlgorithm
 {
 public:
   static vtkDECLaplacian* New();
-  vtkTypeMacro(vtkDECLaplacian, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECLaplacian, vtkDECLaplaceAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
-  enum MassTypes
-  {
-    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
-    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
-    MASS_MIXED = vtkDECOptions::Mixed
-  };
-  /// Formulation codes: the dual of *1, aliases of vtkDECOptions (cotan = circumcentric *1).
-  enum FormulationTypes
-  {
-    BARYCENTRIC_DEC = vtkDECOptions::Barycentric,
-    COTAN = vtkDECOptions::Circumcentric
-  };
-
-  ///@{
-  /// Lumped mass used for the pointwise Laplacian. Default MASS_MIXED.
-  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
-  vtkGetMacro(Mass, int);
-  void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
-  void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
-  void SetMassToMixed() { this->SetMass(MASS_MIXED); }
-  ///@}
-
-  ///@{
-  /// Which *1 builds the stiffness. Default COTAN.
-  virtual void SetFormulation(int value); // COTAN or BARYCENTRIC_DEC; else a warning, unchanged
-  vtkGetMacro(Formulation, int);
-  void SetFormulationToCotan() { this->SetFormulation(COTAN); }
-  void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }
-  ///@}
 
   ///@{
   /// Output the integrated (weak) Laplacian, without dividing by the mass. Default off.
@@ -117,8 +86,6 @@ protected:
 
   int Execute(vtkDECExecution& execution) override;
 
-  int Mass = MASS_MIXED;
-  int Formulation = COTAN;
   bool Weak = false;
   bool IntrinsicDelaunay = false;
   std::string OutputArrayName = "Laplacian";

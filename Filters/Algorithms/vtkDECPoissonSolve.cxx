@@ -26,8 +26,6 @@
 vtkStandardNewMacro(vtkDECPoissonSolve);
 
 vtkDECSetClampedPropertyMacro(vtkDECPoissonSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
-vtkDECSetEnumPropertyMacro(vtkDECPoissonSolve, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
-vtkDECSetEnumPropertyMacro(vtkDECPoissonSolve, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
@@ -291,8 +289,6 @@ void vtkDECPoissonSolve::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BoundaryCondition: " << this->BoundaryCondition << "\n";
-  os << indent << "Mass: " << this->Mass << "\n";
-  os << indent << "Formulation: " << this->Formulation << "\n";
   os << indent << "IntrinsicDelaunay: " << this->IntrinsicDelaunay << "\n";
   os << indent << "DirichletPointIds: "
      << (this->DirichletPointIds ? this->DirichletPointIds->GetNumberOfIds() : 0) << " ids\n";

@@ -79,8 +79,7 @@
 #define vtkDECPoissonSolve_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkDECOptions.h" // For the option codes
-#include "vtkDECAlgorithm.h"
+#include "vtkDECLaplaceAlgorithm.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <memory> // For std::unique_ptr
@@ -88,30 +87,17 @@
 
 class vtkIdList;
 
-class DECFILTERS_EXPORT vtkDECPoissonSolve : public vtkDECAlgorithm
+class DECFILTERS_EXPORT vtkDECPoissonSolve : public vtkDECLaplaceAlgorithm
 {
 public:
   static vtkDECPoissonSolve* New();
-  vtkTypeMacro(vtkDECPoissonSolve, vtkDECAlgorithm);
+  vtkTypeMacro(vtkDECPoissonSolve, vtkDECLaplaceAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum BoundaryConditionTypes
   {
     NEUMANN = vtkDECOptions::Neumann,
     DIRICHLET = vtkDECOptions::Dirichlet
-  };
-  /// Mass codes: aliases of vtkDECOptions (Mixed is 3; 2, Incentric, is not a mass).
-  enum MassTypes
-  {
-    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
-    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
-    MASS_MIXED = vtkDECOptions::Mixed
-  };
-  /// Formulation codes: the dual of *1, aliases of vtkDECOptions (cotan = circumcentric *1).
-  enum FormulationTypes
-  {
-    BARYCENTRIC_DEC = vtkDECOptions::Barycentric,
-    COTAN = vtkDECOptions::Circumcentric
   };
 
   ///@{
@@ -120,23 +106,6 @@ public:
   vtkGetMacro(BoundaryCondition, int);
   void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(NEUMANN); }
   void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(DIRICHLET); }
-  ///@}
-
-  ///@{
-  /// Lumped mass M. Default MASS_MIXED (always positive).
-  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
-  vtkGetMacro(Mass, int);
-  void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
-  void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
-  void SetMassToMixed() { this->SetMass(MASS_MIXED); }
-  ///@}
-
-  ///@{
-  /// Stiffness formulation, as vtkDECLaplacian. Default COTAN.
-  virtual void SetFormulation(int value); // COTAN or BARYCENTRIC_DEC; else a warning, unchanged
-  vtkGetMacro(Formulation, int);
-  void SetFormulationToCotan() { this->SetFormulation(COTAN); }
-  void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }
   ///@}
 
   ///@{
@@ -175,8 +144,6 @@ protected:
   int Execute(vtkDECExecution& execution) override;
 
   int BoundaryCondition = DIRICHLET;
-  int Mass = MASS_MIXED;
-  int Formulation = COTAN;
   bool IntrinsicDelaunay = false;
   vtkSmartPointer<vtkIdList> DirichletPointIds;
   std::string OutputArrayName = "Solution";

@@ -2,6 +2,8 @@
 #include "vtkDECMeshReader.h"
 
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -32,15 +34,82 @@ void vtkDECMeshReader::SetInputString(const std::string& input)
 }
 
 //------------------------------------------------------------------------------
-bool vtkDECMeshReader::IsOtherPiece(vtkInformation* outInfo)
+int vtkDECMeshReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  return outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!output)
+  {
+    vtkErrorMacro("the output must be vtkPolyData");
+    return 0;
+  }
+  output->Initialize();
+  if (outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  {
+    return 1; // the whole mesh goes to piece 0
+  }
+  const std::string source = std::string(this->GetFormatName()) +
+    (this->ReadFromInputString ? std::string(" input string")
+                               : std::string(" file '") + (this->FileName ? this->FileName : "") + "'");
+  ReadStatus status = ReadStatus::Failed;
+  try
+  {
+    std::string error;
+    const std::string* bytes = nullptr;
+    if (!this->LoadBytes(bytes, error))
+    {
+      vtkErrorMacro(<< source << ": " << error);
+    }
+    else
+    {
+      status = this->ReadMesh(*bytes, source, output);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< source << ": out of memory");
+    status = ReadStatus::Failed;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< source << ": " << e.what());
+    status = ReadStatus::Failed;
+  }
+  this->ReleaseBytes();
+  if (status == ReadStatus::Failed)
+  {
+    output->Initialize();
+    return 0;
+  }
+  if (status == ReadStatus::Aborted)
+  {
+    output->Initialize();
+    vtkWarningMacro("reading aborted: the output is empty");
+    return 1;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
 }
 
 //------------------------------------------------------------------------------
-bool vtkDECMeshReader::LoadBytes(std::string& storage, const std::string*& bytes, std::string& error)
+bool vtkDECMeshReader::ParseProgress(double fraction)
 {
+  this->UpdateProgress(0.9 * fraction);
+  return !this->CheckAbort();
+}
+
+//------------------------------------------------------------------------------
+void vtkDECMeshReader::ReleaseBytes()
+{
+  this->FileBytes = std::string();
+}
+
+//------------------------------------------------------------------------------
+bool vtkDECMeshReader::LoadBytes(const std::string*& bytes, std::string& error)
+{
+  std::string& storage = this->FileBytes;
   if (this->ReadFromInputString)
   {
     bytes = &this->InputString;

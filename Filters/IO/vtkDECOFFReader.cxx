@@ -854,64 +854,30 @@ int vtkDECOFFReader::CanReadFile(const char* filename)
 }
 
 //------------------------------------------------------------------------------
-int vtkDECOFFReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+vtkDECMeshReader::ReadStatus vtkDECOFFReader::ReadMesh(
+  const std::string& text, const std::string& source, vtkPolyData* output)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!output)
-  {
-    vtkErrorMacro("the output must be vtkPolyData");
-    return 0;
-  }
-  output->Initialize();
-  if (IsOtherPiece(outInfo))
-  {
-    return 1; // the whole mesh goes to piece 0
-  }
-
-  const std::string source = this->ReadFromInputString
-    ? std::string("input string")
-    : std::string("'") + (this->FileName ? this->FileName : "") + "'";
-  std::string fileContents;
-  const std::string* text = nullptr;
-  {
-    std::string error;
-    if (!this->LoadBytes(fileContents, text, error))
-    {
-      vtkErrorMacro("OFF file " << source << ": " << error);
-      return 0;
-    }
-  }
-
   OFFData data;
-  OFFParser parser(text->data(), text->data() + text->size());
+  OFFParser parser(text.data(), text.data() + text.size());
   bool aborted = false;
-  auto progress = [this](double fraction) {
-    this->UpdateProgress(0.9 * fraction);
-    return !this->CheckAbort();
-  };
+  auto progress = [this](double fraction) { return this->ParseProgress(fraction); };
   if (!parser.Parse(data, progress, aborted))
   {
-    if (!aborted)
-    {
-      if (parser.ErrorLine > 0)
-      {
-        vtkErrorMacro("OFF " << source << ", line " << parser.ErrorLine << ": " << parser.Error);
-      }
-      else
-      {
-        vtkErrorMacro("OFF " << source << ": " << parser.Error);
-      }
-    }
     if (aborted)
     {
-      vtkWarningMacro("reading aborted: the output is empty");
+      return ReadStatus::Aborted;
     }
-    return aborted ? 1 : 0;
+    if (parser.ErrorLine > 0)
+    {
+      vtkErrorMacro(<< source << ", line " << parser.ErrorLine << ": " << parser.Error);
+    }
+    else
+    {
+      vtkErrorMacro(<< source << ": " << parser.Error);
+    }
+    return ReadStatus::Failed;
   }
-  fileContents.clear();
-  fileContents.shrink_to_fit();
+  this->ReleaseBytes();
 
   vtkNew<vtkPoints> points;
   points->SetData(MakeArray<vtkDoubleArray>("Points", 3, data.Points));
@@ -955,20 +921,19 @@ int vtkDECOFFReader::RequestData(
 
   if (data.SkippedFaces > 0)
   {
-    vtkWarningMacro("OFF " << source << ": skipped " << data.SkippedFaces
+    vtkWarningMacro(<< source << ": skipped " << data.SkippedFaces
                            << " faces with fewer than 3 vertices (first at line "
                            << data.FirstSkippedLine
                            << "); cell ids differ from face numbers after it");
   }
   if (data.ExtraVertexValueLines > 0)
   {
-    vtkWarningMacro("OFF " << source << ": ignored extra values at the end of "
+    vtkWarningMacro(<< source << ": ignored extra values at the end of "
                            << data.ExtraVertexValueLines << " vertex lines (first at line "
                            << data.FirstExtraValueLine << "): the header keyword '"
                            << data.Keyword << "' announces fewer values per vertex");
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  return ReadStatus::Done;
 }
 
 //------------------------------------------------------------------------------

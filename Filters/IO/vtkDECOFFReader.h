@@ -89,7 +89,9 @@ protected:
   vtkDECOFFReader();
   ~vtkDECOFFReader() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  ReadStatus ReadMesh(
+    const std::string& bytes, const std::string& source, vtkPolyData* output) override;
+  const char* GetFormatName() const override { return "OFF"; }
 
 
 private:

@@ -1183,104 +1183,63 @@ int vtkDECPLYReader::CanReadFile(const char* filename)
 
 //------------------------------------------------------------------------------
 int vtkDECPLYReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!output)
-  {
-    vtkErrorMacro("the output must be vtkPolyData");
-    return 0;
-  }
-  output->Initialize();
   this->Comments->Initialize();
-  if (IsOtherPiece(outInfo))
-  {
-    return 1; // the whole mesh goes to piece 0
-  }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
 
-  std::string source;
+//------------------------------------------------------------------------------
+vtkDECMeshReader::ReadStatus vtkDECPLYReader::ReadMesh(
+  const std::string& bytes, const std::string& source, vtkPolyData* output)
+{
   std::string error;
+  Header header;
+  Mesh mesh;
+  const std::string_view data(bytes);
+  if (!ParseHeader(data, header, error) ||
+    !CheckCounts(header, data.size() - header.BodyOffset, error) ||
+    !CheckElements(header, mesh, error))
+  {
+    vtkErrorMacro(<< source << ": " << error);
+    return ReadStatus::Failed;
+  }
+  auto progress = [this](double fraction) { return this->ParseProgress(fraction); };
   bool aborted = false;
-  try
+  bool ok;
+  if (header.DataFormat == Format::Ascii)
   {
-    std::string fileContents;
-    const std::string* bytes = nullptr;
-    source = this->ReadFromInputString
-      ? std::string("PLY input string")
-      : std::string("PLY file '") + (this->FileName ? this->FileName : "") + "'";
-    if (!this->LoadBytes(fileContents, bytes, error))
-    {
-      vtkErrorMacro(<< source << ": " << error);
-      return 0;
-    }
-
-    Header header;
-    Mesh mesh;
-    const std::string_view data(*bytes);
-    if (!ParseHeader(data, header, error) ||
-      !CheckCounts(header, data.size() - header.BodyOffset, error) ||
-      !CheckElements(header, mesh, error))
-    {
-      vtkErrorMacro(<< source << ": " << error);
-      return 0;
-    }
-    auto progress = [this](double fraction) {
-      this->UpdateProgress(0.9 * fraction);
-      return !this->CheckAbort();
-    };
-    bool ok;
-    if (header.DataFormat == Format::Ascii)
-    {
-      AsciiReader in(data.data(), header.BodyOffset, data.size(), header.BodyLine);
-      ok = ReadBody(in, header, mesh, progress, aborted, error);
-    }
-    else
-    {
-      BinaryReader in(data.data(), header.BodyOffset, data.size(),
-        header.DataFormat == Format::BinaryBigEndian);
-      ok = ReadBody(in, header, mesh, progress, aborted, error);
-    }
-    if (!ok)
-    {
-      if (!aborted)
-      {
-        vtkErrorMacro(<< source << ": " << error);
-      }
-      output->Initialize();
-      if (aborted)
-      {
-        vtkWarningMacro("reading aborted: the output is empty");
-      }
-      return aborted ? 1 : 0;
-    }
-    fileContents = std::string();
-    Assemble(mesh, output);
-    for (const std::string& comment : header.Comments)
-    {
-      this->Comments->InsertNextValue(comment);
-    }
-    if (!mesh.DroppedFaces.empty())
-    {
-      vtkWarningMacro(<< source << ": dropped " << mesh.DroppedFaces.size()
-                      << " faces with fewer than 3 vertex indices (the first is face "
-                      << mesh.DroppedFaces[0] << "); cell ids differ from face numbers after it");
-    }
+    AsciiReader in(data.data(), header.BodyOffset, data.size(), header.BodyLine);
+    ok = ReadBody(in, header, mesh, progress, aborted, error);
   }
-  catch (const std::bad_alloc&)
+  else
   {
-    output->Initialize();
-    vtkErrorMacro(<< source << ": out of memory");
-    return 0;
+    BinaryReader in(data.data(), header.BodyOffset, data.size(),
+      header.DataFormat == Format::BinaryBigEndian);
+    ok = ReadBody(in, header, mesh, progress, aborted, error);
   }
-  catch (const std::exception& e)
+  if (!ok)
   {
-    output->Initialize();
-    vtkErrorMacro(<< source << ": " << e.what());
-    return 0;
+    if (aborted)
+    {
+      return ReadStatus::Aborted;
+    }
+    vtkErrorMacro(<< source << ": " << error);
+    return ReadStatus::Failed;
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  this->ReleaseBytes();
+  Assemble(mesh, output);
+  for (const std::string& comment : header.Comments)
+  {
+    this->Comments->InsertNextValue(comment);
+  }
+  if (!mesh.DroppedFaces.empty())
+  {
+    vtkWarningMacro(<< source << ": dropped " << mesh.DroppedFaces.size()
+                    << " faces with fewer than 3 vertex indices (the first is face "
+                    << mesh.DroppedFaces[0] << "); cell ids differ from face numbers after it");
+  }
+  return ReadStatus::Done;
 }
 
 //------------------------------------------------------------------------------

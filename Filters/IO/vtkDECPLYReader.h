@@ -110,6 +110,9 @@ protected:
   ~vtkDECPLYReader() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  ReadStatus ReadMesh(
+    const std::string& bytes, const std::string& source, vtkPolyData* output) override;
+  const char* GetFormatName() const override { return "PLY"; }
 
   vtkStringArray* Comments = nullptr;
 

@@ -64,7 +64,7 @@ PROXIES = {
                      {"Input", "SelectInputArray", "Time", "NumberOfSteps",
                       "DiffusionCoefficient", "Scheme", "BoundaryCondition", "Mass",
                       "OutputArrayName", "ReportTimeSteps", "TimestepValues",
-                      "IntrinsicDelaunay"}),
+                      "IntrinsicDelaunay", "Formulation"}),
     "DECAngleDefect": ("DEC Angle Defect", {"Input", "DualType"}),
 }
 
@@ -77,7 +77,8 @@ ENUMS = {
     "DECHeatSolve": {"Scheme": {"Backward Euler": 0, "Forward Euler": 1,
                                 "Crank-Nicolson": 2},
                      "BoundaryCondition": {"Neumann": 0, "Dirichlet": 1},
-                     "Mass": {"Barycentric": 0, "Circumcentric": 1, "Mixed": 3}},
+                     "Mass": {"Barycentric": 0, "Circumcentric": 1, "Mixed": 3},
+                     "Formulation": {"Cotan": 1, "Barycentric DEC": 0}},
     "DECAngleDefect": {"DualType": {"Barycentric": 0, "Circumcentric": 1, "Incentric": 2}},
 }
 
@@ -90,7 +91,8 @@ DEFAULTS = {
                      "OutputArrayName": "Laplacian"},
     "DECHeatSolve": {"Time": 0.01, "NumberOfSteps": 10, "DiffusionCoefficient": 1.0,
                      "Scheme": 0, "BoundaryCondition": 0, "Mass": 3,
-                     "OutputArrayName": "Heat", "ReportTimeSteps": 0, "IntrinsicDelaunay": 0},
+                     "OutputArrayName": "Heat", "ReportTimeSteps": 0, "IntrinsicDelaunay": 0,
+                     "Formulation": 1},
     "DECAngleDefect": {"DualType": 0},
 }
 

@@ -17,11 +17,16 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 import dectest
 
+# The abstract bases: vtkDECAlgorithm, vtkDECDualAlgorithm (DualType) and
+# vtkDECLaplaceAlgorithm (Mass and Formulation).
+ABSTRACT = {"vtkDECAlgorithm", "vtkDECDualAlgorithm", "vtkDECLaplaceAlgorithm"}
 SUBCLASSES = sorted(
     name for name in dir(vtkdec)
     if name.startswith("vtkDEC") and isinstance(getattr(vtkdec, name), type)
-    and getattr(vtkdec, name) is not vtkdec.vtkDECAlgorithm
+    and name not in ABSTRACT
     and issubclass(getattr(vtkdec, name), vtkdec.vtkDECAlgorithm))
+LAPLACE_FILTERS = {"vtkDECCurl", "vtkDECDivergence", "vtkDECHeatSolve", "vtkDECLaplacian",
+                   "vtkDECPoissonSolve"}
 
 # The README's table: filters that compute on zero-area triangles (no metric needed).
 NO_METRIC = {"vtkDECAngleDefect", "vtkDECTopology", "vtkDECExteriorDerivative",
@@ -35,6 +40,20 @@ def test_every_filter_except_prepare_mesh_and_de_rham_derives_from_the_base():
                 "vtkDECHodgeDecomposition", "vtkDECHodgeStar", "vtkDECLaplacian",
                 "vtkDECPoissonSolve", "vtkDECSharp", "vtkDECTopology"}
     assert set(SUBCLASSES) == expected
+
+
+def test_the_laplace_system_filters_share_mass_and_formulation_from_one_base():
+    base = vtkdec.vtkDECLaplaceAlgorithm
+    assert {n for n in SUBCLASSES if issubclass(getattr(vtkdec, n), base)} == LAPLACE_FILTERS
+    with pytest.raises(TypeError):
+        base()  # abstract
+    for name in LAPLACE_FILTERS:
+        cls = getattr(vtkdec, name)
+        f = cls()
+        assert (f.GetMass(), f.GetFormulation()) == (cls.MASS_MIXED, cls.COTAN)
+        assert (cls.MASS_MIXED, cls.COTAN, cls.BARYCENTRIC_DEC) == (
+            vtkdec.vtkDECOptions.Mixed, vtkdec.vtkDECOptions.Circumcentric,
+            vtkdec.vtkDECOptions.Barycentric)
 
 
 @pytest.mark.parametrize("name", SUBCLASSES)
@@ -79,3 +98,19 @@ def test_zero_area_triangles_are_refused_exactly_by_the_filters_that_need_a_metr
     _, errors, _ = dectest.run_filter(f)
     refused = any("zero area" in e or "zero-area" in e for e in errors)
     assert refused == (name not in NO_METRIC), errors
+
+
+def test_the_dual_complex_filters_share_dual_type_from_one_base():
+    base = vtkdec.vtkDECDualAlgorithm
+    dual_filters = {"vtkDECAngleDefect", "vtkDECDualMesh", "vtkDECEdgeMesh", "vtkDECHodgeStar",
+                    "vtkDECHodgeDecomposition"}
+    assert {n for n in SUBCLASSES if issubclass(getattr(vtkdec, n), base)} == dual_filters
+    with pytest.raises(TypeError):
+        base()  # abstract
+    O = vtkdec.vtkDECOptions
+    assert (base.BARYCENTRIC, base.CIRCUMCENTRIC, base.INCENTRIC) == (
+        O.Barycentric, O.Circumcentric, O.Incentric)
+    for name in dual_filters:
+        f = getattr(vtkdec, name)()
+        f.SetDualTypeToIncentric()
+        assert f.GetDualType() == O.Incentric

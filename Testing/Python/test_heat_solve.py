@@ -9,6 +9,7 @@ import pytest
 import vtkdec
 from vtkdec import meshes
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 import dectest
 
@@ -187,3 +188,56 @@ def test_report_time_steps_scrubs_with_one_factorization():
     for t, steps in ((0.1, 10), (0.12, 12), (0.2, 20)):
         _, _, u, _ = heat(pd, Time=t, NumberOfSteps=steps)
         np.testing.assert_allclose(results[t], u, rtol=0, atol=1e-13)
+
+
+def _laplacian_of(pd, values, **settings):
+    copy = vtkPolyData()
+    copy.ShallowCopy(pd)
+    array = numpy_to_vtk(np.ascontiguousarray(values), deep=1)
+    array.SetName("u")
+    copy.GetPointData().AddArray(array)
+    lap = vtkdec.vtkDECLaplacian()
+    lap.SetInputData(copy)
+    lap.SetInputArrayToProcess(0, 0, 0, 0, "u")
+    for key, value in settings.items():
+        getattr(lap, "Set" + key)(value)
+    lap.Update()
+    return vtk_to_numpy(lap.GetOutput().GetPointData().GetArray("Laplacian"))
+
+
+@pytest.mark.parametrize("formulation", [H.COTAN, H.BARYCENTRIC_DEC])
+def test_backward_euler_step_solves_with_the_laplacian_of_its_formulation(formulation):
+    """One step u1 of (M + dt K) u1 = M u0 satisfies (u1 - u0) / dt = Delta u1, with
+    Delta the DEC Laplacian filter of the same Formulation and Mass."""
+    pd = meshes.obtuse_grid(10, shear=1.4)
+    xy = vtk_to_numpy(pd.GetPoints().GetData())[:, :2]
+    z = xy[:, 0] ** 2 + 0.5 * xy[:, 1] ** 3
+    u0 = numpy_to_vtk(z, deep=1)
+    u0.SetName("u0")
+    pd.GetPointData().AddArray(u0)
+    dt = 0.01
+    solver, _, u1, _ = heat(pd, Time=dt, NumberOfSteps=1, Formulation=formulation)
+    assert solver.GetFormulation() == formulation
+    same = _laplacian_of(pd, u1, Formulation=formulation)
+    other = _laplacian_of(
+        pd, u1, Formulation=H.COTAN if formulation == H.BARYCENTRIC_DEC else H.BARYCENTRIC_DEC)
+    rate = (u1 - z) / dt
+    scale = np.abs(same).max()
+    assert np.abs(rate - same).max() < 1e-8 * scale
+    # The other operator is measurably different on this obtuse mesh.
+    assert np.abs(rate - other).max() > 1e-3 * scale
+
+
+def test_changing_the_formulation_or_the_mass_refactors():
+    pd, _ = with_coordinate(meshes.obtuse_grid(8, shear=1.4))
+    solver = H()
+    solver.SetInputData(pd)
+    solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
+    solver.Update()
+    assert solver.GetNumberOfFactorizations() == 1
+    solver.SetFormulationToBarycentricDEC()
+    solver.Update()
+    assert solver.GetNumberOfFactorizations() == 2
+    solver.SetMassToBarycentric()  # the mass enters M + alpha dt K too
+    solver.Update()
+    assert solver.GetNumberOfFactorizations() == 3

@@ -40,7 +40,8 @@ for _cls in ("vtkDECCurl", "vtkDECCurvature", "vtkDECDivergence", "vtkDECHeatSol
              "vtkDECLaplacian", "vtkDECPoissonSolve"):
     PROPERTIES.append((_cls, "Mass", MASS,
                        {"MASS_BARYCENTRIC": 0, "MASS_CIRCUMCENTRIC": 1, "MASS_MIXED": 3}))
-for _cls in ("vtkDECCurl", "vtkDECDivergence", "vtkDECLaplacian", "vtkDECPoissonSolve"):
+for _cls in ("vtkDECCurl", "vtkDECDivergence", "vtkDECHeatSolve", "vtkDECLaplacian",
+             "vtkDECPoissonSolve"):
     PROPERTIES.append((_cls, "Formulation", FORMULATION,
                        {"BARYCENTRIC_DEC": 0, "COTAN": 1}))
 
