@@ -651,11 +651,113 @@ vtkDECDeRham::vtkDECDeRham()
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
 }
 
+namespace
+{
+/// The de Rham map of the selected point array (its linear interpolant); false on an error, reported.
+bool IntegrateInputArray(
+  vtkDECDeRham* self, const Core& core, const utils::InputForm& form, Eigen::VectorXd& values)
+{
+  const int degree = self->GetDegree();
+  if (!utils::RequireElement(
+        self, form, utils::Element::Vertex, "the de Rham map interpolates a point array"))
+  {
+    return false;
+  }
+  const int needed = degree > 0 ? 3 : 1;
+  if (form.Values.cols() != needed)
+  {
+    vtkErrorWithObjectMacro(self, << "the de Rham map of degree " << degree << " needs a "
+                                  << needed << "-component point array; '"
+                                  << form.Array->GetName() << "' has " << form.Values.cols());
+    return false;
+  }
+  vtkIdType bad = -1;
+  if (!IntegrateInterpolant(core, degree, form.Values, values, bad))
+  {
+    vtkErrorWithObjectMacro(self, << "the de Rham map of '" << form.Array->GetName()
+                                  << "' is not finite on " << DescribeElement(core, degree, bad));
+    return false;
+  }
+  return true;
+}
+
+enum class Outcome
+{
+  Failed,
+  Done,
+  Aborted
+};
+
+/// The de Rham map of the Expression by quadrature, in parallel blocks between abort checks.
+Outcome IntegrateExpression(
+  vtkDECDeRham* self, const Core& core, Evaluator& mainEvaluator, Eigen::VectorXd& values)
+{
+  const int degree = self->GetDegree();
+  const bool vector = degree > 0;
+  const std::string expression = self->GetExpression();
+  Integrator integrator{ core, degree, self->GetQuadraturePoints() };
+  const vtkIdType count = integrator.Count();
+  values.setZero(count);
+
+  // Type check once, at the first point of the mesh, so that a scalar/vector
+  // mismatch is reported as such rather than on some element.
+  vtkIdType first = 0;
+  while (first < core.NumberOfVertices && !core.VertexIsReferenced[first])
+  {
+    ++first;
+  }
+  const int type = first < core.NumberOfVertices ? mainEvaluator.ResultType(core.Point(first)) : 0;
+  if (type == (vector ? 1 : 3))
+  {
+    vtkErrorWithObjectMacro(self, << "the Expression \"" << expression << "\" gives a "
+                                  << (vector ? "scalar" : "vector") << ", but Degree " << degree
+                                  << " needs a "
+                                  << (vector ? "vector field, e.g. \"-y*iHat + x*jHat\""
+                                             : "scalar field, e.g. \"x*y\""));
+    return Outcome::Failed;
+  }
+
+  // Inside a block, the elements are shared between threads.
+  DeRhamWorker worker(integrator, expression, values.data());
+  const vtkIdType block = 65536;
+  for (vtkIdType begin = 0; begin < count; begin += block)
+  {
+    const vtkIdType end = std::min(count, begin + block);
+    vtkSMPTools::For(begin, end, worker);
+    if (worker.FirstFailure.load() >= 0)
+    {
+      break;
+    }
+    if (self->CheckAbort())
+    {
+      return Outcome::Aborted;
+    }
+    self->UpdateProgress(0.05 + 0.9 * static_cast<double>(end) / static_cast<double>(count));
+  }
+  const vtkIdType bad = worker.FirstFailure.load();
+  if (bad >= 0)
+  {
+    // Evaluate the failing element again on this thread to tell why.
+    double value, where[3] = { 0, 0, 0 }, result[3] = { 0, 0, 0 };
+    std::string reason = "evaluation failed";
+    if (!integrator.Integrate(mainEvaluator, bad, value, where, result))
+    {
+      reason = mainEvaluator.Reason(vector, result);
+    }
+    vtkErrorWithObjectMacro(self, << "the Expression \"" << expression
+                                  << "\" cannot be evaluated on "
+                                  << DescribeElement(core, degree, bad) << " at (" << where[0]
+                                  << ", " << where[1] << ", " << where[2] << "): " << reason);
+    return Outcome::Failed;
+  }
+  return Outcome::Done;
+}
+}
+
 int vtkDECDeRham::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const int degree = this->Degree;
-  const bool vector = degree > 0;
   std::string error;
   // Parse before touching the mesh: a bad expression is reported as such.
   Evaluator mainEvaluator;
@@ -679,99 +781,23 @@ int vtkDECDeRham::RequestData(
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   const Core& core = complex->GetPrivate();
+  Eigen::VectorXd values;
+  const Outcome outcome = this->UseInputArray
+    ? (IntegrateInputArray(this, core, execution.Form, values) ? Outcome::Done : Outcome::Failed)
+    : IntegrateExpression(this, core, mainEvaluator, values);
+  if (outcome == Outcome::Aborted)
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+  if (outcome == Outcome::Failed)
+  {
+    output->Initialize();
+    return 0;
+  }
   const utils::Element element = degree == 0
     ? utils::Element::Vertex
     : (degree == 1 ? utils::Element::Edge : utils::Element::Triangle);
-  Eigen::VectorXd values;
-
-  if (this->UseInputArray)
-  {
-    const utils::InputForm& form = execution.Form;
-    if (!utils::RequireElement(
-          this, form, utils::Element::Vertex, "the de Rham map interpolates a point array"))
-    {
-      output->Initialize();
-      return 0;
-    }
-    const int needed = vector ? 3 : 1;
-    if (form.Values.cols() != needed)
-    {
-      vtkErrorMacro(<< "the de Rham map of degree " << degree << " needs a " << needed
-                    << "-component point array; '" << form.Array->GetName() << "' has "
-                    << form.Values.cols());
-      output->Initialize();
-      return 0;
-    }
-    vtkIdType bad = -1;
-    if (!IntegrateInterpolant(core, degree, form.Values, values, bad))
-    {
-      vtkErrorMacro(<< "the de Rham map of '" << form.Array->GetName()
-                    << "' is not finite on " << DescribeElement(core, degree, bad));
-      output->Initialize();
-      return 0;
-    }
-  }
-  else
-  {
-    Integrator integrator{ core, degree, this->QuadraturePoints };
-    const vtkIdType count = integrator.Count();
-    values.setZero(count);
-
-    // Type check once, at the first point of the mesh, so that a scalar/vector
-    // mismatch is reported as such rather than on some element.
-    vtkIdType first = 0;
-    while (first < core.NumberOfVertices && !core.VertexIsReferenced[first])
-    {
-      ++first;
-    }
-    const int type =
-      first < core.NumberOfVertices ? mainEvaluator.ResultType(core.Point(first)) : 0;
-    if (type == (vector ? 1 : 3))
-    {
-      vtkErrorMacro(<< "the Expression \"" << this->Expression << "\" gives a "
-                    << (vector ? "scalar" : "vector") << ", but Degree " << degree << " needs a "
-                    << (vector ? "vector field, e.g. \"-y*iHat + x*jHat\""
-                               : "scalar field, e.g. \"x*y\""));
-      output->Initialize();
-      return 0;
-    }
-
-    // Blocks between abort checks; inside a block, the elements are shared between threads.
-    DeRhamWorker worker(integrator, this->Expression, values.data());
-    const vtkIdType block = 65536;
-    for (vtkIdType begin = 0; begin < count; begin += block)
-    {
-      const vtkIdType end = std::min(count, begin + block);
-      vtkSMPTools::For(begin, end, worker);
-      if (worker.FirstFailure.load() >= 0)
-      {
-        break;
-      }
-      if (this->CheckAbort())
-      {
-        vtkDECFilterUtilities::ReportAbort(this);
-        return 1;
-      }
-      this->UpdateProgress(0.05 + 0.9 * static_cast<double>(end) / static_cast<double>(count));
-    }
-    const vtkIdType bad = worker.FirstFailure.load();
-    if (bad >= 0)
-    {
-      // Evaluate the failing element again on this thread to tell why.
-      double value, where[3] = { 0, 0, 0 }, result[3] = { 0, 0, 0 };
-      std::string reason = "evaluation failed";
-      if (!integrator.Integrate(mainEvaluator, bad, value, where, result))
-      {
-        reason = mainEvaluator.Reason(vector, result);
-      }
-      vtkErrorMacro(<< "the Expression \"" << this->Expression << "\" cannot be evaluated on "
-                    << DescribeElement(core, degree, bad) << " at (" << where[0] << ", "
-                    << where[1] << ", " << where[2] << "): " << reason);
-      output->Initialize();
-      return 0;
-    }
-  }
-
   utils::StoreForm(output, complex, element, values, this->OutputArrayName, degree, false);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
