@@ -259,6 +259,7 @@ void vtkDECComplexPrivate::Reset()
   this->DefectsCache.reset();
   this->AngleDefectsCache.clear();
   this->IntrinsicCache.reset();
+  this->PlainCache.reset();
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
@@ -618,6 +619,18 @@ vtkDECComplexPrivate::IntrinsicDelaunayTriangulation()
     this->IntrinsicCache = std::move(triangulation);
   }
   return this->IntrinsicCache;
+}
+
+std::shared_ptr<const vtkDECIntrinsicTriangulation> vtkDECComplexPrivate::PlainTriangulation()
+{
+  std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (!this->PlainCache)
+  {
+    auto triangulation = std::make_shared<vtkDECIntrinsicTriangulation>();
+    triangulation->Build(*this, /*flip=*/false);
+    this->PlainCache = std::move(triangulation);
+  }
+  return this->PlainCache;
 }
 
 vtkIdType vtkDECComplexPrivate::NumberOfDegenerateTriangles()

@@ -154,6 +154,13 @@ public:
    * (Laplacian, heat, Poisson, geodesics).
    */
   std::shared_ptr<const vtkDECIntrinsicTriangulation> IntrinsicDelaunayTriangulation();
+  /// The mesh's own triangulation in the same form (no flip), kept like the intrinsic one.
+  std::shared_ptr<const vtkDECIntrinsicTriangulation> PlainTriangulation();
+  /// IntrinsicDelaunayTriangulation() when `intrinsicDelaunay`, else PlainTriangulation().
+  std::shared_ptr<const vtkDECIntrinsicTriangulation> Triangulation(bool intrinsicDelaunay)
+  {
+    return intrinsicDelaunay ? this->IntrinsicDelaunayTriangulation() : this->PlainTriangulation();
+  }
   /// Triangles whose area is zero relative to their longest edge.
   vtkIdType NumberOfDegenerateTriangles();
   vtkIdType FirstDegenerateTriangle();
@@ -190,6 +197,7 @@ private:
   std::unique_ptr<Defects> DefectsCache;
   std::vector<double> AngleDefectsCache;
   std::shared_ptr<const vtkDECIntrinsicTriangulation> IntrinsicCache;
+  std::shared_ptr<const vtkDECIntrinsicTriangulation> PlainCache;
   vtkIdType DegenerateCount = -1;
   vtkIdType FirstDegenerate = -1;
   vtkIdType BoundaryLoops = -1;

@@ -140,17 +140,7 @@ vtkDECLaplaceSystem::SparseMatrix vtkDECFactorizationCache::Assemble(
     key.MatrixKind == vtkDECSystemKey::Kind::TriangulationStiffness)
   {
     auto& core = key.Complex->GetPrivate();
-    std::shared_ptr<const vtkDECIntrinsicTriangulation> triangulation;
-    if (key.Laplace.IntrinsicDelaunay)
-    {
-      triangulation = core.IntrinsicDelaunayTriangulation();
-    }
-    else
-    {
-      auto plain = std::make_shared<vtkDECIntrinsicTriangulation>();
-      plain->Build(core, /*flip=*/false);
-      triangulation = std::move(plain);
-    }
+    const auto triangulation = core.Triangulation(key.Laplace.IntrinsicDelaunay);
     const bool withMass = key.MatrixKind == vtkDECSystemKey::Kind::TriangulationShiftedLaplace;
     return vtkDECLaplaceSystem::Restrict(triangulation->Stiffness(), key.Shift,
       withMass ? triangulation->Mass(vtkDECOptions::Mixed) : Eigen::VectorXd(), key.Unknowns,

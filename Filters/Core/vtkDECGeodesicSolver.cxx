@@ -56,7 +56,7 @@ struct vtkDECGeodesicSolver::Internals
 
   // The core's shared intrinsic Delaunay triangulation, or the mesh itself.
   std::shared_ptr<const vtkDECIntrinsicTriangulation> Triangulation;
-  SparseMatrix Stiffness;
+  const SparseMatrix* Stiffness = nullptr; // the triangulation's, kept alive by Triangulation
   Eigen::VectorXd Mass;
   std::vector<double> Cotangents; // 3F
   std::vector<double> AngleSums;  // V: the sum of the corner angles at each vertex
@@ -109,18 +109,9 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
   {
     cache.PoissonSources.clear();
     cache.Complex = nullptr;
-    if (options.IntrinsicDelaunay)
-    {
-      cache.Triangulation = core.IntrinsicDelaunayTriangulation();
-    }
-    else
-    {
-      auto plain = std::make_shared<vtkDECIntrinsicTriangulation>();
-      plain->Build(core, /*flip=*/false);
-      cache.Triangulation = std::move(plain);
-    }
+    cache.Triangulation = core.Triangulation(options.IntrinsicDelaunay);
     const auto& tri = *cache.Triangulation;
-    cache.Stiffness = tri.Stiffness();
+    cache.Stiffness = &tri.Stiffness();
     cache.Mass = tri.Mass(vtkDECOptions::Mixed);
     cache.Cotangents = tri.CornerCotangents();
     cache.AngleSums.assign(nv, 0.0);
@@ -132,9 +123,9 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
       }
     }
     cache.IsMMatrix = true;
-    for (int col = 0; col < cache.Stiffness.outerSize() && cache.IsMMatrix; ++col)
+    for (int col = 0; col < cache.Stiffness->outerSize() && cache.IsMMatrix; ++col)
     {
-      for (SparseMatrix::InnerIterator it(cache.Stiffness, col); it; ++it)
+      for (SparseMatrix::InnerIterator it(*cache.Stiffness, col); it; ++it)
       {
         if (it.row() != col && it.value() > 0.0)
         {
@@ -144,7 +135,7 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
       }
     }
     cache.NegativeWeights =
-      options.IntrinsicDelaunay ? 0 : vtkDECLaplaceSystem::CountNegativeWeights(cache.Stiffness);
+      options.IntrinsicDelaunay ? 0 : vtkDECLaplaceSystem::CountNegativeWeights(*cache.Stiffness);
     cache.Layouts.assign(6 * nf, 0.0);
     for (vtkIdType t = 0; t < nf; ++t)
     {
@@ -305,7 +296,7 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
       // solves (M + t K) w = c, c = (A_IO u_O on I, -A_OI u_I on O), which needs u only on the
       // two rings along the cut, where it is reliable (u_O from this solve, u_I assigned).
       Eigen::VectorXd c = Eigen::VectorXd::Zero(nv);
-      const SparseMatrix& k = cache.Stiffness;
+      const SparseMatrix& k = *cache.Stiffness;
       for (int col = 0; col < k.outerSize(); ++col)
       {
         if (index[col] < 0)

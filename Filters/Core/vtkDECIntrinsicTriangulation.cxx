@@ -256,8 +256,13 @@ std::vector<double> vtkDECIntrinsicTriangulation::CornerCotangents() const
   return cots;
 }
 
-vtkDECIntrinsicTriangulation::SparseMatrix vtkDECIntrinsicTriangulation::Stiffness() const
+const vtkDECIntrinsicTriangulation::SparseMatrix& vtkDECIntrinsicTriangulation::Stiffness() const
 {
+  std::lock_guard<std::mutex> lock(this->StiffnessMutex);
+  if (this->StiffnessAssembled)
+  {
+    return this->StiffnessMatrix;
+  }
   const auto cots = this->CornerCotangents();
   std::vector<double> weights(this->Edges.size(), 0.0);
   for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
@@ -279,9 +284,10 @@ vtkDECIntrinsicTriangulation::SparseMatrix vtkDECIntrinsicTriangulation::Stiffne
     triplets.emplace_back(j, i, -w);
   }
   const int n = static_cast<int>(this->NumberOfVertices);
-  SparseMatrix k(n, n);
-  k.setFromTriplets(triplets.begin(), triplets.end());
-  return k;
+  this->StiffnessMatrix.resize(n, n);
+  this->StiffnessMatrix.setFromTriplets(triplets.begin(), triplets.end());
+  this->StiffnessAssembled = true;
+  return this->StiffnessMatrix;
 }
 
 Eigen::VectorXd vtkDECIntrinsicTriangulation::Mass(int massType) const

@@ -40,6 +40,7 @@
 #include "vtkDECOptions.h" // For the mass codes
 
 #include <array>
+#include <mutex> // For the stiffness, assembled once
 #include <vector>
 
 class DECCORE_EXPORT vtkDECIntrinsicTriangulation
@@ -64,8 +65,12 @@ public:
   std::vector<double> TriangleAreas() const;
   /// Cotangent of the angle at corner k of triangle t (index 3t + k), from the lengths.
   std::vector<double> CornerCotangents() const;
-  /// Cotan stiffness K = sum over edges of (cot a + cot b) / 2 (e_i - e_j)(e_i - e_j)^T, V x V.
-  SparseMatrix Stiffness() const;
+  /**
+   * Cotan stiffness K = sum over edges of (cot a + cot b) / 2 (e_i - e_j)(e_i - e_j)^T, V x V.
+   * Assembled on the first call and kept (thread-safe): every system built on
+   * this triangulation (heat, Poisson, geodesic steps) shares it.
+   */
+  const SparseMatrix& Stiffness() const;
   /// Lumped mass on these triangles, a vtkDECOptions code: Barycentric, Circumcentric (signed Voronoi), Mixed.
   Eigen::VectorXd Mass(int massType) const;
 
@@ -74,6 +79,11 @@ public:
 
   /// Kahan's stable Heron formula for the area of a triangle with side lengths a, b, c.
   static double HeronArea(double a, double b, double c);
+
+private:
+  mutable std::mutex StiffnessMutex;
+  mutable bool StiffnessAssembled = false;
+  mutable SparseMatrix StiffnessMatrix;
 };
 
 #endif
