@@ -78,12 +78,17 @@
       <DoubleVectorProperty name="ClampWarningTolerance"
                             command="SetClampWarningTolerance"
                             number_of_elements="1"
-                            default_values="0.1">
-        <DoubleRangeDomain name="range" min="0" />
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
           A warning is given when H^2 - K has to be clamped to 0 by more than
-          this fraction of max(H^2, |K|) at some vertex. Smaller clamps are the
-          ordinary discretization error at umbilic points and are silent.
+          this fraction of max(H^2, |K|) at an interior vertex. Default 1: never.
+          The clamp is a routine part of the estimator (H^2 - K is noise of
+          both signs wherever the two principal curvatures are close, and the
+          fraction is large wherever both are small, as on the flat parts of a
+          real model); the field data NumberOfClampedVertices and
+          MaximumClampedAmount always report it. Lower it (e.g. 0.1) to be
+          warned.
         </Documentation>
       </DoubleVectorProperty>
       <Hints>

@@ -15,7 +15,12 @@ int vtkDECAlgorithm::RequestData(
   {
     return start == utils::Start::Finished ? 1 : 0;
   }
-  return this->Execute(execution);
+  if (this->Execute(execution) == 0)
+  {
+    execution.Output->Initialize(); // a failed filter shows nothing, not its input
+    return 0;
+  }
+  return 1;
 }
 
 void vtkDECAlgorithm::PrintSelf(ostream& os, vtkIndent indent)

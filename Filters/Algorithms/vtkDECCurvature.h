@@ -47,12 +47,15 @@
  *   H^2 - K < 0 (among the vertices whose values are computed, i.e. the
  *   interior ones unless BoundaryHandling is BOUNDARY_COMPUTE), and
  *   "MaximumClampedAmount" holds the largest relative clamp
- *   (K - H^2) / max(H^2, |K|) over them (0 when none). A warning is given
- *   only when that relative amount exceeds ClampWarningTolerance (default
- *   0.1) at an interior vertex; smaller clamps are the ordinary
- *   discretization error at umbilic points and are silent, and boundary
- *   vertices (BOUNDARY_COMPUTE: a flat polygon's corner has H = 0 < K) never
- *   warn.
+ *   (K - H^2) / max(H^2, |K|) over them (0 when none). The clamp is a
+ *   routine part of the estimator (H^2 - K of a discrete surface is noise
+ *   of both signs wherever k1 is close to k2, and the relative amount is
+ *   large wherever both are small, as on the flat parts of a real model), so
+ *   by default it is never a warning: ClampWarningTolerance defaults to 1,
+ *   which no clamp exceeds (the relative amount is at most 1). Set it below
+ *   1 (e.g. 0.1) to be warned when an interior vertex is clamped by more
+ *   than that; boundary vertices (BOUNDARY_COMPUTE: a flat polygon's corner
+ *   has H = 0 < K) never warn.
  * - "IsBoundary" (unsigned char): 1 on the vertices of boundary edges.
  *
  * MeanCurvature is the active scalars, MeanCurvatureNormal the active vectors.
@@ -149,7 +152,7 @@ public:
 
   ///@{
   /// Relative clamp (K - H^2) / max(H^2, |K|) above which the clamping of
-  /// H^2 - K to 0 is reported as a warning. Default 0.1.
+  /// H^2 - K to 0 is reported as a warning. Default 1 (never: the clamp is routine).
   virtual void SetClampWarningTolerance(double value); // clamped to [0.0, VTK_DOUBLE_MAX] with a warning
   vtkGetMacro(ClampWarningTolerance, double);
   ///@}
@@ -163,7 +166,7 @@ protected:
 
   int Mass = MASS_MIXED;
   int BoundaryHandling = BOUNDARY_INTERIOR_AVERAGE;
-  double ClampWarningTolerance = 0.1;
+  double ClampWarningTolerance = 1.0;
 
 private:
   vtkDECCurvature(const vtkDECCurvature&) = delete;

@@ -197,6 +197,28 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
       return nullptr;
     }
   }
+  const vtkDECComplexPrivate::Defects& defects = complex->GetPrivate().MeshDefects();
+  if (defects.IsUnweldedSoup())
+  {
+    // VTK's OBJ and STL readers give every face corner its own point: each triangle is then
+    // a surface of its own, and every curvature, Laplacian or distance is that of one triangle.
+    const std::string soup = "the mesh is not welded: " +
+      std::to_string(defects.CoincidentPoints) + " of its " +
+      std::to_string(defects.ReferencedPoints) +
+      " points lie exactly on another point and its " + std::to_string(complex->GetNumberOfTriangles()) +
+      " triangles form " + std::to_string(complex->GetPrivate().NumberOfComponents()) +
+      " separate pieces (a triangle soup, as VTK's OBJ and STL readers give); weld it with DEC "
+      "Prepare Mesh (MergePoints) first";
+    if (needMetric)
+    {
+      error = soup;
+      return nullptr;
+    }
+    if (self)
+    {
+      vtkWarningWithObjectMacro(self, << soup << "; the results below are those of separate triangles");
+    }
+  }
   if (needMetric && !complex->IsMetricValid())
   {
     const vtkIdType t = complex->GetFirstDegenerateTriangle();
@@ -235,6 +257,10 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
   const InputStatus status = CheckInput(self, execution.Input);
   if (status != InputStatus::Proceed)
   {
+    if (status != InputStatus::Empty)
+    {
+      execution.Output->Initialize(); // a failed filter shows nothing, not its input
+    }
     return status == InputStatus::Empty ? Start::Finished : Start::Failed;
   }
   std::string error;
@@ -245,6 +271,7 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
         execution.Form, error)))
   {
     vtkErrorWithObjectMacro(self, << error);
+    execution.Output->Initialize();
     return Start::Failed;
   }
   return Start::Proceed;

@@ -420,6 +420,41 @@ const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
       }
     }
   }
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    defects->ReferencedPoints += this->VertexIsReferenced[v] ? 1 : 0;
+  }
+  if (nf >= 16 && 2 * this->NumberOfComponents() >= nf)
+  {
+    // Pieces of one or two triangles (a soup of triangles, or of quads split in two): count
+    // the points that share a position. Tiny meshes are left alone: a few separate triangles
+    // with shared corners are made on purpose (DEC Prepare Mesh's non-manifold split).
+    std::vector<vtkIdType> order;
+    order.reserve(static_cast<std::size_t>(defects->ReferencedPoints));
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (this->VertexIsReferenced[v])
+      {
+        order.push_back(v);
+      }
+    }
+    auto position = [this](vtkIdType v) {
+      const double* p = this->Point(v);
+      return std::array<double, 3>{ p[0], p[1], p[2] };
+    };
+    vtkSMPTools::Sort(order.begin(), order.end(),
+      [&position](vtkIdType a, vtkIdType b) { return position(a) < position(b); });
+    for (std::size_t k = 0; k < order.size();)
+    {
+      std::size_t end = k + 1;
+      while (end < order.size() && position(order[end]) == position(order[k]))
+      {
+        ++end;
+      }
+      defects->CoincidentPoints += end - k > 1 ? static_cast<vtkIdType>(end - k) : 0;
+      k = end;
+    }
+  }
   // Duplicates: the same vertex set, whatever the order (sort, then compare runs).
   std::vector<std::pair<std::array<vtkIdType, 3>, vtkIdType>> keys(nf);
   for (vtkIdType t = 0; t < nf; ++t)

@@ -128,6 +128,18 @@ public:
     vtkIdType FirstNonOrientableTriangle = -1;
     vtkIdType DuplicateTriangles = 0; ///< same vertex set as another triangle
     vtkIdType FirstDuplicateTriangle = -1;
+    /**
+     * Referenced points at exactly the position of another referenced point.
+     * Counted only when the triangles are pieces of one or two (components >= F / 2,
+     * F >= 16), the mark of an unwelded soup; 0 otherwise.
+     */
+    vtkIdType CoincidentPoints = 0;
+    vtkIdType ReferencedPoints = 0;
+    /// An unwelded soup: most triangles their own component and half the points coincide.
+    bool IsUnweldedSoup() const
+    {
+      return this->ReferencedPoints > 0 && 2 * this->CoincidentPoints >= this->ReferencedPoints;
+    }
     std::vector<unsigned char> VertexIsNonManifold;
     std::vector<unsigned char> EdgeHasOrientationConflict;
     std::vector<unsigned char> ComponentIsOrientable; ///< by VertexComponents() id

@@ -12,6 +12,7 @@ import pytest
 
 import vtkdec
 from vtkdec import meshes
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
@@ -80,8 +81,67 @@ def test_triangle_strips_are_refused_naming_the_fix(name):
     mesh.SetStrips(strips)
     f = getattr(vtkdec, name)()
     f.SetInputData(mesh)
-    _, errors, _ = dectest.run_filter(f)
+    out, errors, _ = dectest.run_filter(f)
     assert errors and "strips" in errors[0] and "Triangulate" in errors[0], errors
+    # A failed filter shows nothing, not its input passed through.
+    assert out.GetNumberOfPoints() == 0 and out.GetNumberOfCells() == 0
+
+
+def _soup(pd):
+    """Every triangle of ``pd`` with its own three points, as VTK's OBJ reader gives."""
+    points, triangles = meshes.to_arrays(pd)
+    corners = points[triangles.reshape(-1)]
+    return meshes.from_arrays(corners, np.arange(len(corners)).reshape(-1, 3))
+
+
+def _with_z(pd):
+    z = numpy_to_vtk(vtk_to_numpy(pd.GetPoints().GetData())[:, 2].copy(), deep=1)
+    z.SetName("z")
+    pd.GetPointData().AddArray(z)
+    pd.GetPointData().SetActiveScalars("z")
+    return pd
+
+
+@pytest.mark.parametrize("name", SUBCLASSES)
+def test_an_unwelded_soup_is_named_and_refused_where_it_would_give_wrong_numbers(name):
+    soup = _with_z(_soup(meshes.icosphere(2)))
+    f = getattr(vtkdec, name)()
+    f.SetInputData(soup)
+    if name == "vtkDECGeodesicDistance":
+        f.AddSourcePointId(0)
+    if name == "vtkDECDualMesh":
+        f.SetDualTypeToBarycentric()
+    out, errors, warnings = dectest.run_filter(f)
+    messages = errors + warnings
+    assert any("not welded" in m and "DEC Prepare Mesh" in m for m in messages), messages
+    if name in NO_METRIC:
+        # Combinatorial results of the separate triangles: computed, with the warning.
+        assert not errors, errors
+        assert out.GetNumberOfPoints() > 0
+    else:
+        assert any("not welded" in e for e in errors), errors
+        assert out.GetNumberOfPoints() == 0
+
+
+def test_separate_triangles_that_share_no_point_position_are_not_a_soup():
+    """Disjoint triangles far apart are a legitimate mesh: no soup message."""
+    points = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [5, 0, 0], [6, 0, 0], [5, 1, 0]], float)
+    pd = _with_z(meshes.from_arrays(points, np.array([[0, 1, 2], [3, 4, 5]])))
+    lap = vtkdec.vtkDECLaplacian()
+    lap.SetInputData(pd)
+    _, errors, warnings = dectest.run_filter(lap)
+    assert not errors and not any("welded" in w for w in warnings), errors + warnings
+
+
+def test_a_welded_soup_gives_the_mesh_back():
+    """DEC Prepare Mesh (the named remedy) turns the soup into the sphere: chi = 2."""
+    prep = vtkdec.vtkDECPrepareMesh()
+    prep.SetInputData(_soup(meshes.icosphere(2)))
+    defect = vtkdec.vtkDECAngleDefect()
+    defect.SetInputConnection(prep.GetOutputPort())
+    out, errors, warnings = dectest.run_filter(defect)
+    assert not errors and not any("welded" in w for w in warnings), errors + warnings
+    assert out.GetFieldData().GetArray("EulerCharacteristic").GetValue(0) == 2
 
 
 @pytest.mark.parametrize("name", SUBCLASSES)

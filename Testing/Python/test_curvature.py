@@ -616,7 +616,7 @@ def test_pvpython_plugin_proxy(run_pvpython):
     lines = dict(line.split(" ", 1) for line in result.stdout.splitlines() if " " in line)
     assert lines.get("PROPS") == "['BoundaryHandling', 'ClampWarningTolerance', 'Input', 'Mass']", \
         result.stdout + result.stderr
-    assert lines.get("DEFAULTS") == "'Mixed' | 'Interior Average' | 0.1"
+    assert lines.get("DEFAULTS") == "'Mixed' | 'Interior Average' | 1.0"
     for name in ARRAYS + ("MeanCurvatureNormal", "IsBoundary"):
         assert name in lines.get("ARRAYS", ""), name
     assert lines.get("H") == "True"

@@ -114,3 +114,41 @@ def test_heat_conserves_total_heat(mesh):
 def _squared_size(pd):
     b = pd.GetBounds()
     return (b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2
+
+
+def test_curvature_clamps_h2_below_k_without_a_warning(mesh):
+    """H^2 < K is routine discretization noise on real meshes: counted, not warned."""
+    _, pd = mesh
+    curvature = vtkdec.vtkDECCurvature()
+    curvature.SetInputData(pd)
+    out, errors, warnings = dectest.run_filter(curvature)
+    assert not errors, errors
+    assert not any("H^2 < K" in w for w in warnings), warnings
+    assert out.GetFieldData().GetArray("NumberOfClampedVertices") is not None
+
+
+def test_an_obj_file_read_by_vtk_is_named_an_unwelded_soup(shared_meshes_dir):
+    """VTK's OBJ reader gives every face corner its own point (spot.obj: 17,568 points for
+    5,856 triangles): curvature refuses it naming DEC Prepare Mesh; the angle defect warns;
+    after DEC Prepare Mesh chi is 2 again."""
+    from vtkmodules.vtkIOGeometry import vtkOBJReader
+    reader = vtkOBJReader()
+    reader.SetFileName(dectest.shared_mesh_path("spot.obj"))
+    reader.Update()
+    soup = reader.GetOutput()
+    assert soup.GetNumberOfPoints() == 3 * soup.GetNumberOfPolys()
+    curvature = vtkdec.vtkDECCurvature()
+    curvature.SetInputData(soup)
+    out, errors, _ = dectest.run_filter(curvature)
+    assert errors and "not welded" in errors[0] and "DEC Prepare Mesh" in errors[0], errors
+    assert out.GetNumberOfPoints() == 0
+    defect = vtkdec.vtkDECAngleDefect()
+    defect.SetInputData(soup)
+    _, errors, warnings = dectest.run_filter(defect)
+    assert not errors and any("not welded" in w for w in warnings), warnings
+    prepare = vtkdec.vtkDECPrepareMesh()
+    prepare.SetInputData(soup)
+    defect.SetInputConnection(prepare.GetOutputPort())
+    out, errors, warnings = dectest.run_filter(defect)
+    assert not any("welded" in m for m in errors + warnings), errors + warnings
+    assert out.GetFieldData().GetArray("EulerCharacteristic").GetValue(0) == 2
