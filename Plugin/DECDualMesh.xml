@@ -39,18 +39,21 @@
       <IntVectorProperty name="DualType"
                          command="SetDualType"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Barycentric" />
           <Entry value="1" text="Circumcentric" />
           <Entry value="2" text="Incentric" />
         </EnumerationDomain>
         <Documentation>
-          Where the dual vertex of each triangle sits. Circumcentric (default)
-          gives the Voronoi dual of the classical DEC (orthogonal to the primal
-          edges; on obtuse triangles the circumcenter lies outside and areas
-          become signed). Barycentric always lies inside (each vertex gets one
-          third of each adjacent triangle). Incentric also always lies inside.
+          Where the dual vertex of each triangle sits. Barycentric (default)
+          always lies inside its triangle (each vertex gets one third of each
+          adjacent triangle), so every dual area is positive and no cell folds,
+          on any mesh. Circumcentric gives the Voronoi dual of the classical DEC
+          (orthogonal to the primal edges, the dual of the default Hodge star);
+          on obtuse triangles, common on real meshes, the circumcenter lies
+          outside and areas become signed, with folded cells. Incentric also
+          always lies inside.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OutputDualEdges"

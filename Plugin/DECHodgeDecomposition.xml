@@ -60,7 +60,7 @@
       <IntVectorProperty name="DualType"
                          command="SetDualType"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Barycentric" />
           <Entry value="1" text="Circumcentric" />
@@ -68,10 +68,11 @@
         </EnumerationDomain>
         <Documentation>
           The dual of the Hodge star *1 that defines the inner product.
-          Circumcentric (default): the cotan weights; when some are not
-          positive (non-Delaunay edges) the filter warns and uses the
-          Barycentric *1, which is always positive. The field array
-          HodgeStarDualType names the one used.
+          Barycentric (default): always positive, so the decomposition runs as
+          asked on every mesh. Circumcentric: the cotan weights of the DEC
+          identities; when some are not positive (non-Delaunay edges, common
+          on real meshes) the filter warns and uses the Barycentric *1. The
+          field array HodgeStarDualType names the one used.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeHarmonicBasis"

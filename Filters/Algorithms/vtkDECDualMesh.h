@@ -72,7 +72,12 @@
  * The work is linear in the mesh size (no search), parallel with vtkSMPTools.
  *
  * DualType (vtkDECDualAlgorithm): dual vertices at barycenters, circumcenters
- * or incenters. Default CIRCUMCENTRIC.
+ * or incenters. Default BARYCENTRIC: its cells always lie inside their
+ * triangles, so every dual area is positive and no cell folds over, on any
+ * mesh. CIRCUMCENTRIC is the Voronoi dual of the DEC identities (orthogonal
+ * to the primal edges), the one of vtkDECHodgeStar's default *1; on obtuse
+ * triangles its circumcenters lie outside and its areas are signed (a real
+ * mesh such as fertility.off gives areas from -9.4 to 82 and folded cells).
  *
  * @sa vtkDECComplex vtkDECHodgeStar
  */
@@ -99,7 +104,10 @@ public:
   ///@}
 
 protected:
-  vtkDECDualMesh() = default;
+  vtkDECDualMesh()
+    : vtkDECDualAlgorithm(BARYCENTRIC)
+  {
+  }
   ~vtkDECDualMesh() override = default;
 
   int Execute(vtkDECExecution& execution) override;

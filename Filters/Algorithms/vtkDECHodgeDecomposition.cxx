@@ -36,7 +36,8 @@ struct vtkDECHodgeDecomposition::vtkInternals
 };
 
 vtkDECHodgeDecomposition::vtkDECHodgeDecomposition()
-  : Internals(new vtkInternals)
+  : vtkDECDualAlgorithm(BARYCENTRIC)
+  , Internals(new vtkInternals)
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_NONE, "");
 }

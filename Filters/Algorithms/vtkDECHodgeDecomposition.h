@@ -33,9 +33,12 @@
  * per component and beta the gauge sum_t gamma_t area_t = 0 per closed
  * component. The decomposition does not depend on the gauge.
  *
- * The Hodge star *1 must be positive: DualType Circumcentric (default, the
- * cotan weights (cot a + cot b) / 2) has non-positive entries on non-Delaunay
- * edges; the filter then warns and uses the Barycentric *1 (always positive).
+ * The Hodge star *1 must be positive. DualType Barycentric (default) always
+ * is, on every mesh, so the decomposition runs as asked on real meshes.
+ * Circumcentric (the cotan weights (cot a + cot b) / 2, the *1 of the DEC
+ * identities and of vtkDECLaplacian) is one setting away; it has non-positive
+ * entries on non-Delaunay edges, and then the filter warns and uses the
+ * Barycentric *1.
  * The field string "HodgeStarDualType" names the *1 used. The mesh must be a
  * consistently oriented manifold (orient it with DEC Prepare Mesh).
  *

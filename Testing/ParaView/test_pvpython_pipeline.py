@@ -84,7 +84,7 @@ ENUMS = {
 
 # Integer defaults of the C++ classes that the XML must repeat.
 DEFAULTS = {
-    "DECDualMesh": {"DualType": 1, "OutputDualEdges": 0},
+    "DECDualMesh": {"DualType": 0, "OutputDualEdges": 0},
     "DECExteriorDerivative": {"Dual": 0, "OutputArrayName": "ExteriorDerivative"},
     "DECHodgeStar": {"Inverse": 0, "DualType": 1, "OutputArrayName": "HodgeStar"},
     "DECLaplacian": {"Mass": 3, "Formulation": 1, "Weak": 0, "IntrinsicDelaunay": 0,
@@ -503,7 +503,7 @@ def main():
               "TotalAngleDefect")
 
     def dual_mesh():
-        dm = ns["DECDualMesh"](Input=calc)
+        dm = ns["DECDualMesh"](Input=calc, DualType="Circumcentric")
         out = fetch(dm)
         if out.GetNumberOfCells() != mesh.V:
             raise AssertionError("dual mesh has %d cells, expected %d (one per input point)"

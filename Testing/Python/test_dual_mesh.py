@@ -171,7 +171,7 @@ def tol(P):
 
 def test_defaults_and_dual_type_clamping():
     f = vtkDECDualMesh()
-    assert f.GetDualType() == CIRCUMCENTRIC
+    assert f.GetDualType() == BARYCENTRIC  # positive areas, no folded cells on any mesh
     assert not f.GetOutputDualEdges()
     f.SetDualTypeToIncentric()
     assert f.GetDualType() == INCENTRIC

@@ -131,10 +131,20 @@ def test_parts_are_orthogonal_closed_and_coclosed(name, source_dir):
         assert field(out, "HarmonicNorm")[0] <= 1e-10 * np.linalg.norm(omega)
 
 
+def test_default_is_the_always_positive_barycentric_star_without_a_warning():
+    """On a non-Delaunay mesh the default runs as asked: no fallback, no warning."""
+    assert H().GetDualType() == H.BARYCENTRIC
+    pd = meshes.torus()  # some cot a + cot b <= 0
+    omega = random_form(pd)
+    _, out = decompose(pd, omega)  # asserts no warning
+    assert out.GetFieldData().GetAbstractArray("HodgeStarDualType").GetValue(0) == "Barycentric"
+    check_decomposition(pd, out, omega)
+
+
 def test_circumcentric_star_is_used_when_positive():
     pd = meshes.icosphere(3)  # well-centred: all cotan weights positive
     omega = random_form(pd)
-    _, out = decompose(pd, omega)
+    _, out = decompose(pd, omega, DualType=H.CIRCUMCENTRIC)
     assert out.GetFieldData().GetAbstractArray("HodgeStarDualType").GetValue(0) == "Circumcentric"
     check_decomposition(pd, out, omega)
 
@@ -143,7 +153,7 @@ def test_non_positive_circumcentric_star_falls_back_to_barycentric(source_dir):
     pd = meshes.torus()  # quads split into near-right triangles: some cot a + cot b <= 0
     assert np.any(vtkdec.operators(pd).star1.diagonal() <= 0)
     omega = random_form(pd)
-    _, out = decompose(pd, omega, expect_warnings=True)
+    _, out = decompose(pd, omega, expect_warnings=True, DualType=H.CIRCUMCENTRIC)
     assert out.GetFieldData().GetAbstractArray("HodgeStarDualType").GetValue(0) == "Barycentric"
     check_decomposition(pd, out, omega)
 
@@ -159,7 +169,7 @@ def test_known_parts_are_recovered():
     g = np.sin(3 * centers[:, 0]) + centers[:, 2]
     s1 = ops.star1.diagonal()
     exact, coexact = ops.d0 @ f, (ops.d1.T @ g) / s1
-    _, out = decompose(pd, exact + coexact)
+    _, out = decompose(pd, exact + coexact, DualType=H.CIRCUMCENTRIC)
     np.testing.assert_allclose(field(out, "Exact"), exact, atol=1e-10)
     np.testing.assert_allclose(field(out, "Coexact"), coexact, atol=1e-10)
     assert np.abs(field(out, "Harmonic")).max() < 1e-10
@@ -267,7 +277,7 @@ def test_harmonic_forms_are_their_own_harmonic_part(source_dir):
 
 def test_factorizations_are_reused_when_only_omega_changes():
     pd = meshes.icosphere(2)
-    h, out = decompose(pd, random_form(pd))
+    h, out = decompose(pd, random_form(pd), DualType=H.CIRCUMCENTRIC)
     assert h.GetNumberOfFactorizations() == 2  # exact and co-exact systems
     array = pd.GetFieldData().GetArray("omega")
     vtk_to_numpy(array)[:] = random_form(pd, seed=5)

@@ -91,7 +91,9 @@ def test_dual_mesh_over_primal(read, baseline_dir, temp_dir):
     """Circumcentric dual cells of the hemisphere coloured by DualArea (the
     boundary cells are the open half cells), primal triangles in white on top."""
     primal = read("hemisphere")
-    dual = run(vtkdec.vtkDECDualMesh(), primal)
+    circumcentric = vtkdec.vtkDECDualMesh()
+    circumcentric.SetDualTypeToCircumcentric()
+    dual = run(circumcentric, primal)
     window = imagetest.render(dual, "DualArea", association="cells", overlay=primal,
                            overlay_color=(1.0, 1.0, 1.0), edges=True,
                            title="vtkDECDualMesh: DualArea")
@@ -104,6 +106,7 @@ def test_exterior_derivative_on_dual_edges(read, baseline_dir, temp_dir):
     primal = read("sphere_ico3")
     dz = run(vtkdec.vtkDECExteriorDerivative(), primal, POINTS, "z")
     edges_filter = vtkdec.vtkDECDualMesh()
+    edges_filter.SetDualTypeToCircumcentric()
     edges_filter.OutputDualEdgesOn()
     dual_edges = run(edges_filter, dz)
     assert dual_edges.GetNumberOfLines() == primal.GetNumberOfPolys() * 3 // 2

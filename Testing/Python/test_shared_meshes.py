@@ -152,3 +152,17 @@ def test_an_obj_file_read_by_vtk_is_named_an_unwelded_soup(shared_meshes_dir):
     out, errors, warnings = dectest.run_filter(defect)
     assert not any("welded" in m for m in errors + warnings), errors + warnings
     assert out.GetFieldData().GetArray("EulerCharacteristic").GetValue(0) == 2
+
+
+def test_default_dual_mesh_has_positive_areas(mesh):
+    """The default (barycentric) dual cells never fold: every DualArea > 0 and they sum
+    to the surface area; the circumcentric one is signed on these meshes' obtuse triangles."""
+    _, pd = mesh
+    dual = vtkdec.vtkDECDualMesh()
+    dual.SetInputData(pd)
+    out, errors, _ = dectest.run_filter(dual)
+    assert not errors, errors
+    area = vtk_to_numpy(out.GetCellData().GetArray("DualArea"))
+    assert area.min() > 0
+    total = vtkdec.operators(pd, "barycentric").star2.diagonal()
+    np.testing.assert_allclose(area.sum(), np.sum(1.0 / total), rtol=1e-9)
