@@ -41,6 +41,9 @@
                             number_of_elements="5"
                             element_types="0 0 0 0 2">
         <ArrayListDomain name="array_list"
+                         key_locations="vtkAbstractArray vtkDECComplex"
+                         key_names="GUI_HIDE BOOKKEEPING"
+                         key_strategies="reject_key reject_key"
                          input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />

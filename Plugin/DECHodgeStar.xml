@@ -41,6 +41,9 @@
                             number_of_elements="5"
                             element_types="0 0 0 0 2">
         <ArrayListDomain name="array_list"
+                         key_locations="vtkAbstractArray vtkDECComplex"
+                         key_names="GUI_HIDE BOOKKEEPING"
+                         key_strategies="reject_key reject_key"
                          input_domain_name="input_array"
                          data_type="VTK_DOUBLE VTK_FLOAT VTK_CHAR VTK_SIGNED_CHAR VTK_UNSIGNED_CHAR VTK_SHORT VTK_UNSIGNED_SHORT VTK_INT VTK_UNSIGNED_INT VTK_LONG VTK_LONG_LONG VTK_UNSIGNED_LONG_LONG">
           <RequiredProperties>

@@ -20,6 +20,7 @@ int vtkDECAlgorithm::RequestData(
     execution.Output->Initialize(); // a failed filter shows nothing, not its input
     return 0;
   }
+  utils::MarkBookkeepingArrays(execution.Output);
   return 1;
 }
 

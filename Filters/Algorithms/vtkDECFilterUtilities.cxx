@@ -12,6 +12,7 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -19,6 +20,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <iterator>
 #include <sstream>
 
 namespace vtkDECFilterUtilities
@@ -56,7 +59,8 @@ bool ReadSelectedForm(vtkInformation* arrayInfo, vtkPolyData* input, vtkDECCompl
   }
   if (!name || !*name)
   {
-    error = "no input array selected: call SetInputArrayToProcess(0, 0, 0, association, name)";
+    error = "no input array selected: pick one as the filter's Input Array (in Python: "
+            "SetInputArrayToProcess(0, 0, 0, association, name))";
     return false;
   }
   const int association = arrayInfo->Has(vtkDataObject::FIELD_ASSOCIATION())
@@ -274,6 +278,20 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
     execution.Output->Initialize();
     return Start::Failed;
   }
+  if (readForm)
+  {
+    vtkDataSetAttributes* owner = execution.Form.Where == Element::Vertex
+      ? static_cast<vtkDataSetAttributes*>(execution.Input->GetPointData())
+      : (execution.Form.Where == Element::Triangle
+            ? static_cast<vtkDataSetAttributes*>(execution.Input->GetCellData())
+            : nullptr);
+    if (IsBookkeeping(execution.Form.Array, owner))
+    {
+      vtkWarningWithObjectMacro(self, << "the input array '" << execution.Form.Array->GetName()
+                                      << "' holds ids or labels, not values, so the result "
+                                         "means nothing; pick another Input Array");
+    }
+  }
   return Start::Proceed;
 }
 
@@ -436,6 +454,60 @@ std::string NonPositiveMassAdvice(int mass)
   }
   return std::string("have a non-positive ") + (mass == vtkDECOptions::Barycentric ? "barycentric" : "mixed") +
     " mass, which happens only next to zero-area triangles; remove them with DECPrepareMesh";
+}
+
+namespace
+{
+// The DEC filters' own id and label arrays (docs/conventions.md, "Bookkeeping arrays"). Masks
+// (IsBoundary...) are not among them: a mask is a sensible heat source or set of fixed points.
+const char* const BookkeepingNames[] = { "DECInputPointId", "DECInputCellId", "DECOutputPointIds",
+  "EdgeId", "EdgeKind", "ComponentId" };
+// Arrays VTK and ParaView filters add that are ids, not fields.
+const char* const ForeignIdNames[] = { "vtkOriginalPointIds", "vtkOriginalCellIds",
+  "vtkOriginalIndices", "vtkGhostType", "vtkCompositeIndex", "vtkBlockColors", "vtkProcessId" };
+
+bool NameIn(const char* name, const char* const* begin, const char* const* end)
+{
+  return name && std::any_of(begin, end, [name](const char* n) { return std::strcmp(n, name) == 0; });
+}
+}
+
+bool IsBookkeeping(vtkAbstractArray* array, vtkDataSetAttributes* owner)
+{
+  if (!array)
+  {
+    return false;
+  }
+  if (array->GetInformation()->Has(vtkDECComplex::BOOKKEEPING()))
+  {
+    return true;
+  }
+  const char* name = array->GetName();
+  if (NameIn(name, std::begin(BookkeepingNames), std::end(BookkeepingNames)) ||
+    NameIn(name, std::begin(ForeignIdNames), std::end(ForeignIdNames)))
+  {
+    return true;
+  }
+  return owner &&
+    (owner->GetGlobalIds() == array || owner->GetPedigreeIds() == array);
+}
+
+void MarkBookkeepingArrays(vtkPolyData* output)
+{
+  for (vtkDataSetAttributes* data :
+    { static_cast<vtkDataSetAttributes*>(output->GetPointData()),
+      static_cast<vtkDataSetAttributes*>(output->GetCellData()) })
+  {
+    for (int i = 0; i < data->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* array = data->GetAbstractArray(i);
+      if (array &&
+        NameIn(array->GetName(), std::begin(BookkeepingNames), std::end(BookkeepingNames)))
+      {
+        array->GetInformation()->Set(vtkDECComplex::BOOKKEEPING(), 1);
+      }
+    }
+  }
 }
 
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)

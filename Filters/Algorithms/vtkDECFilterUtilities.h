@@ -170,6 +170,17 @@ std::string NonPositiveMassAdvice(int mass);
  */
 void ReportAbort(vtkAlgorithm* self);
 
+/**
+ * True for arrays that hold ids or labels rather than values: those
+ * marked vtkDECComplex::BOOKKEEPING(), VTK's and ParaView's id arrays
+ * (vtkOriginalPointIds, vtkOriginalCellIds, vtkGhostType...) and the global or
+ * pedigree ids attribute of `owner`.
+ */
+bool IsBookkeeping(vtkAbstractArray* array, vtkDataSetAttributes* owner);
+
+/// Mark the DEC filters' id and label arrays of `output` with vtkDECComplex::BOOKKEEPING().
+void MarkBookkeepingArrays(vtkPolyData* output);
+
 /// Add the DECEdges table to the output's field data unless it is there already.
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);
 

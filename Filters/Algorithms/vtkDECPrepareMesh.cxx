@@ -1544,6 +1544,7 @@ int vtkDECPrepareMesh::RequestData(
   const vtkIdType numOutPolys =
     WriteOutput(input, output, faces, rep, newId, copySource, numOutPoints, counts);
   counts.Write(output->GetFieldData());
+  vtkDECFilterUtilities::MarkBookkeepingArrays(output);
   const std::string summary = counts.Summary();
   if (!summary.empty())
   {

@@ -29,6 +29,7 @@
 vtkStandardNewMacro(vtkDECComplex);
 vtkInformationKeyMacro(vtkDECComplex, FORM_DEGREE, Integer);
 vtkInformationKeyMacro(vtkDECComplex, FORM_IS_DUAL, Integer);
+vtkInformationKeyMacro(vtkDECComplex, BOOKKEEPING, Integer);
 
 namespace
 {

@@ -168,6 +168,15 @@ public:
   static vtkInformationIntegerKey* FORM_IS_DUAL();
   ///@}
 
+  /**
+   * Information key (value 1) on the arrays that hold ids or labels rather
+   * than values (DECInputPointId, DECInputCellId, DECOutputPointIds, EdgeId,
+   * EdgeKind, ComponentId): the plugin's array menus leave them out, so no
+   * filter defaults to one, and a filter given one warns. Masks (IsBoundary...)
+   * are values: a heat source or a set of fixed points.
+   */
+  static vtkInformationIntegerKey* BOOKKEEPING();
+
   /// Mark an array as a k-form (primal or dual).
   static void MarkForm(vtkDataArray* array, int degree, bool dual);
 
