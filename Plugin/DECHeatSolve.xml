@@ -61,11 +61,30 @@
         <DoubleRangeDomain name="range"
                            min="1e-12" />
         <Documentation>
-          Final time t of the diffusion (default 0.01, must be positive), in
-          the time unit of Diffusion Coefficient: c t is an area in mesh units
-          squared, and heat spreads over a distance of about sqrt(4 c t).
+          Final time of the diffusion (default 0.01, must be positive), in the
+          units Time Scale says. With Surface Area (the default) the flow runs
+          to t = Time x the mesh's total area A, so the default shows the same
+          visible smoothing on a model of any size: heat spreads over about
+          sqrt(4 c t) = 0.2 sqrt(A) at Time 0.01. With Absolute, t = Time in
+          the time unit of Diffusion Coefficient (c t an area in mesh units
+          squared). The field array HeatTime holds the t reached.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="TimeScale"
+                         command="SetTimeScale"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Surface Area" />
+          <Entry value="0" text="Absolute" />
+        </EnumerationDomain>
+        <Documentation>
+          How Time is measured. Surface Area (default): in units of the mesh's
+          total area, so a Time means the same on a 1-unit and a 200-unit
+          model. Absolute: in the mesh's own units (length squared over the
+          Diffusion Coefficient), as in the analytic solutions.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfSteps"
                          command="SetNumberOfSteps"
                          number_of_elements="1"

@@ -178,6 +178,8 @@ def worker(level, repeat, slow):
     if available:
         def new_heat():
             h = vtkDECHeatSolve()
+            if hasattr(h, "SetTimeScaleToAbsolute"):
+                h.SetTimeScaleToAbsolute()  # the same t as before and as the peers
             h.SetInputData(pd)
             h.SetInputArrayToProcess(0, 0, 0, 0, "u")
             h.SetNumberOfSteps(10)
@@ -218,7 +220,7 @@ def worker(level, repeat, slow):
             run, repeat, slow, setup=vtkDECComplex.ClearCache if cold else None)
 
     filter_stage("angle_defect", "vtkDECAngleDefect")
-    filter_stage("dual_mesh", "vtkDECDualMesh")
+    filter_stage("dual_mesh", "vtkDECDualMesh", configure=lambda f: f.SetDualTypeToCircumcentric())
     filter_stage("prepare", "vtkDECPrepareMesh")
     # The same mesh as an unwelded soup: every corner its own point.
     points, triangles = meshes.to_arrays(pd)

@@ -7,6 +7,7 @@
 #include "vtkDECHeatSolver.h"
 #include "vtkDECLinearSolver.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
@@ -20,10 +21,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 vtkStandardNewMacro(vtkDECHeatSolve);
 
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Time, double, 0.0, VTK_DOUBLE_MAX);
+vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, TimeScale, int, TIME_ABSOLUTE, TIME_SURFACE_AREA);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, NumberOfSteps, int, 1, VTK_INT_MAX);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, DiffusionCoefficient, double, 0.0, VTK_DOUBLE_MAX);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Scheme, int, BACKWARD_EULER, CRANK_NICOLSON);
@@ -93,7 +96,8 @@ const char* vtkDECHeatSolve::GetSolverName()
 namespace
 {
 /// The filter's properties as the core solver's options (the one place they are converted).
-bool SolverOptions(vtkDECHeatSolve* self, vtkDECHeatSolver::Options& options, std::string& error)
+bool SolverOptions(vtkDECHeatSolve* self, double timeScale, vtkDECHeatSolver::Options& options,
+  std::string& error)
 {
   vtkDECFilterUtilities::LaplaceOptions laplace;
   laplace.Mass = self->GetMass();
@@ -108,7 +112,7 @@ bool SolverOptions(vtkDECHeatSolve* self, vtkDECHeatSolver::Options& options, st
     ? vtkDECHeatSolver::BoundaryType::Dirichlet
     : vtkDECHeatSolver::BoundaryType::Neumann;
   options.DiffusionCoefficient = self->GetDiffusionCoefficient();
-  options.TimeStep = self->GetTime() / self->GetNumberOfSteps();
+  options.TimeStep = self->GetTime() * timeScale / self->GetNumberOfSteps();
   return vtkDECFilterUtilities::ToCoreOptions(laplace, options.Laplace, error);
 }
 }
@@ -151,7 +155,14 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
   std::string error;
   vtkDECHeatSolver::Options options;
   vtkDECHeatSolver& solver = this->Internals->Solver;
-  if (!SolverOptions(this, options, error) || !solver.Setup(complex, options, error))
+  // Time in units of the surface area (TimeScale SurfaceArea) or absolute.
+  double timeScale = 1.0;
+  if (this->TimeScale == TIME_SURFACE_AREA)
+  {
+    const auto& areas = complex->GetPrivate().TriangleAreas();
+    timeScale = std::accumulate(areas.begin(), areas.end(), 0.0);
+  }
+  if (!SolverOptions(this, timeScale, options, error) || !solver.Setup(complex, options, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -167,6 +178,8 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
   // The steps to take: all of them, or up to the requested time of an animated run.
   Eigen::MatrixXd u = form.Values;
   const double dt = options.TimeStep;
+  // The animation's times are in the units of Time (k Time / NumberOfSteps).
+  const double reportedStep = this->Time / this->NumberOfSteps;
   int steps = this->Time > 0.0 ? this->NumberOfSteps : 0;
   vtkInformation* outInfo = execution.OutputVector->GetInformationObject(0);
   const bool animated =
@@ -179,7 +192,7 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
   {
     const double requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
     steps = steps > 0 ? static_cast<int>(std::min<double>(
-                          steps, std::max(0.0, std::round(requested / dt))))
+                          steps, std::max(0.0, std::round(requested / reportedStep))))
                       : 0;
     firstStep = this->Internals->Resume(key, form.Array, steps, u);
   }
@@ -199,7 +212,7 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
       << this->DiffusionCoefficient * dt << " exceeds 2 / lambda_max = "
       << 2.0 / report.LargestEigenvalue << " (power-iteration estimate); use at least "
       << static_cast<long long>(
-           std::ceil(this->DiffusionCoefficient * this->Time * report.LargestEigenvalue / 2.0))
+           std::ceil(this->DiffusionCoefficient * this->Time * timeScale * report.LargestEigenvalue / 2.0))
       << " steps or BackwardEuler");
   }
   if (report.ImpreciseDirichlet)
@@ -233,9 +246,10 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
     last.LastArray = form.Array;
     last.LastState = u;
     last.LastSteps = steps;
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), steps * dt);
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), steps * reportedStep);
   }
   utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
+  utils::SetFieldValue<vtkDoubleArray>(output, "HeatTime", steps * dt);
   utils::SetFieldValue<vtkStringArray>(output, "DECSolver",
     report.Implicit ? vtkDECLinearSolver::BackendName() : "none (explicit)");
   utils::AddEdgesArray(output, complex);
@@ -247,6 +261,8 @@ void vtkDECHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Time: " << this->Time << "\n";
+  os << indent << "TimeScale: " << (this->TimeScale == TIME_ABSOLUTE ? "Absolute" : "SurfaceArea")
+     << "\n";
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "DiffusionCoefficient: " << this->DiffusionCoefficient << "\n";
   os << indent << "Scheme: " << this->Scheme << "\n";

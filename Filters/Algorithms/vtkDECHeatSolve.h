@@ -4,8 +4,10 @@
  * @brief   heat flow du/dt = alpha Delta u of a point array, with a reused sparse Cholesky factor
  *
  * Integrates M du/dt = -alpha K u from u(0) = u0 (the selected point array,
- * any number of components) to t = Time in NumberOfSteps equal steps
- * dt = Time / NumberOfSteps. K = d0^T *1 d0 is the stiffness built with the *1
+ * any number of components) to t = Time * A (TimeScale SurfaceArea, the
+ * default: A the mesh's total area, so that a Time means the same on a model
+ * of any size) or t = Time (TimeScale Absolute) in NumberOfSteps equal steps
+ * dt = t / NumberOfSteps. K = d0^T *1 d0 is the stiffness built with the *1
  * chosen by Formulation (default Cotan, the circumcentric *1; BarycentricDEC as
  * in vtkDECLaplacian) and M the lumped mass chosen by Mass (default Mixed,
  * always positive; see vtkDECLaplaceAlgorithm), so Delta = -M^-1 K has the analyst's sign and u = z on the
@@ -101,10 +103,31 @@ public:
     DIRICHLET = vtkDECOptions::Dirichlet
   };
 
+  /// How Time is measured (see TimeScale).
+  enum TimeScales
+  {
+    TIME_ABSOLUTE = 0,
+    TIME_SURFACE_AREA = 1
+  };
+
   ///@{
-  /// Final time t (same units as alpha * t / length^2). Default 0.01. Time 0 returns u0.
+  /// Final time, in the units TimeScale says. Default 0.01. Time 0 returns u0.
   virtual void SetTime(double value); // clamped to [0.0, VTK_DOUBLE_MAX] with a warning
   vtkGetMacro(Time, double);
+  ///@}
+
+  ///@{
+  /**
+   * TIME_SURFACE_AREA (default): the flow runs to t = Time * A, A the total
+   * area of the mesh, so a Time gives the same picture on a model of any
+   * size (the diffusion length sqrt(4 alpha t) is 0.2 sqrt(A) at the default
+   * Time 0.01). TIME_ABSOLUTE: t = Time, in the mesh's units (length^2 /
+   * alpha). The field data "HeatTime" holds the t reached.
+   */
+  virtual void SetTimeScale(int value); // clamped to [TIME_ABSOLUTE, TIME_SURFACE_AREA] with a warning
+  vtkGetMacro(TimeScale, int);
+  void SetTimeScaleToAbsolute() { this->SetTimeScale(TIME_ABSOLUTE); }
+  void SetTimeScaleToSurfaceArea() { this->SetTimeScale(TIME_SURFACE_AREA); }
   ///@}
 
   ///@{
@@ -170,6 +193,7 @@ protected:
   int Execute(vtkDECExecution& execution) override;
 
   double Time = 0.01;
+  int TimeScale = TIME_SURFACE_AREA;
   int NumberOfSteps = 10;
   double DiffusionCoefficient = 1.0;
   int Scheme = BACKWARD_EULER;

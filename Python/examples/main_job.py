@@ -102,6 +102,7 @@ def build_pipeline(path, errors):
     on_z("Laplacian", vtkdec.vtkDECLaplacian())
 
     heat = vtkdec.vtkDECHeatSolve()
+    heat.SetTimeScaleToAbsolute()  # t = HEAT_TIME on the unit sphere: u = exp(-2t) z
     heat.SetTime(HEAT_TIME)
     heat.SetNumberOfSteps(HEAT_STEPS)
     heat.SetSchemeToCrankNicolson()
@@ -109,6 +110,7 @@ def build_pipeline(path, errors):
 
     hodge = on_z("HodgeStar", vtkdec.vtkDECHodgeStar())
     hodge_cells = vtkdec.vtkDECDualMesh()
+    hodge_cells.SetDualTypeToCircumcentric()  # the cells of HodgeStar's circumcentric *0
     hodge_cells.SetInputConnection(hodge.GetOutputPort())
     stages["HodgeStar_dual"] = errors.watch("HodgeStar_dual", hodge_cells)
 
@@ -117,6 +119,7 @@ def build_pipeline(path, errors):
     ddz.SetOutputArrayName("ddz")
     on_z("ExteriorDerivative_d", ddz, FIELD, "ExteriorDerivative", upstream=dz)
     dual_edges = vtkdec.vtkDECDualMesh()
+    dual_edges.SetDualTypeToCircumcentric()
     dual_edges.SetInputConnection(dz.GetOutputPort())
     dual_edges.OutputDualEdgesOn()
     stages["ExteriorDerivative_dualedges"] = errors.watch("dual edges", dual_edges)
@@ -124,6 +127,7 @@ def build_pipeline(path, errors):
     on_z("AngleDefect", vtkdec.vtkDECAngleDefect())
 
     dual = vtkdec.vtkDECDualMesh()
+    dual.SetDualTypeToCircumcentric()
     dual.SetInputConnection(z.GetOutputPort())
     stages["DualMesh"] = errors.watch("DualMesh", dual)
     return stages

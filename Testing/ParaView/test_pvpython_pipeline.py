@@ -64,7 +64,7 @@ PROXIES = {
                      {"Input", "SelectInputArray", "Time", "NumberOfSteps",
                       "DiffusionCoefficient", "Scheme", "BoundaryCondition", "Mass",
                       "OutputArrayName", "ReportTimeSteps", "TimestepValues",
-                      "IntrinsicDelaunay", "Formulation"}),
+                      "IntrinsicDelaunay", "Formulation", "TimeScale"}),
     "DECAngleDefect": ("DEC Angle Defect", {"Input", "DualType"}),
 }
 
@@ -78,7 +78,8 @@ ENUMS = {
                                 "Crank-Nicolson": 2},
                      "BoundaryCondition": {"Neumann": 0, "Dirichlet": 1},
                      "Mass": {"Barycentric": 0, "Circumcentric": 1, "Mixed": 3},
-                     "Formulation": {"Cotan": 1, "Barycentric DEC": 0}},
+                     "Formulation": {"Cotan": 1, "Barycentric DEC": 0},
+                     "TimeScale": {"Surface Area": 1, "Absolute": 0}},
     "DECAngleDefect": {"DualType": {"Barycentric": 0, "Circumcentric": 1, "Incentric": 2}},
 }
 
@@ -92,7 +93,7 @@ DEFAULTS = {
     "DECHeatSolve": {"Time": 0.01, "NumberOfSteps": 10, "DiffusionCoefficient": 1.0,
                      "Scheme": 0, "BoundaryCondition": 0, "Mass": 3,
                      "OutputArrayName": "Heat", "ReportTimeSteps": 0, "IntrinsicDelaunay": 0,
-                     "Formulation": 1},
+                     "Formulation": 1, "TimeScale": 1},
     "DECAngleDefect": {"DualType": 0},
 }
 
@@ -458,7 +459,7 @@ def main():
     def heat_solve():
         t_end = 0.1
         heat = ns["DECHeatSolve"](Input=calc, SelectInputArray=["POINTS", "coordsZ"],
-                                  Time=t_end, NumberOfSteps=10)
+                                  Time=t_end, TimeScale="Absolute", NumberOfSteps=10)
         out = fetch(heat)
         u = point_array(out, "Heat")
         if not np.all(np.isfinite(u)):

@@ -34,6 +34,7 @@ def initial_heat(mesh):
 
 def heat(mesh, time, scheme, steps=1, bc="Neumann"):
     f = vtkdec.vtkDECHeatSolve()
+    f.SetTimeScaleToAbsolute()  # analytic times
     f.SetInputData(mesh)
     f.SetInputArrayToProcess(0, 0, 0, 0, "u")
     getattr(f, "SetSchemeTo" + scheme)()

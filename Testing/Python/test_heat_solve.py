@@ -26,6 +26,7 @@ def with_coordinate(pd, axis=2, name="u0"):
 
 def heat(pd, **settings):
     solver = H()
+    solver.SetTimeScaleToAbsolute()  # times below are absolute
     solver.SetInputData(pd)
     solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
     for key, value in settings.items():
@@ -109,6 +110,7 @@ def test_dirichlet_on_a_closed_mesh_warns_and_acts_like_neumann():
 def test_factorization_is_reused_across_executions():
     pd, _ = with_coordinate(meshes.icosphere(3))
     solver = H()
+    solver.SetTimeScaleToAbsolute()  # times below are absolute
     solver.SetInputData(pd)
     solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
     solver.Update()
@@ -134,6 +136,7 @@ def test_factorization_is_reused_across_executions():
 def test_forward_euler_warns_beyond_its_stability_bound():
     pd, _ = with_coordinate(meshes.icosphere(3))
     solver = H()
+    solver.SetTimeScaleToAbsolute()  # times below are absolute
     solver.SetInputData(pd)
     solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
     solver.SetSchemeToForwardEuler()
@@ -152,6 +155,7 @@ def test_zero_time_returns_the_initial_values():
 def test_circumcentric_mass_on_obtuse_mesh_is_refused_with_a_reason():
     pd, _ = with_coordinate(meshes.obtuse_grid())
     solver = H()
+    solver.SetTimeScaleToAbsolute()  # times below are absolute
     solver.SetInputData(pd)
     solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
     solver.SetMassToCircumcentric()
@@ -166,6 +170,7 @@ def test_circumcentric_mass_on_obtuse_mesh_is_refused_with_a_reason():
 def test_report_time_steps_scrubs_with_one_factorization():
     pd, z = with_coordinate(meshes.icosphere(3))
     solver = H()
+    solver.SetTimeScaleToAbsolute()  # times below are absolute
     solver.SetInputData(pd)
     solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
     solver.SetTime(0.2)
@@ -231,6 +236,7 @@ def test_backward_euler_step_solves_with_the_laplacian_of_its_formulation(formul
 def test_changing_the_formulation_or_the_mass_refactors():
     pd, _ = with_coordinate(meshes.obtuse_grid(8, shear=1.4))
     solver = H()
+    solver.SetTimeScaleToAbsolute()  # times below are absolute
     solver.SetInputData(pd)
     solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
     solver.Update()
@@ -241,3 +247,29 @@ def test_changing_the_formulation_or_the_mass_refactors():
     solver.SetMassToBarycentric()  # the mass enters M + alpha dt K too
     solver.Update()
     assert solver.GetNumberOfFactorizations() == 3
+
+
+def test_default_time_is_in_units_of_the_surface_area():
+    """The same default Time gives the same picture on a unit sphere and on one 200 times
+    larger (t = Time * A); TimeScale Absolute runs to t = Time itself."""
+    results = {}
+    for radius in (1.0, 200.0):
+        pd, z = with_coordinate(meshes.icosphere(3, radius=radius))
+        solver = H()
+        solver.SetInputData(pd)
+        solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
+        assert solver.GetTimeScale() == H.TIME_SURFACE_AREA and solver.GetTime() == 0.01
+        out, errors, _ = dectest.run_filter(solver)
+        assert not errors, errors
+        u = vtk_to_numpy(out.GetPointData().GetArray("Heat"))
+        results[radius] = u / radius
+        points, triangles = meshes.to_arrays(pd)
+        a, b, c = (points[triangles[:, k]] for k in range(3))
+        area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum()
+        t = out.GetFieldData().GetArray("HeatTime").GetValue(0)
+        assert t == pytest.approx(0.01 * area, rel=1e-12)
+        # A visible change: z decays by about exp(-2 t / R^2) = exp(-0.08 pi) on any radius.
+        assert np.abs(u / z - np.exp(-2 * t / radius ** 2))[np.abs(z) > 0.5 * radius].max() < 0.02
+    np.testing.assert_allclose(results[1.0], results[200.0], atol=1e-9)
+    _, out, _, _ = heat(with_coordinate(meshes.icosphere(3))[0], Time=0.01)
+    assert out.GetFieldData().GetArray("HeatTime").GetValue(0) == pytest.approx(0.01)

@@ -136,6 +136,7 @@ def test_heat_solve(read, baseline_dir, temp_dir):
     z = vtk_to_numpy(pd.GetPointData().GetArray("z"))
     add_point_array(pd, "cap", (z > 0.8).astype(float))
     heat = vtkdec.vtkDECHeatSolve()
+    heat.SetTimeScaleToAbsolute()
     heat.SetTime(0.05)
     heat.SetNumberOfSteps(10)
     out = run(heat, pd, POINTS, "cap")
