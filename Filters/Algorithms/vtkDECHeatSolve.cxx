@@ -96,9 +96,16 @@ const char* vtkDECHeatSolve::GetSolverName()
 namespace
 {
 /// The filter's properties as the core solver's options (the one place they are converted).
-bool SolverOptions(vtkDECHeatSolve* self, double timeScale, vtkDECHeatSolver::Options& options,
-  std::string& error)
+bool SolverOptions(vtkDECHeatSolve* self, vtkDECComplex* complex,
+  vtkDECHeatSolver::Options& options, std::string& error)
 {
+  // Time in units of the surface area (TimeScale SurfaceArea) or absolute.
+  double timeScale = 1.0;
+  if (self->GetTimeScale() == vtkDECHeatSolve::TIME_SURFACE_AREA)
+  {
+    const auto& areas = complex->GetPrivate().TriangleAreas();
+    timeScale = std::accumulate(areas.begin(), areas.end(), 0.0);
+  }
   vtkDECFilterUtilities::LaplaceOptions laplace;
   laplace.Mass = self->GetMass();
   laplace.Formulation = self->GetFormulation();
@@ -114,6 +121,29 @@ bool SolverOptions(vtkDECHeatSolve* self, double timeScale, vtkDECHeatSolver::Op
   options.DiffusionCoefficient = self->GetDiffusionCoefficient();
   options.TimeStep = self->GetTime() * timeScale / self->GetNumberOfSteps();
   return vtkDECFilterUtilities::ToCoreOptions(laplace, options.Laplace, error);
+}
+
+/// The solver's warnings about this run (unstable explicit steps, imprecise Dirichlet solves).
+void WarnAboutTheRun(vtkDECHeatSolve* self, const vtkDECHeatSolver::Diagnostics& report, double dt)
+{
+  const double alpha = self->GetDiffusionCoefficient();
+  if (report.Unstable)
+  {
+    vtkWarningWithObjectMacro(self, "ForwardEuler is unstable with this step: alpha dt = "
+      << alpha * dt << " exceeds 2 / lambda_max = " << 2.0 / report.LargestEigenvalue
+      << " (power-iteration estimate); use at least "
+      << static_cast<long long>(std::ceil(
+           alpha * dt * self->GetNumberOfSteps() * report.LargestEigenvalue / 2.0))
+      << " steps or BackwardEuler");
+  }
+  if (report.ImpreciseDirichlet)
+  {
+    vtkWarningWithObjectMacro(self, "alpha dt = " << report.Shift << " is so large that the mass "
+      "is below the rounding of alpha dt K (ratio " << report.Ratio << "): on the closed "
+      "components of this Dirichlet run the heat's mean is restored from its conservation, but "
+      "the rest of the solution there carries rounding errors of about " << report.Ratio * 1.1e-16
+      << " relative; use a smaller Time or more NumberOfSteps");
+  }
 }
 }
 
@@ -155,14 +185,7 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
   std::string error;
   vtkDECHeatSolver::Options options;
   vtkDECHeatSolver& solver = this->Internals->Solver;
-  // Time in units of the surface area (TimeScale SurfaceArea) or absolute.
-  double timeScale = 1.0;
-  if (this->TimeScale == TIME_SURFACE_AREA)
-  {
-    const auto& areas = complex->GetPrivate().TriangleAreas();
-    timeScale = std::accumulate(areas.begin(), areas.end(), 0.0);
-  }
-  if (!SolverOptions(this, timeScale, options, error) || !solver.Setup(complex, options, error))
+  if (!SolverOptions(this, complex, options, error) || !solver.Setup(complex, options, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -206,23 +229,7 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
     aborted, error);
   const vtkDECHeatSolver::Diagnostics& report = solver.GetDiagnostics();
   this->NumberOfFactorizations += report.Factorizations;
-  if (report.Unstable)
-  {
-    vtkWarningMacro("ForwardEuler is unstable with this step: alpha dt = "
-      << this->DiffusionCoefficient * dt << " exceeds 2 / lambda_max = "
-      << 2.0 / report.LargestEigenvalue << " (power-iteration estimate); use at least "
-      << static_cast<long long>(
-           std::ceil(this->DiffusionCoefficient * this->Time * timeScale * report.LargestEigenvalue / 2.0))
-      << " steps or BackwardEuler");
-  }
-  if (report.ImpreciseDirichlet)
-  {
-    vtkWarningMacro("alpha dt = " << report.Shift << " is so large that the mass is below the "
-      "rounding of alpha dt K (ratio " << report.Ratio << "): on the closed components of this "
-      "Dirichlet run the heat's mean is restored from its conservation, but the rest of "
-      "the solution there carries rounding errors of about " << report.Ratio * 1.1e-16
-      << " relative; use a smaller Time or more NumberOfSteps");
-  }
+  WarnAboutTheRun(this, report, dt);
   if (!ok)
   {
     vtkErrorMacro(<< error);
