@@ -32,7 +32,7 @@
           <Group name="filters" />
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData" />
+          <DataType value="vtkDataSet" />
         </DataTypeDomain>
         <Documentation>
           The triangle mesh (its points and triangles; no array is needed).

@@ -29,7 +29,7 @@
           <Group name="filters" />
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData" />
+          <DataType value="vtkDataSet" />
         </DataTypeDomain>
         <Documentation>
           The triangle mesh (vtkPolyData whose polys are triangles) whose dual

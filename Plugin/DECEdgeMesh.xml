@@ -23,7 +23,7 @@
           <Group name="filters" />
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData" />
+          <DataType value="vtkDataSet" />
         </DataTypeDomain>
         <Documentation>
           The triangle mesh whose edges, and the field arrays with one tuple

@@ -45,7 +45,7 @@
           <Group name="filters" />
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData" />
+          <DataType value="vtkDataSet" />
         </DataTypeDomain>
         <Documentation>
           Any surface mesh (vtkPolyData) with polygons or triangle strips.

@@ -42,7 +42,7 @@
           <Group name="filters" />
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData" />
+          <DataType value="vtkDataSet" />
         </DataTypeDomain>
         <Documentation>
           The triangle mesh to analyse (vtkPolyData whose polys are

@@ -21,7 +21,18 @@ int vtkDECAlgorithm::RequestData(
     return 0;
   }
   utils::MarkBookkeepingArrays(execution.Output);
+  utils::NoteExtractedSurface(execution.Output, execution.SurfaceNote);
   return 1;
+}
+
+int vtkDECAlgorithm::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    utils::AcceptAnyDataSet(info);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 void vtkDECAlgorithm::PrintSelf(ostream& os, vtkIndent indent)

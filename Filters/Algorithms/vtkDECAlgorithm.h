@@ -3,8 +3,11 @@
  * @class   vtkDECAlgorithm
  * @brief   abstract base of the DEC filters: the common start of every execution
  *
- * Every DEC filter starts the same way: typed input and output (the output a
- * shallow copy of the input unless the filter builds new geometry), empty
+ * Every DEC filter starts the same way: the input's triangle surface (a
+ * vtkPolyData as it is; any other vtkDataSet, e.g. the output of Clip or
+ * Threshold, gets its outer surface extracted and triangulated, said in the
+ * output's field data string "DECExtractedSurface"), the output a
+ * shallow copy of it unless the filter builds new geometry, empty
  * input passed through with a warning, strips and other impossible input
  * refused, the shared vtkDECComplex acquired (refusing zero-area triangles
  * when the filter needs a metric), and the array selected with
@@ -36,6 +39,9 @@ protected:
 
   /// The common start, then Execute(); returns 1 for empty input (warned), 0 on error.
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Port 0 takes any vtkDataSet: a vtkPolyData as it is, any other its surface.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
   /// The filter's own work on what the common start found.
   virtual int Execute(vtkDECExecution& execution) = 0;

@@ -800,8 +800,19 @@ int vtkDECDeRham::RequestData(
     : (degree == 1 ? utils::Element::Edge : utils::Element::Triangle);
   utils::StoreForm(output, complex, element, values, this->OutputArrayName, degree, false);
   utils::AddEdgesArray(output, complex);
+  utils::NoteExtractedSurface(output, execution.SurfaceNote);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+int vtkDECDeRham::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    vtkDECFilterUtilities::AcceptAnyDataSet(info);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 void vtkDECDeRham::PrintSelf(ostream& os, vtkIndent indent)

@@ -110,6 +110,8 @@ protected:
   vtkDECDeRham();
   ~vtkDECDeRham() override = default;
 
+  /// Port 0 takes any vtkDataSet: a vtkPolyData as it is, any other its surface.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Degree = 1;

@@ -8,6 +8,7 @@
 #include "vtkCellData.h"
 #include "vtkDECComplex.h"
 #include "vtkDataObject.h"
+#include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -17,6 +18,8 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -247,11 +250,19 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
 {
   execution.InputVector = inputVector;
   execution.OutputVector = outputVector;
-  execution.Input = vtkPolyData::GetData(inputVector[0], 0);
   execution.Output = vtkPolyData::GetData(outputVector, 0);
-  if (!execution.Input || !execution.Output)
+  if (!execution.Output)
   {
-    vtkErrorWithObjectMacro(self, "input and output must be vtkPolyData");
+    vtkErrorWithObjectMacro(self, "the output must be vtkPolyData");
+    return Start::Failed;
+  }
+  std::string error;
+  execution.Input = SurfaceOf(vtkDataObject::GetData(inputVector[0], 0),
+    execution.ExtractedSurface, execution.SurfaceNote, error);
+  if (!execution.Input)
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    execution.Output->Initialize();
     return Start::Failed;
   }
   if (copyInput)
@@ -267,7 +278,6 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
     }
     return status == InputStatus::Empty ? Start::Finished : Start::Failed;
   }
-  std::string error;
   execution.Complex = AcquireComplex(self, execution.Input, needMetric, error);
   if (!execution.Complex ||
     (readForm &&
@@ -508,6 +518,53 @@ void MarkBookkeepingArrays(vtkPolyData* output)
       }
     }
   }
+}
+
+vtkPolyData* SurfaceOf(vtkDataObject* input, vtkSmartPointer<vtkPolyData>& holder,
+  std::string& note, std::string& error)
+{
+  note.clear();
+  if (auto* polydata = vtkPolyData::SafeDownCast(input))
+  {
+    return polydata;
+  }
+  auto* dataset = vtkDataSet::SafeDownCast(input);
+  if (!dataset)
+  {
+    error = std::string("the input is a ") + (input ? input->GetClassName() : "null object") +
+      ", not a data set with a surface; for a multiblock data set, apply Merge Blocks first";
+    return nullptr;
+  }
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputData(dataset);
+  surface->PassThroughPointIdsOn();
+  surface->PassThroughCellIdsOn();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(surface->GetOutputPort());
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+  holder = vtkSmartPointer<vtkPolyData>::New();
+  holder->ShallowCopy(triangles->GetOutput());
+  note = std::string("the surface of the input ") + dataset->GetClassName() + " (" +
+    std::to_string(dataset->GetNumberOfCells()) + " cells): " +
+    std::to_string(holder->GetNumberOfPolys()) +
+    " triangles, extracted and triangulated; vtkOriginalPointIds and vtkOriginalCellIds map "
+    "them back to the input";
+  return holder;
+}
+
+void NoteExtractedSurface(vtkPolyData* output, const std::string& note)
+{
+  if (!note.empty())
+  {
+    SetFieldValue<vtkStringArray>(output, "DECExtractedSurface", note);
+  }
+}
+
+void AcceptAnyDataSet(vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
 }
 
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex)

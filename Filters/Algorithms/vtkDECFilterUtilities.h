@@ -86,7 +86,9 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
 /// What the common start of a DEC filter's RequestData found (see vtkDECAlgorithm).
 struct vtkDECExecution
 {
-  vtkPolyData* Input = nullptr;
+  vtkPolyData* Input = nullptr; // the input, or the surface extracted from it
+  vtkSmartPointer<vtkPolyData> ExtractedSurface; // holds that surface
+  std::string SurfaceNote;                       // what SurfaceOf did ("" for polydata)
   vtkPolyData* Output = nullptr;
   vtkSmartPointer<vtkDECComplex> Complex;
   vtkDECFilterUtilities::InputForm Form; // the selected input array, when one was read
@@ -180,6 +182,24 @@ bool IsBookkeeping(vtkAbstractArray* array, vtkDataSetAttributes* owner);
 
 /// Mark the DEC filters' id and label arrays of `output` with vtkDECComplex::BOOKKEEPING().
 void MarkBookkeepingArrays(vtkPolyData* output);
+
+/**
+ * The triangle surface of any vtkDataSet input: a vtkPolyData is returned as
+ * it is; any other data set (the output of Clip, Threshold, a volume reader...)
+ * has its outer surface extracted (vtkDataSetSurfaceFilter, with
+ * vtkOriginalPointIds / vtkOriginalCellIds back into the input) and
+ * triangulated, held by `holder`. Null (with `error`) for data that is not a
+ * vtkDataSet. `note` says what was done ("" for polydata); filters store it in
+ * the output's field data string "DECExtractedSurface".
+ */
+vtkPolyData* SurfaceOf(vtkDataObject* input, vtkSmartPointer<vtkPolyData>& holder,
+  std::string& note, std::string& error);
+
+/// Field data string "DECExtractedSurface" = `note`, when a surface was extracted.
+void NoteExtractedSurface(vtkPolyData* output, const std::string& note);
+
+/// Accept any vtkDataSet on input port 0 (its surface is used; see SurfaceOf).
+void AcceptAnyDataSet(vtkInformation* info);
 
 /// Add the DECEdges table to the output's field data unless it is there already.
 void AddEdgesArray(vtkPolyData* output, vtkDECComplex* complex);

@@ -1455,14 +1455,22 @@ bool RepairFaces(vtkAlgorithm* self, const RepairSteps& steps, const InputPoints
 int vtkDECPrepareMesh::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
+  if (!output)
   {
-    vtkErrorMacro("input and output must be vtkPolyData");
+    vtkErrorMacro("the output must be vtkPolyData");
     return 0;
   }
   output->Initialize();
+  vtkSmartPointer<vtkPolyData> surface;
+  std::string surfaceNote, surfaceError;
+  vtkPolyData* input = vtkDECFilterUtilities::SurfaceOf(
+    vtkDataObject::GetData(inputVector[0], 0), surface, surfaceNote, surfaceError);
+  if (!input)
+  {
+    vtkErrorMacro(<< surfaceError);
+    return 0;
+  }
   const vtkIdType numInPoints = input->GetNumberOfPoints();
   const vtkIdType numFacesIn = input->GetNumberOfPolys() + input->GetNumberOfStrips();
   PreparationCounts counts;
@@ -1545,6 +1553,7 @@ int vtkDECPrepareMesh::RequestData(
     WriteOutput(input, output, faces, rep, newId, copySource, numOutPoints, counts);
   counts.Write(output->GetFieldData());
   vtkDECFilterUtilities::MarkBookkeepingArrays(output);
+  vtkDECFilterUtilities::NoteExtractedSurface(output, surfaceNote);
   const std::string summary = counts.Summary();
   if (!summary.empty())
   {
@@ -1555,6 +1564,16 @@ int vtkDECPrepareMesh::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+int vtkDECPrepareMesh::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    vtkDECFilterUtilities::AcceptAnyDataSet(info);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 void vtkDECPrepareMesh::PrintSelf(ostream& os, vtkIndent indent)

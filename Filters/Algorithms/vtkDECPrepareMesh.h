@@ -233,6 +233,8 @@ protected:
   vtkDECPrepareMesh() = default;
   ~vtkDECPrepareMesh() override = default;
 
+  /// Port 0 takes any vtkDataSet: a vtkPolyData as it is, any other its surface.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool TriangulatePolygons = true;
