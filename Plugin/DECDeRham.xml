@@ -149,6 +149,13 @@
           field data.
         </Documentation>
       </StringVectorProperty>
+      <OutputPort name="Output" index="0" />
+      <OutputPort name="Edges" index="1">
+        <Documentation>
+          The mesh as its edges (one line per edge, in DECEdges order) with
+          every 1-form of the output as cell data: color by a 1-form here.
+        </Documentation>
+      </OutputPort>
       <Hints>
         <ShowInMenu category="DEC" />
       </Hints>

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECAlgorithm.h"
 
+#include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
+#include "vtkPolyData.h"
 
 namespace utils = vtkDECFilterUtilities;
 
@@ -18,10 +20,19 @@ int vtkDECAlgorithm::RequestData(
   if (this->Execute(execution) == 0)
   {
     execution.Output->Initialize(); // a failed filter shows nothing, not its input
+    if (this->GetNumberOfOutputPorts() > 1)
+    {
+      vtkPolyData::GetData(outputVector, 1)->Initialize();
+    }
     return 0;
   }
   utils::MarkBookkeepingArrays(execution.Output);
   utils::NoteExtractedSurface(execution.Output, execution.SurfaceNote);
+  if (this->GetNumberOfOutputPorts() > 1)
+  {
+    utils::OneFormsOnEdges(
+      execution.Output, execution.Complex, vtkPolyData::GetData(outputVector, 1));
+  }
   return 1;
 }
 

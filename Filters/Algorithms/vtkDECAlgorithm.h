@@ -14,7 +14,11 @@
  * SetInputArrayToProcess(0, ...) read as a form when the filter takes one.
  * vtkDECAlgorithm::RequestData does that once and hands the result to the
  * subclass's Execute(); subclasses say what they need by overriding
- * NeedsMetric(), ReadsInputForm() and CopiesInput().
+ * NeedsMetric(), ReadsInputForm() and CopiesInput(). A filter whose result
+ * is a 1-form (field data, E tuples) gives itself a second output port
+ * (SetNumberOfOutputPorts(2) in its constructor): port 1, "Edges", is the mesh
+ * as its primal edges with every 1-form as cell data, so that it can be
+ * coloured (vtkDECFilterUtilities::OneFormsOnEdges).
  *
  * @sa vtkDECComplex
  */

@@ -646,6 +646,7 @@ bool IntegrateInterpolant(const Core& core, int degree, const Eigen::MatrixXd& F
 
 vtkDECDeRham::vtkDECDeRham()
 {
+  this->SetNumberOfOutputPorts(2); // port 1: the 1-forms on the edges
   // Default input array (used with UseInputArray): the active point vectors.
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
@@ -801,6 +802,7 @@ int vtkDECDeRham::RequestData(
   utils::StoreForm(output, complex, element, values, this->OutputArrayName, degree, false);
   utils::AddEdgesArray(output, complex);
   utils::NoteExtractedSurface(output, execution.SurfaceNote);
+  utils::OneFormsOnEdges(output, complex, vtkPolyData::GetData(outputVector, 1));
   this->UpdateProgress(1.0);
   return 1;
 }

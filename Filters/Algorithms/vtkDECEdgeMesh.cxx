@@ -173,24 +173,7 @@ int vtkDECEdgeMesh::Execute(vtkDECExecution& execution)
   const vtkIdType nf = core.NumberOfTriangles();
 
   // ---- primal lines: cell e = edge e, i -> j ------------------------------------
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfTuples(ne + 1);
-  connectivity->SetNumberOfTuples(2 * ne);
-  {
-    vtkIdType* off = offsets->GetPointer(0);
-    vtkIdType* conn = connectivity->GetPointer(0);
-    vtkSMPTools::For(0, ne, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType e = begin; e < end; ++e)
-      {
-        off[e] = 2 * e;
-        conn[2 * e] = core.Edges[e][0];
-        conn[2 * e + 1] = core.Edges[e][1];
-      }
-    });
-    off[ne] = 2 * ne;
-  }
-  vtkNew<vtkCellArray> lines;
-  lines->SetData(offsets, connectivity);
+  vtkSmartPointer<vtkCellArray> lines = utils::PrimalEdgeLines(core);
   this->UpdateProgress(0.2);
 
   std::vector<vtkIdType> extraEdges;

@@ -18,6 +18,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 
@@ -518,6 +519,53 @@ void MarkBookkeepingArrays(vtkPolyData* output)
       }
     }
   }
+}
+
+vtkSmartPointer<vtkCellArray> PrimalEdgeLines(const vtkDECComplexPrivate& core)
+{
+  const vtkIdType ne = core.NumberOfEdges();
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfTuples(ne + 1);
+  connectivity->SetNumberOfTuples(2 * ne);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  vtkSMPTools::For(0, ne, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType e = begin; e < end; ++e)
+    {
+      off[e] = 2 * e;
+      conn[2 * e] = core.Edges[e][0];
+      conn[2 * e + 1] = core.Edges[e][1];
+    }
+  });
+  off[ne] = 2 * ne;
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  lines->SetData(offsets, connectivity);
+  return lines;
+}
+
+void OneFormsOnEdges(vtkPolyData* output, vtkDECComplex* complex, vtkPolyData* edges)
+{
+  edges->Initialize();
+  if (!complex || output->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  const auto& core = complex->GetPrivate();
+  const vtkIdType ne = core.NumberOfEdges();
+  edges->SetPoints(output->GetPoints());
+  edges->GetPointData()->PassData(output->GetPointData());
+  edges->SetLines(PrimalEdgeLines(core));
+  vtkFieldData* fd = output->GetFieldData();
+  for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = fd->GetAbstractArray(a);
+    if (array && array->GetName() && array->GetNumberOfTuples() == ne &&
+      std::string(array->GetName()) != vtkDECComplex::EdgesArrayName())
+    {
+      edges->GetCellData()->AddArray(EdgeArrayToCells(array, ne, 1, nullptr));
+    }
+  }
+  edges->GetFieldData()->ShallowCopy(fd);
 }
 
 vtkPolyData* SurfaceOf(vtkDataObject* input, vtkSmartPointer<vtkPolyData>& holder,

@@ -266,6 +266,17 @@ vtkSmartPointer<vtkCellArray> DualEdgeLines(vtkAlgorithm* self, const vtkDECComp
  */
 vtkSmartPointer<vtkAbstractArray> EdgeArrayToCells(vtkAbstractArray* source, vtkIdType ncells,
   int repeat, const std::vector<vtkIdType>* extraEdges);
+
+/// The primal edges as lines, cell e = edge e from Edges[e][0] to Edges[e][1] (DECEdges order).
+vtkSmartPointer<vtkCellArray> PrimalEdgeLines(const vtkDECComplexPrivate& core);
+
+/**
+ * `edges` = the mesh of `output` as its primal edges (lines, cell e = edge e),
+ * with every 1-form of `output`'s field data (E tuples, DECEdges excluded) as
+ * cell data and `output`'s point data passed: the filters' second output port
+ * ("Edges"), where a 1-form can be coloured with one click.
+ */
+void OneFormsOnEdges(vtkPolyData* output, vtkDECComplex* complex, vtkPolyData* edges);
 }
 
 #endif

@@ -17,6 +17,7 @@ namespace vf = vtkDECVectorFields;
 
 vtkDECFlat::vtkDECFlat()
 {
+  this->SetNumberOfOutputPorts(2); // port 1: the 1-forms on the edges
   // Default input: the active point vectors.
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);

@@ -39,6 +39,7 @@ vtkDECHodgeDecomposition::vtkDECHodgeDecomposition()
   : vtkDECDualAlgorithm(BARYCENTRIC)
   , Internals(new vtkInternals)
 {
+  this->SetNumberOfOutputPorts(2); // port 1: the 1-forms on the edges
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_NONE, "");
 }
 

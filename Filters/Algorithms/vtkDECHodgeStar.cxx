@@ -18,6 +18,7 @@ namespace utils = vtkDECFilterUtilities;
 
 vtkDECHodgeStar::vtkDECHodgeStar()
 {
+  this->SetNumberOfOutputPorts(2); // port 1: the 1-forms on the edges
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
