@@ -62,6 +62,14 @@
           -1 with a warning. Default 100000000 (about a second).
         </Documentation>
       </IdTypeVectorProperty>
+      <OutputPort name="Mesh" index="0" />
+      <OutputPort name="Summary" index="1">
+        <Documentation>
+          A table, one row per quantity (Euler characteristic, components,
+          boundary loops, genus, Betti numbers b0 b1 b2, counts of defects,
+          angle range...): ParaView shows it in a spreadsheet view.
+        </Documentation>
+      </OutputPort>
       <Hints>
         <ShowInMenu category="DEC" />
       </Hints>

@@ -20,9 +20,9 @@ int vtkDECAlgorithm::RequestData(
   if (this->Execute(execution) == 0)
   {
     execution.Output->Initialize(); // a failed filter shows nothing, not its input
-    if (this->GetNumberOfOutputPorts() > 1)
+    for (int port = 1; port < this->GetNumberOfOutputPorts(); ++port)
     {
-      vtkPolyData::GetData(outputVector, 1)->Initialize();
+      vtkDataObject::GetData(outputVector, port)->Initialize();
     }
     return 0;
   }
@@ -30,8 +30,10 @@ int vtkDECAlgorithm::RequestData(
   utils::NoteExtractedSurface(execution.Output, execution.SurfaceNote);
   if (this->GetNumberOfOutputPorts() > 1)
   {
-    utils::OneFormsOnEdges(
-      execution.Output, execution.Complex, vtkPolyData::GetData(outputVector, 1));
+    if (vtkPolyData* edges = vtkPolyData::GetData(outputVector, 1)) // not Topology's table
+    {
+      utils::OneFormsOnEdges(execution.Output, execution.Complex, edges);
+    }
   }
   return 1;
 }

@@ -14,12 +14,14 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSignedCharArray.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -333,6 +335,46 @@ void AddFieldArrays(vtkFieldData* fd, const TopologyFacts& facts, vtkIdType boun
 
 }
 
+/**
+ * The table of output port 1: one row per one-tuple numeric field array (a row
+ * per component for BettiNumbers and AngleRange), columns Quantity and Value,
+ * so that the spreadsheet shows the topology at a glance.
+ */
+void SummaryTable(vtkFieldData* fd, vtkTable* table)
+{
+  if (!table)
+  {
+    return;
+  }
+  table->Initialize();
+  vtkNew<vtkStringArray> quantity;
+  quantity->SetName("Quantity");
+  vtkNew<vtkDoubleArray> value;
+  value->SetName("Value");
+  for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = fd->GetArray(a);
+    if (!array || !array->GetName() || array->GetNumberOfTuples() != 1)
+    {
+      continue;
+    }
+    const int ncomp = array->GetNumberOfComponents();
+    for (int c = 0; c < ncomp; ++c)
+    {
+      std::string name = array->GetName();
+      if (ncomp > 1)
+      {
+        const char* component = array->GetComponentName(c);
+        name += std::string(" ") + (component ? component : std::to_string(c));
+      }
+      quantity->InsertNextValue(name);
+      value->InsertNextValue(array->GetComponent(0, c));
+    }
+  }
+  table->AddColumn(quantity);
+  table->AddColumn(value);
+}
+
 /// The summary string (three or four lines).
 std::string Summary(const TopologyFacts& facts)
 {
@@ -492,11 +534,29 @@ int vtkDECTopology::Execute(vtkDECExecution& execution)
   auto* summary = NewArray<vtkStringArray>("Summary", 1);
   summary->SetValue(0, Summary(facts));
   Add(fd, summary);
+  SummaryTable(fd, vtkTable::GetData(execution.OutputVector, 1));
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;
 }
 
+
+//------------------------------------------------------------------------------
+vtkDECTopology::vtkDECTopology()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkDECTopology::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
 
 //------------------------------------------------------------------------------
 void vtkDECTopology::PrintSelf(ostream& os, vtkIndent indent)

@@ -120,6 +120,11 @@
  *   ParaView's Information panel lists with the field arrays.
  * Arrays of these names already on the input are replaced.
  *
+ * Output port 1 ("Summary"): a vtkTable of those one-tuple numbers, one row
+ * each (BettiNumbers and AngleRange one row per component), columns
+ * "Quantity" and "Value": ParaView shows it in a spreadsheet view, where χ,
+ * genus and the Betti numbers are seen at a glance.
+ *
  * Bad input: triangle strips, non-triangle polys, out-of-range ids and NaN
  * points are errors; an input without polys gives the shallow copy and a
  * warning. Non-manifold meshes, zero-area triangles and isolated points are
@@ -155,7 +160,9 @@ public:
   ///@}
 
 protected:
-  vtkDECTopology() = default;
+  vtkDECTopology();
+  /// Port 1: the summary table (vtkTable).
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   ~vtkDECTopology() override = default;
 
   int Execute(vtkDECExecution& execution) override;

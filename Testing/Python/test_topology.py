@@ -865,3 +865,22 @@ def test_betti_numbers_of_random_complexes_equal_dense_ranks(seed):
     out, errors, _ = topology(pd)
     assert not errors
     assert field(out, "BettiNumbers") == reference(pd).dense_betti(pd)
+
+
+def test_the_summary_table_on_port_1_holds_chi_genus_and_betti_numbers():
+    """A torus: chi 0, genus 1, Betti numbers (1, 2, 1), one row each in the table
+    of output port 1, equal to the field data of port 0."""
+    topology = vtkdec.vtkDECTopology()
+    topology.SetInputData(meshes.torus())
+    topology.Update()
+    assert topology.GetNumberOfOutputPorts() == 2
+    table = topology.GetOutputDataObject(1)
+    assert table.IsA("vtkTable")
+    names = table.GetColumnByName("Quantity")
+    values = table.GetColumnByName("Value")
+    rows = {names.GetValue(r): values.GetValue(r) for r in range(table.GetNumberOfRows())}
+    assert rows["EulerCharacteristic"] == 0 and rows["Genus"] == 1
+    assert (rows["BettiNumbers b0"], rows["BettiNumbers b1"], rows["BettiNumbers b2"]) == (1, 2, 1)
+    assert rows["NumberOfComponents"] == 1 and rows["BoundaryLoops"] == 0
+    fd = topology.GetOutput(0).GetFieldData()
+    assert rows["NumberOfEdges"] == fd.GetArray("NumberOfEdges").GetValue(0)
