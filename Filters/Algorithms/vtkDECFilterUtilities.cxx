@@ -310,8 +310,16 @@ bool RequireElement(vtkAlgorithm* self, const InputForm& form, Element where, co
 {
   if (form.Where != where)
   {
-    vtkErrorWithObjectMacro(self, << operation << ": select an array on " << ElementName(where)
-                                  << ", not one on " << ElementName(form.Where));
+    // Say where such an array comes from, in the words of the GUI.
+    const char* source = where == Element::Vertex
+      ? "a point array, e.g. one made by the Calculator or DEC de Rham (Degree 0)"
+      : (where == Element::Edge
+            ? "a 1-form, e.g. from DEC de Rham (Degree 1), DEC Exterior Derivative or DEC Flat"
+            : "a cell array (a 2-form), e.g. from DEC de Rham (Degree 2)");
+    vtkErrorWithObjectMacro(self, << operation << ": pick " << source << " as Input Array, an "
+                                  << "array on " << ElementName(where) << "; '"
+                                  << (form.Array && form.Array->GetName() ? form.Array->GetName() : "")
+                                  << "' is on " << ElementName(form.Where));
     return false;
   }
   return true;

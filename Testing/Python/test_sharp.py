@@ -75,3 +75,21 @@ def test_sharp_location_names_and_no_form_keys(run_filter):
     s.SetOutputArrayName("X")
     out = run(run_filter, s, pd, FIELD, "w")[0]
     assert out.GetCellData().GetArray("X")
+
+
+def test_a_point_array_is_refused_naming_where_a_one_form_comes_from():
+    """The error speaks the GUI's language: which array to pick and which filter makes one."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.util.numpy_support import vtk_to_numpy as to_numpy
+    import dectest
+    pd = vtkdec.meshes.icosphere(1)
+    z = numpy_to_vtk(to_numpy(pd.GetPoints().GetData())[:, 2].copy(), deep=1)
+    z.SetName("z")
+    pd.GetPointData().AddArray(z)
+    sharp = vtkdec.vtkDECSharp()
+    sharp.SetInputData(pd)
+    sharp.SetInputArrayToProcess(0, 0, 0, 0, "z")
+    _, errors, _ = dectest.run_filter(sharp)
+    assert errors and "pick a 1-form" in errors[0] and "DEC de Rham (Degree 1)" in errors[0], errors
+    assert "'z' is on vertices" in errors[0], errors
+    assert "SetInputArrayToProcess" not in errors[0]
