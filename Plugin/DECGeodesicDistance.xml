@@ -29,6 +29,11 @@
         Output: point array GeodesicDistance (NaN on components without a
         source); field data GeodesicClampedPoints counts the points whose
         value was negative and set to 0.
+        Progress is reported at every stage (assembly, ordering and
+        factorization of each system, every solve or step) and an abort is
+        honoured at the next stage; the sparse Cholesky factorization itself
+        is one library call that cannot be interrupted (about 1 s per 300,000
+        triangles on 2 cores), so an abort during it takes effect when it ends.
       </Documentation>
       <InputProperty name="Input"
                      command="SetInputConnection">

@@ -20,6 +20,11 @@
         boundary vertices keep their initial values. The result u(Time) is a
         point array (a primal 0-form). With Report Time Steps the filter
         offers the times 0, dt, ..., Time to the animation controls.
+        Progress is reported at every stage (assembly, ordering and
+        factorization of each system, every solve or step) and an abort is
+        honoured at the next stage; the sparse Cholesky factorization itself
+        is one library call that cannot be interrupted (about 1 s per 300,000
+        triangles on 2 cores), so an abort during it takes effect when it ends.
       </Documentation>
       <InputProperty name="Input"
                      command="SetInputConnection">

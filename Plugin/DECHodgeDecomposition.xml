@@ -23,6 +23,11 @@
         many harmonic 1-forms HarmonicBasis0, HarmonicBasis1, ... are added
         (one per tree-cotree generator, not orthonormalized). The mesh must
         be a consistently oriented manifold (see DEC Prepare Mesh).
+        Progress is reported at every stage (assembly, ordering and
+        factorization of each system, every solve or step) and an abort is
+        honoured at the next stage; the sparse Cholesky factorization itself
+        is one library call that cannot be interrupted (about 1 s per 300,000
+        triangles on 2 cores), so an abort during it takes effect when it ends.
       </Documentation>
       <InputProperty name="Input"
                      command="SetInputConnection">

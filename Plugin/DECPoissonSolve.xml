@@ -30,6 +30,11 @@
         Output: the point array Output Array Name (a primal 0-form) and the
         field arrays DECSolver, CompatibilityCorrection, NumberOfFixedPoints
         and, with Intrinsic Delaunay, IntrinsicDelaunayFlips.
+        Progress is reported at every stage (assembly, ordering and
+        factorization of each system, every solve or step) and an abort is
+        honoured at the next stage; the sparse Cholesky factorization itself
+        is one library call that cannot be interrupted (about 1 s per 300,000
+        triangles on 2 cores), so an abort during it takes effect when it ends.
       </Documentation>
       <InputProperty name="Input"
                      command="SetInputConnection">

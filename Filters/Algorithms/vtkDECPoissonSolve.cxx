@@ -232,7 +232,11 @@ int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
 
   // ---- solve --------------------------------------------------------------
   vtkDECPoissonSolver::Result result;
-  if (!solver.Solve(held, form.Values, heldValues, result, error))
+  auto progress = [this](double fraction) {
+    this->UpdateProgress(0.1 + 0.85 * fraction);
+    return !this->CheckAbort();
+  };
+  if (!solver.Solve(held, form.Values, heldValues, result, error, progress))
   {
     vtkErrorMacro(<< error << ". The stiffness K = d0^T *1 d0 must be positive definite on "
                               "the free vertices: negative cotan weights (obtuse triangles) "
@@ -241,6 +245,11 @@ int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
     return 0;
   }
   this->NumberOfFactorizations += result.Factored ? 1 : 0;
+  if (result.Aborted)
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
   for (const auto& mean : result.NonZeroMeans)
   {
     vtkWarningMacro("the source has a non-zero mean "

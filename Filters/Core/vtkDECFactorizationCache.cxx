@@ -157,9 +157,10 @@ vtkDECLaplaceSystem::SparseMatrix vtkDECFactorizationCache::Assemble(
 }
 
 std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
-  const vtkDECSystemKey& key, bool& factored, std::string& error)
+  const vtkDECSystemKey& key, bool& factored, std::string& error, const vtkDECProgress& progress)
 {
   factored = false;
+  error.clear();
   std::lock_guard<std::mutex> lock(CacheMutex);
   auto& entries = Entries();
   entries.erase(std::remove_if(entries.begin(), entries.end(),
@@ -175,6 +176,10 @@ std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
         Entry hit = entries[i];
         entries.erase(entries.begin() + i);
         entries.push_back(std::move(hit));
+        if (progress)
+        {
+          progress(1.0);
+        }
         return solver;
       }
     }
@@ -186,8 +191,12 @@ std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
     error = why;
     return nullptr;
   }
+  if (progress && !progress(0.2))
+  {
+    return nullptr; // aborted
+  }
   auto solver = std::make_shared<vtkDECLinearSolver>();
-  if (!solver->Factorize(matrix, error))
+  if (!solver->Factorize(matrix, error, vtkDECStageProgress(progress, 0.2, 1.0)))
   {
     return nullptr;
   }

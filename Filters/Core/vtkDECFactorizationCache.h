@@ -26,12 +26,26 @@
 #include "vtkType.h"
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 class vtkDECComplex;
 class vtkDECLinearSolver;
+
+/// A stage's progress: a fraction in [0, 1]; returns false when the user aborted.
+using vtkDECProgress = std::function<bool(double)>;
+
+/// `outer` seen from a stage that fills [begin, end] of its range (null stays null).
+inline vtkDECProgress vtkDECStageProgress(const vtkDECProgress& outer, double begin, double end)
+{
+  if (!outer)
+  {
+    return nullptr;
+  }
+  return [outer, begin, end](double fraction) { return outer(begin + (end - begin) * fraction); };
+}
 
 /// Everything a factored matrix depends on. Built by Make() only.
 struct DECCORE_EXPORT vtkDECSystemKey
@@ -78,10 +92,13 @@ public:
   /**
    * The factor of the system `key` names, shared with every holder of an equal key.
    * `factored` is true when this call had to factor (the caller counts it). Returns nullptr
-   * with `error` when the matrix cannot be built or factored.
+   * with `error` when the matrix cannot be built or factored. `progress` (optional)
+   * hears the assembly (0.2), the ordering (0.52) and the end of the factorization (1);
+   * when it returns false the work stops there and Acquire returns nullptr with an
+   * empty `error` (aborted).
    */
-  static std::shared_ptr<const vtkDECLinearSolver> Acquire(
-    const vtkDECSystemKey& key, bool& factored, std::string& error);
+  static std::shared_ptr<const vtkDECLinearSolver> Acquire(const vtkDECSystemKey& key,
+    bool& factored, std::string& error, const vtkDECProgress& progress = nullptr);
 
   /// The matrix `key` names, built from the key alone.
   static vtkDECLaplaceSystem::SparseMatrix Assemble(const vtkDECSystemKey& key, std::string& error);

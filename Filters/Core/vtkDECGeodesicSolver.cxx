@@ -201,27 +201,31 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
 
   const bool useNeumann = options.Boundary != BoundaryType::Dirichlet || !cache.HasBoundary;
   const bool useDirichlet = cache.HasBoundary;
+  // A factor, its progress on [begin, end]; false when it failed (`error`) or was aborted
+  // (result.Aborted; the caller returns true then).
   auto factor = [&](std::shared_ptr<const vtkDECLinearSolver>& solver, vtkDECSystemKey::Kind kind,
-                  double shift, const std::vector<int>& index) {
+                  double shift, const std::vector<int>& index, double begin, double end) {
     bool factored = false;
-    solver = vtkDECFactorizationCache::Acquire(
-      vtkDECSystemKey::Make(complex, kind, laplace, shift, index), factored, error);
+    solver = vtkDECFactorizationCache::Acquire(vtkDECSystemKey::Make(complex, kind, laplace, shift,
+                                                 index),
+      factored, error, vtkDECStageProgress(progress, begin, end));
     result.Factorizations += factored ? 1 : 0;
+    result.Aborted = !solver && error.empty();
     return solver != nullptr;
   };
   // Acquired on every call: the system key decides whether a held factor still applies.
   if (useNeumann &&
     !factor(cache.Neumann, vtkDECSystemKey::Kind::TriangulationShiftedLaplace, cache.Time,
-      cache.NeumannIndex))
+      cache.NeumannIndex, 0.1, useDirichlet ? 0.25 : 0.4))
   {
-    return false;
+    return result.Aborted;
   }
   if (useDirichlet && cache.DirichletSize > 0)
   {
     if (!factor(cache.Dirichlet, vtkDECSystemKey::Kind::TriangulationShiftedLaplace, cache.Time,
-          cache.DirichletIndex))
+          cache.DirichletIndex, useNeumann ? 0.25 : 0.1, 0.4))
     {
-      return false;
+      return result.Aborted;
     }
   }
   else
@@ -338,6 +342,11 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
   if (useNeumann)
   {
     heat(*cache.Neumann, cache.NeumannIndex, cache.NeumannSize, mantissa, scale);
+    if (!progress(0.5))
+    {
+      result.Aborted = true;
+      return true;
+    }
   }
   if (useDirichlet && cache.Dirichlet)
   {
@@ -442,9 +451,9 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
     if (cache.PoissonSize > 0)
     {
       if (!factor(cache.Poisson, vtkDECSystemKey::Kind::TriangulationStiffness, 1.0,
-            cache.PoissonIndex))
+            cache.PoissonIndex, 0.65, 0.9))
       {
-        return false;
+        return result.Aborted;
       }
     }
     else
@@ -490,10 +499,10 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
     if (cache.SourcePoissonSize > 0)
     {
       if (!factor(cache.SourcePoisson, vtkDECSystemKey::Kind::TriangulationStiffness, 1.0,
-            cache.SourcePoissonIndex))
+            cache.SourcePoissonIndex, 0.65, 0.9))
       {
         cache.PoissonSources.clear();
-        return false;
+        return result.Aborted;
       }
     }
     else

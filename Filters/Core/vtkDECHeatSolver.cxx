@@ -273,7 +273,12 @@ bool vtkDECHeatSolver::AdvanceLongTime(Eigen::MatrixXd& u, int firstStep, int st
     this->PinnedFactor = vtkDECFactorizationCache::Acquire(
       vtkDECSystemKey::Make(this->Complex, vtkDECSystemKey::Kind::Stiffness,
         this->Settings.Laplace, 1.0, pinnedIndex),
-      factored, why);
+      factored, why, vtkDECStageProgress(progress, 0.0, 0.2));
+    if (!this->PinnedFactor && why.empty())
+    {
+      aborted = true;
+      return true;
+    }
     if (!this->PinnedFactor)
     {
       error = "the Neumann stiffness matrix (one vertex pinned per component) could not be "
@@ -345,11 +350,20 @@ bool vtkDECHeatSolver::AdvanceImplicit(Eigen::MatrixXd& u, int firstStep, int st
   const std::size_t nv = this->Free.size();
   bool factored = false;
   std::string why;
-  progress(0.1);
+  if (!progress(0.1))
+  {
+    aborted = true;
+    return true;
+  }
   this->StepFactor = vtkDECFactorizationCache::Acquire(
     vtkDECSystemKey::Make(this->Complex, vtkDECSystemKey::Kind::ShiftedLaplace,
       this->Settings.Laplace, shift, this->FreeIndex),
-    factored, why);
+    factored, why, vtkDECStageProgress(progress, 0.1, 0.2));
+  if (!this->StepFactor && why.empty())
+  {
+    aborted = true;
+    return true;
+  }
   if (!this->StepFactor)
   {
     std::ostringstream text;

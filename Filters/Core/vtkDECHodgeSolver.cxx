@@ -136,7 +136,12 @@ bool vtkDECHodgeSolver::Decompose(vtkDECComplex* complex, int requestedDualType,
   {
     this->Exact = vtkDECFactorizationCache::Acquire(
       vtkDECSystemKey::Make(complex, vtkDECSystemKey::Kind::Stiffness, options, 1.0, vertexIndex),
-      factored, error);
+      factored, error, vtkDECStageProgress(progress, 0.1, 0.3));
+    if (!this->Exact && error.empty())
+    {
+      result.Aborted = true;
+      return true;
+    }
     if (!this->Exact)
     {
       error = "exact part: " + error;
@@ -150,7 +155,12 @@ bool vtkDECHodgeSolver::Decompose(vtkDECComplex* complex, int requestedDualType,
     this->Coexact = vtkDECFactorizationCache::Acquire(
       vtkDECSystemKey::Make(
         complex, vtkDECSystemKey::Kind::CoexactHodge, options, 1.0, triangleIndex),
-      factored, error);
+      factored, error, vtkDECStageProgress(progress, 0.3, 0.6));
+    if (!this->Coexact && error.empty())
+    {
+      result.Aborted = true;
+      return true;
+    }
     if (!this->Coexact)
     {
       error = "co-exact part: " + error;

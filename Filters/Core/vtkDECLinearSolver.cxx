@@ -82,13 +82,19 @@ std::string DiagnoseNotPositiveDefinite(const vtkDECComplexPrivate::SparseMatrix
 }
 }
 
-bool vtkDECLinearSolver::Factorize(
-  const vtkDECComplexPrivate::SparseMatrix& matrix, std::string& error)
+bool vtkDECLinearSolver::Factorize(const vtkDECComplexPrivate::SparseMatrix& matrix,
+  std::string& error, const std::function<bool(double)>& progress)
 {
   this->Factored = false;
   // A fresh backend: CHOLMOD keeps symbolic state between compute() calls.
   this->Impl.reset(new Backend);
-  this->Impl->Solver.compute(matrix);
+  error.clear();
+  this->Impl->Solver.analyzePattern(matrix);
+  if (progress && !progress(0.4))
+  {
+    return false; // aborted: no error
+  }
+  this->Impl->Solver.factorize(matrix);
   if (this->Impl->Solver.info() != Eigen::Success)
   {
     error = std::string(BackendName()) +
@@ -106,6 +112,10 @@ bool vtkDECLinearSolver::Factorize(
   }
 #endif
   this->Factored = true;
+  if (progress)
+  {
+    progress(1.0);
+  }
   return true;
 }
 

@@ -15,6 +15,7 @@
 
 #include "vtkDECComplexPrivate.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -24,8 +25,16 @@ public:
   vtkDECLinearSolver();
   ~vtkDECLinearSolver();
 
-  /// Factor a symmetric positive definite matrix; false with `error` otherwise.
-  bool Factorize(const vtkDECComplexPrivate::SparseMatrix& matrix, std::string& error);
+  /**
+   * Factor a symmetric positive definite matrix; false with `error` otherwise.
+   * In two steps, the fill-reducing ordering with the symbolic analysis, then
+   * the numeric factorization: `progress` (optional) hears 0.4 between them and
+   * 1 at the end; when it returns false (the user aborted) the numeric step is
+   * skipped and Factorize returns false with an empty `error`. Neither step can
+   * be interrupted inside the library.
+   */
+  bool Factorize(const vtkDECComplexPrivate::SparseMatrix& matrix, std::string& error,
+    const std::function<bool(double)>& progress = nullptr);
 
   /// Solve A X = B for every column of B with the last factorization.
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const;

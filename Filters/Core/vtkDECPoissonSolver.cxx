@@ -6,6 +6,7 @@
 #include "vtkDECLinearSolver.h"
 
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 bool vtkDECPoissonSolver::SetSystem(
@@ -43,7 +44,8 @@ bool vtkDECPoissonSolver::SetSystem(
 }
 
 bool vtkDECPoissonSolver::Solve(const std::vector<unsigned char>& held, const Eigen::MatrixXd& f0,
-  const Eigen::MatrixXd& heldValues, Result& result, std::string& error)
+  const Eigen::MatrixXd& heldValues, Result& result, std::string& error,
+  const std::function<bool(double)>& progress)
 {
   auto& core = this->Complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
@@ -152,7 +154,12 @@ bool vtkDECPoissonSolver::Solve(const std::vector<unsigned char>& held, const Ei
     this->Factor = vtkDECFactorizationCache::Acquire(
       vtkDECSystemKey::Make(this->Complex, vtkDECSystemKey::Kind::Stiffness, this->Options, 1.0,
         std::move(unknownIndex)),
-      result.Factored, why);
+      result.Factored, why, vtkDECStageProgress(progress, 0.0, 0.9));
+    if (!this->Factor && why.empty())
+    {
+      result.Aborted = true;
+      return true;
+    }
     if (!this->Factor)
     {
       error = why;

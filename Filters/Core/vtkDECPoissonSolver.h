@@ -21,6 +21,7 @@
 #include "vtkDECLaplaceSystem.h"
 #include "vtkWeakPointer.h" // For SystemComplex
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -42,6 +43,7 @@ public:
     vtkIdType NumberOfHeld = 0;
     int NumberOfUnknowns = 0;
     bool Factored = false; ///< this call had to factor
+    bool Aborted = false;  ///< `progress` returned false: no solution
   };
 
   /// K and M for `complex`; false with `error` (refused options, a non-positive mass).
@@ -50,10 +52,13 @@ public:
   /**
    * Solve for `f` (V x components) with the vertices where `held` is non-zero (V values)
    * held at the rows of `heldValues` (V x components; may be empty: held at 0). False
-   * with `error` when K cannot be factored on the unknowns.
+   * with `error` when K cannot be factored on the unknowns. `progress` (optional) hears the
+   * factorization's stages; when it returns false, Solve returns true with
+   * result.Aborted and no solution.
    */
   bool Solve(const std::vector<unsigned char>& held, const Eigen::MatrixXd& f,
-    const Eigen::MatrixXd& heldValues, Result& result, std::string& error);
+    const Eigen::MatrixXd& heldValues, Result& result, std::string& error,
+    const std::function<bool(double)>& progress = nullptr);
 
   const vtkDECLaplaceSystem& GetSystem() const { return this->System; }
 
