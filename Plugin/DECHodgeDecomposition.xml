@@ -93,6 +93,20 @@
           arrays HarmonicBasis0, HarmonicBasis1, ... (off by default).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="KeepFactorizations"
+                         command="SetKeepFactorizations"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep the sparse factorizations between updates (default on), so that
+          a new 1-form is solved without refactoring. They take memory of the
+          order of the mesh's own several times over on large meshes (about
+          0.9 GB for the geodesic filter at 1.3M triangles); off releases them
+          when the update ends, and the next update factors again.
+        </Documentation>
+      </IntVectorProperty>
       <OutputPort name="Output" index="0" />
       <OutputPort name="Edges" index="1">
         <Documentation>

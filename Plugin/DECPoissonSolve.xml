@@ -181,6 +181,20 @@
           Name of the output point array holding u (default "Solution").
         </Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="KeepFactorizations"
+                         command="SetKeepFactorizations"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep the sparse factorizations between updates (default on), so that
+          a new right-hand side is solved without refactoring. They take memory of the
+          order of the mesh's own several times over on large meshes (about
+          0.9 GB for the geodesic filter at 1.3M triangles); off releases them
+          when the update ends, and the next update factors again.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="DEC" />
       </Hints>

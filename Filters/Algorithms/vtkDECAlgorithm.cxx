@@ -17,7 +17,9 @@ int vtkDECAlgorithm::RequestData(
   {
     return start == utils::Start::Finished ? 1 : 0;
   }
-  if (this->Execute(execution) == 0)
+  const int executed = this->Execute(execution);
+  this->ExecutionFinished();
+  if (executed == 0)
   {
     execution.Output->Initialize(); // a failed filter shows nothing, not its input
     for (int port = 1; port < this->GetNumberOfOutputPorts(); ++port)

@@ -57,6 +57,9 @@ protected:
   /// True (default) when the output starts as a shallow copy of the input.
   virtual bool CopiesInput() { return true; }
 
+  /// Called after every Execute(), done or not: where a solver filter drops what it keeps.
+  virtual void ExecutionFinished() {}
+
 private:
   vtkDECAlgorithm(const vtkDECAlgorithm&) = delete;
   void operator=(const vtkDECAlgorithm&) = delete;

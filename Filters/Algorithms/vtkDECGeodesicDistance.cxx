@@ -302,6 +302,14 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
   return 1;
 }
 
+void vtkDECGeodesicDistance::ExecutionFinished()
+{
+  if (!this->KeepFactorizations)
+  {
+    this->Internals.reset(new vtkInternals); // factors and caches go back now
+  }
+}
+
 void vtkDECGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -312,6 +320,7 @@ void vtkDECGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SourcePointIds: " << this->SourcePointIds.size() << " ids\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
+  os << indent << "KeepFactorizations: " << this->KeepFactorizations << "\n";
   os << indent << "NumberOfHeatSolves: " << this->NumberOfHeatSolves << "\n";
   os << indent << "IntrinsicDelaunayFlips: " << this->IntrinsicDelaunayFlips << "\n";
   os << indent << "NumberOfClampedPoints: " << this->NumberOfClampedPoints << "\n";

@@ -208,6 +208,18 @@ public:
   vtkGetCharFromStdStringMacro(OutputArrayName);
   ///@}
 
+  ///@{
+  /**
+   * Keep the sparse factorizations (and the solver's other per-mesh data)
+   * between updates, so that a new source is solved without refactoring.
+   * Default on. Off: they are released when the update ends (the memory
+   * goes back at once; the next update factors again).
+   */
+  vtkSetMacro(KeepFactorizations, bool);
+  vtkGetMacro(KeepFactorizations, bool);
+  vtkBooleanMacro(KeepFactorizations, bool);
+  ///@}
+
   /// Sparse factorizations done by this filter so far.
   vtkGetMacro(NumberOfFactorizations, int);
   /// Linear solves of the heat step in the last execution (rescaled pieces, both conditions).
@@ -223,6 +235,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int Execute(vtkDECExecution& execution) override;
+  void ExecutionFinished() override;
   bool ReadsInputForm() override { return false; }
 
   double TimeFactor = 1.0;
@@ -232,6 +245,7 @@ protected:
   std::vector<vtkIdType> SourcePointIds;
   std::string OutputArrayName = "GeodesicDistance";
   int NumberOfFactorizations = 0;
+  bool KeepFactorizations = true;
   int NumberOfHeatSolves = 0;
   vtkIdType IntrinsicDelaunayFlips = 0;
   vtkIdType NumberOfClampedPoints = 0;

@@ -264,6 +264,14 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
   return 1;
 }
 
+void vtkDECHeatSolve::ExecutionFinished()
+{
+  if (!this->KeepFactorizations)
+  {
+    this->Internals.reset(new vtkInternals); // factors and caches go back now
+  }
+}
+
 void vtkDECHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -278,5 +286,6 @@ void vtkDECHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
   os << indent << "ReportTimeSteps: " << this->ReportTimeSteps << "\n";
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
+  os << indent << "KeepFactorizations: " << this->KeepFactorizations << "\n";
   os << indent << "Solver: " << vtkDECLinearSolver::BackendName() << "\n";
 }

@@ -179,6 +179,18 @@ public:
   vtkBooleanMacro(ReportTimeSteps, bool);
   ///@}
 
+  ///@{
+  /**
+   * Keep the sparse factorizations (and the solver's other per-mesh data)
+   * between updates, so that a new initial condition or number of steps is solved without refactoring.
+   * Default on. Off: they are released when the update ends (the memory
+   * goes back at once; the next update factors again).
+   */
+  vtkSetMacro(KeepFactorizations, bool);
+  vtkGetMacro(KeepFactorizations, bool);
+  vtkBooleanMacro(KeepFactorizations, bool);
+  ///@}
+
   /// Number of sparse factorizations done by this filter so far.
   vtkGetMacro(NumberOfFactorizations, int);
 
@@ -191,6 +203,7 @@ protected:
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int Execute(vtkDECExecution& execution) override;
+  void ExecutionFinished() override;
 
   double Time = 0.01;
   int TimeScale = TIME_SURFACE_AREA;
@@ -202,6 +215,7 @@ protected:
   std::string OutputArrayName = "Heat";
   bool ReportTimeSteps = false;
   int NumberOfFactorizations = 0;
+  bool KeepFactorizations = true;
 
 private:
   vtkDECHeatSolve(const vtkDECHeatSolve&) = delete;

@@ -170,10 +170,19 @@ int vtkDECHodgeDecomposition::Execute(vtkDECExecution& execution)
   return 1;
 }
 
+void vtkDECHodgeDecomposition::ExecutionFinished()
+{
+  if (!this->KeepFactorizations)
+  {
+    this->Internals.reset(new vtkInternals); // factors and caches go back now
+  }
+}
+
 void vtkDECHodgeDecomposition::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ComputeHarmonicBasis: " << this->ComputeHarmonicBasis << "\n";
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
+  os << indent << "KeepFactorizations: " << this->KeepFactorizations << "\n";
   os << indent << "Solver: " << vtkDECLinearSolver::BackendName() << "\n";
 }

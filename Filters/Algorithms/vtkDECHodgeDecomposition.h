@@ -92,6 +92,18 @@ public:
   vtkBooleanMacro(ComputeHarmonicBasis, bool);
   ///@}
 
+  ///@{
+  /**
+   * Keep the sparse factorizations (and the solver's other per-mesh data)
+   * between updates, so that a new 1-form is solved without refactoring.
+   * Default on. Off: they are released when the update ends (the memory
+   * goes back at once; the next update factors again).
+   */
+  vtkSetMacro(KeepFactorizations, bool);
+  vtkGetMacro(KeepFactorizations, bool);
+  vtkBooleanMacro(KeepFactorizations, bool);
+  ///@}
+
   /// Number of sparse factorizations done by this filter so far.
   vtkGetMacro(NumberOfFactorizations, int);
 
@@ -100,9 +112,11 @@ protected:
   ~vtkDECHodgeDecomposition() override;
 
   int Execute(vtkDECExecution& execution) override;
+  void ExecutionFinished() override;
 
   bool ComputeHarmonicBasis = false;
   int NumberOfFactorizations = 0;
+  bool KeepFactorizations = true;
 
 private:
   vtkDECHodgeDecomposition(const vtkDECHodgeDecomposition&) = delete;

@@ -294,6 +294,14 @@ int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
   return 1;
 }
 
+void vtkDECPoissonSolve::ExecutionFinished()
+{
+  if (!this->KeepFactorizations)
+  {
+    this->Internals.reset(new vtkInternals); // factors and caches go back now
+  }
+}
+
 void vtkDECPoissonSolve::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -303,5 +311,6 @@ void vtkDECPoissonSolve::PrintSelf(ostream& os, vtkIndent indent)
      << (this->DirichletPointIds ? this->DirichletPointIds->GetNumberOfIds() : 0) << " ids\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
+  os << indent << "KeepFactorizations: " << this->KeepFactorizations << "\n";
   os << indent << "Solver: " << vtkDECLinearSolver::BackendName() << "\n";
 }

@@ -132,6 +132,18 @@ public:
   vtkGetCharFromStdStringMacro(OutputArrayName);
   ///@}
 
+  ///@{
+  /**
+   * Keep the sparse factorizations (and the solver's other per-mesh data)
+   * between updates, so that a new right-hand side is solved without refactoring.
+   * Default on. Off: they are released when the update ends (the memory
+   * goes back at once; the next update factors again).
+   */
+  vtkSetMacro(KeepFactorizations, bool);
+  vtkGetMacro(KeepFactorizations, bool);
+  vtkBooleanMacro(KeepFactorizations, bool);
+  ///@}
+
   /// Number of sparse factorizations done by this filter so far.
   vtkGetMacro(NumberOfFactorizations, int);
 
@@ -142,12 +154,14 @@ protected:
   ~vtkDECPoissonSolve() override;
 
   int Execute(vtkDECExecution& execution) override;
+  void ExecutionFinished() override;
 
   int BoundaryCondition = DIRICHLET;
   bool IntrinsicDelaunay = false;
   vtkSmartPointer<vtkIdList> DirichletPointIds;
   std::string OutputArrayName = "Solution";
   int NumberOfFactorizations = 0;
+  bool KeepFactorizations = true;
 
 private:
   vtkDECPoissonSolve(const vtkDECPoissonSolve&) = delete;

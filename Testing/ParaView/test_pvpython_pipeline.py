@@ -64,7 +64,8 @@ PROXIES = {
                      {"Input", "SelectInputArray", "Time", "NumberOfSteps",
                       "DiffusionCoefficient", "Scheme", "BoundaryCondition", "Mass",
                       "OutputArrayName", "ReportTimeSteps", "TimestepValues",
-                      "IntrinsicDelaunay", "Formulation", "TimeScale"}),
+                      "IntrinsicDelaunay", "Formulation", "TimeScale",
+                      "KeepFactorizations"}),
     "DECAngleDefect": ("DEC Angle Defect", {"Input", "DualType"}),
 }
 

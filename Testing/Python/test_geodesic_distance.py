@@ -276,6 +276,6 @@ def test_pvpython_proxy_with_ids_and_a_selection(run_pvpython):
     lines = dict(line.split(" ", 1) for line in result.stdout.splitlines() if " " in line)
     assert lines.get("RESULT") == "True True True", result.stdout + result.stderr
     assert lines.get("PROPS") == str(sorted([
-        "AvoidUnderflow", "BoundaryCondition", "Input", "IntrinsicDelaunay", "OutputArrayName",
+        "AvoidUnderflow", "BoundaryCondition", "Input", "IntrinsicDelaunay", "KeepFactorizations", "OutputArrayName",
         "SelectInputArray", "Selection", "SourcePointIds", "TimeFactor"]))
     assert lines.get("DEFAULTS") == "'Average' 1.0 1 1"
