@@ -28,9 +28,11 @@ set(classes
 set(private_headers
   vtkDECFilterUtilities.h
   vtkDECPropertyRange.h
+  vtkDECSelectedPoints.h
   vtkDECVectorFieldsPrivate.h)
 set(private_sources
   vtkDECFilterUtilities.cxx
+  vtkDECSelectedPoints.cxx
   vtkDECVectorFieldsPrivate.cxx)
 
 vtk_module_add_module(DEC::Filters

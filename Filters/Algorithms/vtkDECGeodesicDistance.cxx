@@ -7,6 +7,7 @@
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECGeodesicSolver.h"
 #include "vtkDECLinearSolver.h"
+#include "vtkDECSelectedPoints.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -15,12 +16,10 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSelection.h"
-#include "vtkSelectionNode.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -94,8 +93,9 @@ namespace
 {
 /**
  * The sources (isSource[v] != 0): SourcePointIds, the points where the selected point array is
- * non-zero, and the points (or the points of the cells) of an id selection on port 1. False
- * with `error` ("" when the error was reported through `self` already).
+ * non-zero, and the points (or the points of the cells) that the selection on port 1 selects
+ * (vtkDECSelectedPoints::Mark), points used by no triangle left out. False with `error` (""
+ * when the error was reported through `self` already).
  */
 bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionInput,
   vtkPolyData* input, vtkDECComplex* complex, std::vector<unsigned char>& isSource,
@@ -145,58 +145,24 @@ bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionIn
       }
     }
   }
-  if (vtkSelection* selection = vtkSelection::GetData(selectionInput, 0))
+  if (!vtkDECSelectedPoints::Mark(vtkSelection::GetData(selectionInput, 0), input, isSource, error))
   {
-    for (unsigned int n = 0; n < selection->GetNumberOfNodes(); ++n)
-    {
-      vtkSelectionNode* node = selection->GetNode(n);
-      const int field = node->GetFieldType();
-      vtkAbstractArray* list = node->GetSelectionList();
-      vtkDataArray* ids = vtkDataArray::SafeDownCast(list);
-      if (node->GetContentType() != vtkSelectionNode::INDICES || !ids ||
-        (field != vtkSelectionNode::POINT && field != vtkSelectionNode::CELL))
-      {
-        vtkWarningWithObjectMacro(self, "selection node " << n
-                                          << " ignored: only id selections (INDICES) of points or "
-                                             "cells can give sources");
-        continue;
-      }
-      for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
-      {
-        const vtkIdType id = static_cast<vtkIdType>(ids->GetTuple1(i));
-        if (field == vtkSelectionNode::POINT)
-        {
-          if (id >= 0 && id < nv && core.VertexIsReferenced[id])
-          {
-            isSource[id] = 1;
-          }
-        }
-        else if (id >= 0 && id < input->GetNumberOfCells())
-        {
-          vtkIdType npts;
-          const vtkIdType* pts;
-          vtkNew<vtkIdList> cellPoints;
-          input->GetCellPoints(id, npts, pts, cellPoints);
-          for (vtkIdType p = 0; p < npts; ++p)
-          {
-            if (pts[p] >= 0 && pts[p] < nv && core.VertexIsReferenced[pts[p]])
-            {
-              isSource[pts[p]] = 1;
-            }
-          }
-        }
-      }
-    }
+    error = "Selection: " + error;
+    return false;
   }
   vtkIdType numberOfSources = 0;
   for (vtkIdType v = 0; v < nv; ++v)
   {
+    isSource[v] = isSource[v] && core.VertexIsReferenced[v];
     numberOfSources += isSource[v];
   }
   if (numberOfSources == 0)
   {
-    error = "no source point: give SourcePointIds, select a point array that is non-zero "
-            "at the sources, or connect a selection";
+    error = std::string("no source point") +
+      (vtkSelection::GetData(selectionInput, 0) ? " (the selection selects none)" : "") +
+      ": select points on the mesh (in ParaView: Select Points On, then create the filter "
+      "or press Copy Active Selection, and Apply), or give Source Point Ids "
+      "(SourcePointIds), or a point array that is non-zero at the sources";
     return false;
   }
   return true;

@@ -98,10 +98,16 @@
  * Sources: the point ids given with SetSourcePointIds / AddSourcePointId, the
  * points where the point array selected with SetInputArrayToProcess(0, ...) is
  * non-zero (only when an array was selected; the name "None" selects nothing
- * unless the input has a point array of that name), and the points of an optional
- * vtkSelection on input port 1 (SetSelectionConnection; ParaView's Copy Active
- * Selection: id selections of points, or of cells, whose points are used). The
- * union of all three is used; at least one source is needed.
+ * unless the input has a point array of that name), and the points that an optional
+ * vtkSelection on input port 1 selects (SetSelectionConnection; in ParaView the
+ * active selection, copied when the filter is created or with Copy Active
+ * Selection). The selection is evaluated as Extract Selection does: any kind
+ * ParaView makes (ids from Select Points On or Select Cells On, the frustum of
+ * Select Points Through, values, thresholds), its expression (the add, subtract
+ * and toggle modifiers) and its inverse flag; a selection of cells gives the
+ * points of those cells. The union of all three is used; at least one source is
+ * needed. A selection that mixes points and cells, or selects other elements, is
+ * an error.
  *
  * Factorizations (CHOLMOD when built with it; field data "DECSolver") of
  * M + t K (Neumann, and Dirichlet when the mesh has a boundary and the
@@ -199,7 +205,7 @@ public:
   vtkIdType GetSourcePointId(vtkIdType i) const { return this->SourcePointIds[i]; }
   ///@}
 
-  /// An optional vtkSelection of source points (or cells) on input port 1.
+  /// An optional vtkSelection of source points (or of cells, whose points are used), input port 1.
   void SetSelectionConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
   ///@{

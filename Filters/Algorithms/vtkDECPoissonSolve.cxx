@@ -6,6 +6,7 @@
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECPoissonSolver.h"
 #include "vtkDECLinearSolver.h"
+#include "vtkDECSelectedPoints.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -16,6 +17,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSelection.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -39,11 +41,23 @@ struct vtkDECPoissonSolve::vtkInternals
 vtkDECPoissonSolve::vtkDECPoissonSolve()
   : Internals(new vtkInternals)
 {
+  this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
 vtkDECPoissonSolve::~vtkDECPoissonSolve() = default;
+
+int vtkDECPoissonSolve::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkSelection");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
 
 vtkMTimeType vtkDECPoissonSolve::GetMTime()
 {
@@ -102,12 +116,13 @@ namespace
 {
 /**
  * The held vertices (referenced ones only) and their values (V x ncomp, empty when none
- * are given), from the BoundaryCondition, the optional mask and values arrays and
- * DirichletPointIds. Warnings go out through `self`; false with `error`.
+ * are given), from the BoundaryCondition, the optional mask and values arrays,
+ * DirichletPointIds and the points of the selection on port 1 (`dirichletSelection`, may
+ * be nullptr; vtkDECSelectedPoints::Mark). Warnings go out through `self`; false with `error`.
  */
-bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkPolyData* input, vtkDECComplexPrivate& core,
-  Eigen::Index ncomp, std::vector<unsigned char>& held, Eigen::MatrixXd& heldValues,
-  std::string& error)
+bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkPolyData* input,
+  vtkSelection* dirichletSelection, vtkDECComplexPrivate& core, Eigen::Index ncomp,
+  std::vector<unsigned char>& held, Eigen::MatrixXd& heldValues, std::string& error)
 {
   const vtkIdType nv = core.NumberOfVertices;
   held.assign(nv, 0);
@@ -120,7 +135,7 @@ bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkPolyData* input, vtkDECComple
     return false;
   }
   vtkIdList* ids = self->GetDirichletPointIds();
-  const bool selection = mask || ids;
+  const bool selection = mask || ids || dirichletSelection;
   if (self->GetBoundaryCondition() == vtkDECPoissonSolve::NEUMANN)
   {
     if (selection || values)
@@ -149,6 +164,11 @@ bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkPolyData* input, vtkDECComple
         return false;
       }
       held[v] = 1;
+    }
+    if (!vtkDECSelectedPoints::Mark(dirichletSelection, input, held, error))
+    {
+      error = "Dirichlet selection: " + error;
+      return false;
     }
   }
   else
@@ -224,7 +244,8 @@ int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
   this->UpdateProgress(0.1);
   std::vector<unsigned char> held;
   Eigen::MatrixXd heldValues;
-  if (!ReadHeldVertices(this, execution.Input, core, ncomp, held, heldValues, error))
+  if (!ReadHeldVertices(this, execution.Input, vtkSelection::GetData(execution.InputVector[1], 0),
+        core, ncomp, held, heldValues, error))
   {
     vtkErrorMacro(<< error);
     return 0;

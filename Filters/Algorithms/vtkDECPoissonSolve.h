@@ -17,11 +17,16 @@
  * - DIRICHLET (default): the values of u are held on a set of fixed points and
  *   the equation holds at the others. The fixed set is, by default, the
  *   boundary vertices. A point selection replaces it: the union of the point
- *   ids given with SetDirichletPointIds() and of the points where the point
+ *   ids given with SetDirichletPointIds(), of the points where the point
  *   array selected with SetInputArrayToProcess(2, ...) is non-zero (a mask;
- *   in ParaView, Extract Selection with Preserve Topology on gives such a mask,
- *   the point array "vtkInsidedness"). Boundary vertices outside a given
- *   selection get the natural (zero-flux Neumann) condition. The held values
+ *   Extract Selection with Preserve Topology on gives such a mask, the point
+ *   array "vtkInsidedness") and of the points that the vtkSelection on input
+ *   port 1 selects (SetSelectionConnection; in ParaView the active selection,
+ *   copied when the filter is created or with Copy Active Selection; any kind
+ *   ParaView makes, evaluated as Extract Selection does, with its expression
+ *   and inverse flag; a selection of cells holds the points of those cells).
+ *   Boundary vertices outside a given selection get the natural (zero-flux
+ *   Neumann) condition. The held values
  *   are those of the point array selected with SetInputArrayToProcess(1, ...)
  *   (same number of components as f; its values at the other points are not
  *   used), or 0 when no such array is selected (an empty name or "None").
@@ -69,7 +74,8 @@
  *
  * Errors: a source that is not a point array, a vertex with a non-positive
  * mass (use Mass Mixed or Barycentric), held values with the wrong number of
- * components, a fixed point id out of range, a stiffness that is not positive
+ * components, a fixed point id out of range, a selection that mixes points and
+ * cells or selects other elements, a stiffness that is not positive
  * definite on the free vertices (negative cotan weights: try IntrinsicDelaunay).
  *
  * @sa vtkDECLaplacian vtkDECHeatSolve vtkDECComplex
@@ -126,6 +132,9 @@ public:
   vtkGetSmartPointerMacro(DirichletPointIds, vtkIdList);
   ///@}
 
+  /// An optional vtkSelection of held points (or of cells, whose points are held) on input port 1.
+  void SetSelectionConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
   ///@{
   /// Name of the output point array. Default "Solution".
   vtkSetStdStringFromCharMacro(OutputArrayName);
@@ -153,6 +162,7 @@ protected:
   vtkDECPoissonSolve();
   ~vtkDECPoissonSolve() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int Execute(vtkDECExecution& execution) override;
   void ExecutionFinished() override;
 

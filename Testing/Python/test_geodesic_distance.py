@@ -11,7 +11,7 @@ import pytest
 import vtkdec
 from vtkdec import meshes
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkIdList, vtkIdTypeArray
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIdTypeArray
 from vtkmodules.vtkCommonDataModel import vtkSelection, vtkSelectionNode
 
 import dectest
@@ -197,6 +197,102 @@ def test_sources_from_ids_array_and_selection_agree():
     assert not errors and not warnings, (errors, warnings)
     np.testing.assert_array_equal(
         by_ids, vtk_to_numpy(out.GetPointData().GetArray("GeodesicDistance")))
+
+
+def id_node(ids, field=vtkSelectionNode.POINT, inverse=False):
+    """An id selection node (content INDICES), as ParaView's Select Points On / Select Cells On
+    make them."""
+    node = vtkSelectionNode()
+    node.SetFieldType(field)
+    node.SetContentType(vtkSelectionNode.INDICES)
+    selected = vtkIdTypeArray()
+    for i in ids:
+        selected.InsertNextValue(int(i))
+    node.SetSelectionList(selected)
+    if inverse:
+        node.GetProperties().Set(vtkSelectionNode.INVERSE(), 1)
+    return node
+
+
+def frustum_node(half_width, near, far):
+    """The frustum of Select Points Through: the box |x|, |y| < half_width, far < z < near, as
+    its 8 homogeneous corners in vtkFrustumSelector's order."""
+    corners = vtkDoubleArray()
+    corners.SetNumberOfComponents(4)
+    for x in (-half_width, half_width):
+        for y in (-half_width, half_width):
+            for z in (near, far):
+                corners.InsertNextTuple4(x, y, z, 1.0)
+    node = vtkSelectionNode()
+    node.SetFieldType(vtkSelectionNode.POINT)
+    node.SetContentType(vtkSelectionNode.FRUSTUM)
+    node.SetSelectionList(corners)
+    return node
+
+
+def selection_of(nodes, expression=None):
+    selection = vtkSelection()
+    for name, node in nodes.items():
+        selection.SetNode(name, node)
+    if expression:
+        selection.SetExpression(expression)
+    return selection
+
+
+def distance_from_selection(pd, selection):
+    f = G()
+    f.SetInputData(pd)
+    f.SetInputData(1, selection)
+    out, errors, warnings = dectest.run_filter(f)
+    assert not errors and not warnings, (errors, warnings)
+    return vtk_to_numpy(out.GetPointData().GetArray("GeodesicDistance")).copy()
+
+
+def test_every_kind_of_selection_paraview_makes_gives_its_points():
+    """The selections of the render view's tools, each against the same sources given as ids:
+    the selection modifiers (add "|", subtract "&!", toggle "^" of ParaView's append
+    selections), Invert Selection, Select Cells On (the cells' points) and the frustum of
+    Select Points Through."""
+    pd = meshes.icosphere(3)
+    a, b = [3, 77, 300, 301], [300, 301, 500]
+    cases = {
+        "add": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0|s1"), sorted(set(a) | set(b))),
+        "subtract": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0&!s1"), [3, 77]),
+        "toggle": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0^s1"), [3, 77, 500]),
+        "invert": (selection_of({"s0": id_node(np.arange(2, pd.GetNumberOfPoints()), inverse=True)}),
+                   [0, 1]),
+    }
+    triangle = pd.GetCell(5)
+    cases["cells"] = (selection_of({"s0": id_node([5], vtkSelectionNode.CELL)}),
+                      sorted(triangle.GetPointId(k) for k in range(3)))
+    p = vtk_to_numpy(pd.GetPoints().GetData())
+    inside = np.flatnonzero((np.abs(p[:, 0]) < 0.3) & (np.abs(p[:, 1]) < 0.3) & (p[:, 2] > 0.5))
+    assert 5 < len(inside) < 40
+    cases["frustum"] = (selection_of({"s0": frustum_node(0.3, 2.0, 0.5)}), inside.tolist())
+    for name, (selection, ids) in cases.items():
+        d = distance_from_selection(pd, selection)
+        by_ids, _, _ = distance(pd, ids)
+        np.testing.assert_array_equal(d, by_ids, err_msg=name)
+        assert sorted(np.flatnonzero(d == 0.0).tolist()) == sorted(ids), name
+        assert np.all(d[np.setdiff1d(np.arange(len(d)), ids)] > 0.0), name
+
+
+def test_selections_that_cannot_give_sources_are_refused():
+    pd = meshes.icosphere(2)
+    f = G()
+    f.SetInputData(pd)
+    f.SetInputData(1, selection_of({"s0": id_node([0]), "s1": id_node([1], vtkSelectionNode.CELL)},
+                                   "s0|s1"))
+    _, errors, _ = dectest.run_filter(f)
+    assert errors and "mixes points and cells" in errors[0], errors
+    f.SetInputData(1, selection_of({"s0": id_node([0], vtkSelectionNode.ROW)}))
+    _, errors, _ = dectest.run_filter(f)
+    assert errors and "only a selection of points or of cells" in errors[0], errors
+    # An empty selection (ids beyond the mesh) selects nothing: no source, said so.
+    f.SetInputData(1, selection_of({"s0": id_node([10 ** 6])}))
+    _, errors, _ = dectest.run_filter(f)
+    assert errors and "no source point (the selection selects none)" in errors[0], errors
+    assert "Select Points On" in errors[0] and "Source Point Ids" in errors[0], errors
 
 
 def test_no_source_and_bad_ids_are_refused():

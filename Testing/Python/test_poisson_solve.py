@@ -29,9 +29,11 @@ def coordinates(pd):
     return vtk_to_numpy(pd.GetPoints().GetData()).astype(float)
 
 
-def poisson(pd, values=None, mask=None, expect_warnings=False, **settings):
+def poisson(pd, values=None, mask=None, selection=None, expect_warnings=False, **settings):
     solver = P()
     solver.SetInputData(pd)
+    if selection is not None:
+        solver.SetInputData(1, selection)
     solver.SetInputArrayToProcess(0, 0, 0, POINTS, "f")
     if values is not None:
         solver.SetInputArrayToProcess(1, 0, 0, POINTS, values)
@@ -207,7 +209,23 @@ def test_default_dirichlet_values_are_zero():
     np.testing.assert_allclose(u, u2, atol=1e-10)
 
 
-@pytest.mark.parametrize("how", ["mask", "ids"])
+def point_selection(ids, field=None):
+    """A vtkSelection of ids (content INDICES) as ParaView's Select Points On makes it."""
+    from vtkmodules.vtkCommonCore import vtkIdTypeArray
+    from vtkmodules.vtkCommonDataModel import vtkSelection, vtkSelectionNode
+    node = vtkSelectionNode()
+    node.SetFieldType(vtkSelectionNode.POINT if field is None else field)
+    node.SetContentType(vtkSelectionNode.INDICES)
+    selected = vtkIdTypeArray()
+    for i in ids:
+        selected.InsertNextValue(int(i))
+    node.SetSelectionList(selected)
+    selection = vtkSelection()
+    selection.AddNode(node)
+    return selection
+
+
+@pytest.mark.parametrize("how", ["mask", "ids", "selection"])
 def test_point_selection_replaces_the_boundary(how):
     """Holding the exact solution on the boundary and on an interior ring: the held values stay,
     and the result is closer to the exact solution than with the boundary alone."""
@@ -218,11 +236,10 @@ def test_point_selection_replaces_the_boundary(how):
     if how == "mask":
         add_point_array(pd, "fixed", selected.astype(float))
         _, out, u, _ = poisson(pd, values="g", mask="fixed")
+    elif how == "ids":
+        _, out, u, _ = poisson(pd, values="g", DirichletPointIds=id_list(np.flatnonzero(selected)))
     else:
-        ids = vtkIdList()
-        for i in np.flatnonzero(selected):
-            ids.InsertNextId(int(i))
-        _, out, u, _ = poisson(pd, values="g", DirichletPointIds=ids)
+        _, out, u, _ = poisson(pd, values="g", selection=point_selection(np.flatnonzero(selected)))
     assert out.GetFieldData().GetArray("NumberOfFixedPoints").GetValue(0) == selected.sum()
     np.testing.assert_allclose(u[selected], exact[selected], atol=1e-14)
     _, _, u_boundary, _ = poisson(pd, values="g")
@@ -277,6 +294,33 @@ def test_a_selection_without_the_boundary_leaves_it_neumann():
     assert np.abs(u - exact).max() < 2e-2
 
 
+def test_a_cell_selection_holds_the_points_of_its_cells():
+    from vtkmodules.vtkCommonDataModel import vtkSelectionNode
+    pd, _ = disk_problem(8)
+    cells = [0, 7]
+    held = sorted({pd.GetCell(c).GetPointId(k) for c in cells for k in range(3)})
+    _, out, u, _ = poisson(pd, selection=point_selection(cells, vtkSelectionNode.CELL))
+    assert out.GetFieldData().GetArray("NumberOfFixedPoints").GetValue(0) == len(held)
+    assert np.all(u[held] == 0.0) and np.count_nonzero(u == 0.0) == len(held)
+    _, _, by_ids, _ = poisson(pd, DirichletPointIds=id_list(held))
+    np.testing.assert_array_equal(u, by_ids)
+
+
+def test_a_selection_of_nothing_is_warned_and_a_mixed_one_refused():
+    from vtkmodules.vtkCommonDataModel import vtkSelectionNode
+    pd, _ = disk_problem(8)
+    _, out, _, warnings = poisson(pd, selection=point_selection([10 ** 6]), expect_warnings=True)
+    assert any("holds no point" in w for w in warnings), warnings
+    mixed = point_selection([0])
+    mixed.AddNode(point_selection([1], vtkSelectionNode.CELL).GetNode(0))
+    solver = P()
+    solver.SetInputData(pd)
+    solver.SetInputArrayToProcess(0, 0, 0, POINTS, "f")
+    solver.SetInputData(1, mixed)
+    _, errors, _ = dectest.run_filter(solver)
+    assert errors and "Dirichlet selection: the selection mixes points and cells" in errors[0]
+
+
 def test_neumann_ignores_a_selection_with_a_warning():
     pd, _ = disk_problem(8)
     add_point_array(pd, "fixed", np.ones(pd.GetNumberOfPoints()))
@@ -284,6 +328,13 @@ def test_neumann_ignores_a_selection_with_a_warning():
                                   BoundaryCondition=P.NEUMANN)
     assert any("ignored" in w for w in warnings), warnings
     assert out.GetFieldData().GetArray("NumberOfFixedPoints").GetValue(0) == 0
+
+
+def id_list(ids):
+    result = vtkIdList()
+    for i in ids:
+        result.InsertNextId(int(i))
+    return result
 
 
 def test_none_selects_no_optional_array():
