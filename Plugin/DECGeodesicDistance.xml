@@ -52,15 +52,28 @@
         </Documentation>
       </InputProperty>
       <InputProperty name="Selection"
-                     command="SetSelectionConnection">
+                     command="SetSelectionConnection"
+                     panel_visibility="default">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkSelection" />
         </DataTypeDomain>
         <Documentation>
-          Optional id selection of source points (Select Points On), or of
-          cells whose points become sources. Frustum and other selection
-          kinds are ignored with a warning.
+          Optional selection of source points. Select points on the mesh in
+          the render view (Select Points On, or any other selection tool)
+          before creating the filter: the active selection is copied here,
+          as Extract Selection does; Copy Active Selection replaces it by the
+          current one. Every kind of selection is understood (ids, the frustum
+          of Select Points Through, values, thresholds, the add, subtract and
+          toggle modifiers, Invert Selection); a selection of cells makes the
+          points of those cells sources.
         </Documentation>
+        <Hints>
+          <SelectionInput />
+        </Hints>
       </InputProperty>
       <StringVectorProperty name="SelectInputArray"
                             command="SetInputArrayToProcess"
@@ -81,18 +94,22 @@
           non-zero is a source. None: no array.
         </Documentation>
       </StringVectorProperty>
-      <IdTypeVectorProperty name="SourcePointIds"
-                            command="AddSourcePointId"
-                            clean_command="ClearSourcePointIds"
-                            repeat_command="1"
-                            number_of_elements_per_command="1"
-                            use_index="0"
-                            number_of_elements="0">
+      <IntVectorProperty name="SourcePointIds"
+                         command="AddSourcePointId"
+                         clean_command="ClearSourcePointIds"
+                         repeat_command="1"
+                         number_of_elements_per_command="1"
+                         use_index="0"
+                         number_of_elements="0"
+                         panel_visibility="default">
+        <IntRangeDomain name="range"
+                        min="0" />
         <Documentation>
-          Point ids of source points (in addition to the array and the
-          selection).
+          Point ids of source points, in addition to the selection and the
+          array: a list edited with its + and - buttons (the id of a point is
+          shown by Hover Points On, or in the spreadsheet view).
         </Documentation>
-      </IdTypeVectorProperty>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimeFactor"
                             command="SetTimeFactor"
                             number_of_elements="1"
@@ -178,6 +195,8 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="DEC" />
+        <!-- Copies the input's active selection into Selection when the filter is created. -->
+        <InitializationHelper class="vtkSMExtractSelectionProxyInitializationHelper" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -52,6 +52,31 @@
           and a fixed-point mask) as point arrays.
         </Documentation>
       </InputProperty>
+      <InputProperty name="Selection"
+                     label="Dirichlet Selection"
+                     command="SetSelectionConnection"
+                     panel_visibility="default">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkSelection" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional selection of held points (Dirichlet only). Select points on
+          the mesh in the render view (Select Points On, or any other
+          selection tool) before creating the filter: the active selection is
+          copied here, as Extract Selection does; Copy Active Selection
+          replaces it by the current one. Its points join the Fixed Points
+          mask in replacing the default fixed set (the boundary vertices);
+          a selection of cells holds the points of those cells. In Python:
+          DirichletSelection.
+        </Documentation>
+        <Hints>
+          <SelectionInput />
+        </Hints>
+      </InputProperty>
       <StringVectorProperty name="SelectInputArray"
                             command="SetInputArrayToProcess"
                             default_values="0"
@@ -197,6 +222,8 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="DEC" />
+        <!-- Copies the input's active selection into Selection when the filter is created. -->
+        <InitializationHelper class="vtkSMExtractSelectionProxyInitializationHelper" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

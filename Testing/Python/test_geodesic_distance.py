@@ -355,7 +355,10 @@ from paraview.simple import LoadPlugin, Sphere, Triangulate, Clean, IDSelectionS
 from paraview import servermanager
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 mesh = Clean(Input=Triangulate(Input=Sphere(ThetaResolution=32, PhiResolution=32)))
-by_ids = DECGeodesicDistance(Input=mesh, SourcePointIds=[0])
+by_ids = DECGeodesicDistance(Input=mesh, SourcePointIds=[0, 5])
+c = servermanager.Fetch(by_ids).GetPointData().GetArray("GeodesicDistance")
+print("TWO", list(by_ids.SourcePointIds), c.GetValue(0), c.GetValue(5), c.GetRange()[0])
+by_ids.SourcePointIds = [0]
 a = servermanager.Fetch(by_ids).GetPointData().GetArray("GeodesicDistance")
 selected = DECGeodesicDistance(Input=mesh, Selection=IDSelectionSource(FieldType="POINT", IDs=[0, 0]))
 b = servermanager.Fetch(selected).GetPointData().GetArray("GeodesicDistance")
@@ -371,6 +374,7 @@ def test_pvpython_proxy_with_ids_and_a_selection(run_pvpython):
     result = run_pvpython(PVPYTHON_SCRIPT, 'geodesic_pv.py')
     lines = dict(line.split(" ", 1) for line in result.stdout.splitlines() if " " in line)
     assert lines.get("RESULT") == "True True True", result.stdout + result.stderr
+    assert lines.get("TWO") == "[0, 5] 0.0 0.0 0.0"
     assert lines.get("PROPS") == str(sorted([
         "AvoidUnderflow", "BoundaryCondition", "Input", "IntrinsicDelaunay", "KeepFactorizations", "OutputArrayName",
         "SelectInputArray", "Selection", "SourcePointIds", "TimeFactor"]))

@@ -527,8 +527,9 @@ def test_pvpython_proxies_with_a_selection_mask(run_pvpython):
     assert lines.get("CLOSED") == "0 True"
     assert lines.get("FIXED") == "2 True"
     assert lines.get("PPROPS") == str(sorted([
-        "BoundaryCondition", "DirichletValues", "FixedPoints", "Formulation", "Input",
-        "IntrinsicDelaunay", "KeepFactorizations", "Mass", "OutputArrayName", "SelectInputArray"]))
+        "BoundaryCondition", "DirichletSelection", "DirichletValues", "FixedPoints",
+        "Formulation", "Input", "IntrinsicDelaunay", "KeepFactorizations", "Mass",
+        "OutputArrayName", "SelectInputArray"]))
     assert lines.get("HODGE") == "0 True"
     assert lines.get("HPROPS") == str(sorted(["ComputeHarmonicBasis", "DualType", "Input",
                                               "KeepFactorizations", "SelectInputArray"]))
