@@ -27,7 +27,9 @@ set(vtkdec_plugin_xmls
   DECGeodesicDistance.xml
   # Curvature
   DECAngleDefect.xml
-  DECCurvature.xml)
+  DECCurvature.xml
+  # The order of Filters > DEC in the GUI (a ParaViewFilters menu configuration)
+  DECFiltersMenu.xml)
 
 list(TRANSFORM vtkdec_plugin_xmls PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/"
   OUTPUT_VARIABLE vtkdec_plugin_xml_paths)

@@ -51,7 +51,7 @@
         </Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

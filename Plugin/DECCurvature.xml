@@ -92,7 +92,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -157,7 +157,7 @@
         </Documentation>
       </OutputPort>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -97,7 +97,7 @@
         </Documentation>
       </StringVectorProperty>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -73,7 +73,7 @@
         </Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -93,7 +93,7 @@
         </Documentation>
       </OutputPort>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -66,7 +66,7 @@
         </Documentation>
       </OutputPort>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -194,7 +194,7 @@
         </Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
         <!-- Copies the input's active selection into Selection when the filter is created. -->
         <InitializationHelper class="vtkSMExtractSelectionProxyInitializationHelper" />
       </Hints>

@@ -104,7 +104,7 @@
         </Documentation>
       </OutputPort>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

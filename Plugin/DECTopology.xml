@@ -71,7 +71,7 @@
         </Documentation>
       </OutputPort>
       <Hints>
-        <ShowInMenu category="DEC" />
+        <ShowInMenu />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

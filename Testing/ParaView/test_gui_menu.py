@@ -1,54 +1,46 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""The DEC filters in the real ParaView GUI, reached through Filters > DEC.
+"""The DEC filters in the real ParaView GUI, reached through Filters > DEC, and the
+order of that menu.
 
 A driver (run with pvpython or /usr/bin/python3)::
 
     xvfb-run -a pvpython --dr Testing/ParaView/test_gui_menu.py
 
-It writes a Qt event playback file and a Python script, then starts the
-``paraview`` client under its own Xvfb::
-
-    xvfb-run -a -s "-screen 0 1280x1024x24" paraview --dr --plugins=DECPlugin \\
-        --test-directory=<work> --test-script=<events.xml> --exit
-
-with PV_PLUGIN_PATH set to the plugin folder. The playback clicks, like a user:
+Testing/ParaView/guitest.py writes the Qt event playback and starts the paraview
+client with the plugin. The playback clicks, like a user: View > Python Shell;
 Sources > Alphabetical > Sphere, Apply; Filters > Alphabetical > Triangulate,
-Apply; then for each of the six DEC filters it selects Triangulate1 in the
-Pipeline Browser and clicks Filters > DEC > <filter>, Apply. The playback fails
-(non-zero exit) if a menu entry is missing. It then opens View > Python Shell
-and runs the check script inside the GUI process, which records every pipeline
-object, the proxies' menu hints and facts about their outputs in a JSON file,
-colours DECLaplacian1 by its result and saves a screenshot of the GUI's render
-view to <build>/Testing/gui_screenshot.png. The driver asserts on the exit code,
-the JSON and the screenshot's pixels.
+Apply; then for each filter of FILTERS it selects Triangulate1 in the Pipeline
+Browser and clicks Filters > DEC > <filter> (DEC Laplacian through Filters >
+Alphabetical), Apply. The playback fails (non-zero exit) if a menu entry is
+missing. Then the order: with DECTopology1 current (its output has the point,
+vector and field arrays every filter's input domain asks for, so every entry is
+enabled), it opens Filters > DEC with the keyboard and triggers the entry at
+position 0, 1, ..., 18 (Down k times, Return), once each, without Apply. The
+check script, run in the GUI's Python shell, records every pipeline object, the
+proxies' menu hints, facts about the applied filters' outputs and the proxies
+those keystrokes created, in creation order, in a JSON file; colours
+DECLaplacian1 by its result and saves a screenshot of the GUI's render view to
+<build>/Testing/gui_screenshot.png. The driver asserts on the exit code, the
+JSON (the created order must be MENU, the workflow order of
+Plugin/DECFiltersMenu.xml) and the screenshot's pixels.
 
-Environment: VTKDEC_PLUGIN (DECPlugin.so; default
-../../build/lib/paraview-plugins/DECPlugin/DECPlugin.so next to this file),
-PV_PLUGIN_PATH (default: the plugin's folder), VTKDEC_BUILD_DIR (where
-Testing/gui_screenshot.png goes; default: four folders above the plugin).
+Environment: as guitest.py (VTKDEC_PLUGIN, PV_PLUGIN_PATH, VTKDEC_BUILD_DIR).
 """
 
-import json
 import math
 import os
-import shutil
-import subprocess
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-PLUGIN = os.environ.get("VTKDEC_PLUGIN") or os.path.normpath(os.path.join(
-    HERE, os.pardir, os.pardir, "build", "lib", "paraview-plugins", "DECPlugin",
-    "DECPlugin.so"))
-PLUGIN_DIR = os.path.dirname(PLUGIN)
-BUILD_DIR = os.environ.get("VTKDEC_BUILD_DIR") or os.path.normpath(
-    os.path.join(PLUGIN_DIR, os.pardir, os.pardir, os.pardir))
-TIMEOUT = 300
+import guitest
+from guitest import accept, menu, menu_by_position, open_python_shell, run_script
+from guitest import select_in_pipeline
 
-# Proxy name -> label, in the order the playback creates them (DECLaplacian last:
-# it is the active source for the screenshot).
+# Proxy name -> label, in the order the playback creates them (DECTopology first: the
+# keyboard walk through the menu starts from it, the first child of Triangulate1;
+# DECLaplacian last: it is the active source for the screenshot).
 FILTERS = [
-    ("DECAngleDefect", "DEC Angle Defect"),
     ("DECTopology", "DEC Topology"),
+    ("DECAngleDefect", "DEC Angle Defect"),
     ("DECEdgeMesh", "DEC Edge Mesh"),
     ("DECPrepareMesh", "DEC Prepare Mesh"),
     ("DECCurvature", "DEC Curvature"),
@@ -60,36 +52,31 @@ FILTERS = [
     ("DECLaplacian", "DEC Laplacian"),
 ]
 
-ACCEPT = ('  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" '
-          'command="activate" arguments="" />\n')
+# Filters > DEC from top to bottom: the workflow (prepare and look at the mesh, forms and
+# operators, vector calculus, solvers), not the labels' alphabetical order.
+MENU = [
+    "DECPrepareMesh", "DECTopology", "DECAngleDefect", "DECCurvature", "DECDualMesh",
+    "DECEdgeMesh",
+    "DECDeRham", "DECExteriorDerivative", "DECHodgeStar", "DECLaplacian",
+    "DECGradient", "DECDivergence", "DECCurl", "DECSharp", "DECFlat",
+    "DECHeatSolve", "DECPoissonSolve", "DECGeodesicDistance", "DECHodgeDecomposition",
+]
 
-
-def menu(menu_name, submenu, action):
-    return ('  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="%s" />\n'
-            '  <pqevent object="pqClientMainWindow/menubar/%s/%s" command="activate" '
-            'arguments="%s" />\n' % (menu_name, menu_name, submenu, action))
+TRIANGULATE = "/0/0/0"            # server / Sphere1 / Triangulate1
+TOPOLOGY = TRIANGULATE + "/0"     # DECTopology1, the first child of Triangulate1
 
 
 def events_xml(check_script):
-    xml = ['<?xml version="1.0" ?>\n<pqevents>\n']
-    xml.append(menu("menuSources", "Alphabetical", "SphereSource") + ACCEPT)
-    xml.append(menu("menuFilters", "Alphabetical", "Triangulate") + ACCEPT)
+    xml = [open_python_shell(),
+           menu("menuSources", "Alphabetical", "SphereSource"), accept(),
+           menu("menuFilters", "Alphabetical", "Triangulate"), accept()]
     for name, _ in FILTERS:
-        # Select Triangulate1 (server / Sphere1 / Triangulate1) and add the filter to it.
-        xml.append('  <pqevent object="pqClientMainWindow/pipelineBrowserDock/pipelineBrowser" '
-                   'command="currentChanged" arguments="/0/0/0|0" />\n')
-        xml.append(menu("menuFilters", "DEC", name) + ACCEPT)
-    xml.append('  <pqevent object="pqClientMainWindow/menubar" command="activate" '
-               'arguments="menu_View" />\n'
-               '  <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" '
-               'arguments="Python Shell" />\n'
-               '  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" '
-               'command="activate" arguments="" />\n'
-               '  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/'
-               'PythonShellRunScriptDialog" command="filesSelected" arguments="%s" />\n'
-               % check_script)
-    xml.append('</pqevents>\n')
-    return "".join(xml)
+        submenu = "Alphabetical" if name == "DECLaplacian" else "DEC"
+        xml += [select_in_pipeline(TRIANGULATE), menu("menuFilters", submenu, name), accept()]
+    for position in range(len(MENU)):
+        xml += [select_in_pipeline(TOPOLOGY), menu_by_position("menuFilters", "DEC", position)]
+    xml.append(run_script(check_script))
+    return xml
 
 
 # Runs inside the paraview GUI's Python shell. Records facts; the driver judges.
@@ -103,13 +90,22 @@ import numpy as np
 RESULT = %(result)r
 SCREENSHOT = %(screenshot)r
 FILTERS = %(filters)r
-out = {"sources": {}, "filters": {}, "errors": []}
+out = {"sources": {}, "filters": {}, "menu_order": [], "errors": []}
 try:
     for (name, _), proxy in GetSources().items():
         out["sources"][name] = proxy.GetXMLName()
+    tri = FindSource("Triangulate1")
+    topology = FindSource("DECTopology1")
+    # The filters the keyboard walk through Filters > DEC created on DECTopology1, in
+    # creation order (increasing global ids); removed once recorded (never applied).
+    walked = sorted((p.SMProxy.GetGlobalID(), n, p) for (n, _), p in GetSources().items()
+                    if "Input" in p.ListProperties() and topology is not None
+                    and p.Input == topology)
+    out["menu_order"] = [p.GetXMLName() for _, _, p in walked]
+    for _, _, p in reversed(walked):
+        Delete(p)
     by_xml = {p.GetXMLName(): (n, p) for (n, _), p in GetSources().items()}
     pdm = servermanager.ProxyManager().SMProxyManager.GetProxyDefinitionManager()
-    tri = FindSource("Triangulate1")
     tri_data = servermanager.Fetch(tri)
     out["triangulate_points"] = tri_data.GetNumberOfPoints()
     for xml_name, label in FILTERS:
@@ -122,6 +118,7 @@ try:
         info["label"] = proxy.SMProxy.GetXMLLabel()
         hints = proxy.SMProxy.GetHints()
         menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
+        info["show_in_menu"] = menu is not None
         info["category"] = menu.GetAttribute("category") if menu else None
         info["definition"] = pdm.GetProxyDefinition("filters", xml_name) is not None
         info["input"] = proxy.Input.GetXMLName() if proxy.Input else None
@@ -175,14 +172,6 @@ with open(RESULT, "w") as f:
 '''
 
 
-def fail(message, log=None):
-    print("FAIL: " + message)
-    if log:
-        print("---- paraview output (last 60 lines) ----")
-        print("\n".join(log.splitlines()[-60:]))
-    sys.exit(1)
-
-
 def screenshot_stats(path):
     """(width, height, fraction of non-background pixels, distinct colours)."""
     from vtkmodules.vtkIOImage import vtkPNGReader
@@ -201,54 +190,17 @@ def screenshot_stats(path):
 
 
 def main():
-    if not os.path.exists(PLUGIN):
-        fail("plugin not found at %s (set VTKDEC_PLUGIN)" % PLUGIN)
-    paraview = shutil.which("paraview")
-    xvfb = shutil.which("xvfb-run")
-    if not paraview or not xvfb:
-        fail("needs paraview and xvfb-run on PATH (found %s, %s)" % (paraview, xvfb))
-
-    testing = os.path.join(BUILD_DIR, "Testing")
-    work = os.path.join(testing, "gui_menu")
-    os.makedirs(work, exist_ok=True)
+    work = guitest.work_folder("gui_menu")
+    testing = os.path.dirname(work)
     result = os.path.join(work, "result.json")
     screenshot = os.path.join(testing, "gui_screenshot.png")
-    for stale in (result, screenshot):
-        if os.path.exists(stale):
-            os.remove(stale)
+    if os.path.exists(screenshot):
+        os.remove(screenshot)
     check_script = os.path.join(work, "gui_check.py")
     with open(check_script, "w") as f:
         f.write(CHECK_SCRIPT % {"result": result, "screenshot": screenshot, "filters": FILTERS})
-    events = os.path.join(work, "dec_menu_events.xml")
-    with open(events, "w") as f:
-        f.write(events_xml(check_script))
-
-    env = dict(os.environ)
-    env["PV_PLUGIN_PATH"] = os.environ.get("PV_PLUGIN_PATH") or PLUGIN_DIR
-    command = [xvfb, "-a", "-s", "-screen 0 1280x1024x24", paraview, "--dr",
-               "--plugins=DECPlugin", "--test-directory=" + work,
-               "--test-script=" + events, "--exit"]
-    print("running: " + " ".join(command))
-    sys.stdout.flush()
-    try:
-        proc = subprocess.run(command, env=env, cwd=work, stdout=subprocess.PIPE,
-                              stderr=subprocess.STDOUT, timeout=TIMEOUT,
-                              universal_newlines=True)
-    except subprocess.TimeoutExpired as exc:
-        output = exc.stdout.decode(errors="replace") if isinstance(exc.stdout, bytes) else exc.stdout
-        fail("paraview did not finish within %d s" % TIMEOUT, output)
-    log = proc.stdout
-    with open(os.path.join(work, "paraview.log"), "w") as f:
-        f.write(log)
-    if proc.returncode != 0:
-        fail("paraview exited with %d (event playback failed: a menu entry missing?)"
-             % proc.returncode, log)
-    if not os.path.exists(result):
-        fail("the GUI check script wrote no %s" % result, log)
-    with open(result) as f:
-        facts = json.load(f)
-    if facts["errors"]:
-        fail("the GUI check script raised:\n" + "\n".join(facts["errors"]), log)
+    log = guitest.run_paraview(work, events_xml(check_script))
+    facts = guitest.read_facts(result, log)
 
     problems = []
     n_points = facts.get("triangulate_points", 0)
@@ -260,8 +212,10 @@ def main():
             continue
         if info.get("label") != label:
             problems.append("%s: label %r" % (where, info.get("label")))
-        if info.get("category") != "DEC" or not info.get("definition"):
-            problems.append("%s: menu category %r" % (where, info.get("category")))
+        # A plain ShowInMenu: Plugin/DECFiltersMenu.xml puts the filter in Filters > DEC.
+        if not info.get("show_in_menu") or info.get("category") or not info.get("definition"):
+            problems.append("%s: ShowInMenu hint %r with category %r (expected a plain one)"
+                            % (where, info.get("show_in_menu"), info.get("category")))
         if info.get("input") != "TriangleFilter":
             problems.append("%s: input is %r, not Triangulate1" % (where, info.get("input")))
         expected = {
@@ -310,9 +264,15 @@ def main():
         print("%-22s created=%s category=%s points=%s cells=%s selected=%s" % (
             name, info.get("created"), info.get("category"), info.get("points"),
             info.get("cells"), info.get("selected")))
+    order = facts.get("menu_order")
+    print("Filters > DEC, top to bottom: %s" % order)
+    if order != MENU:
+        problems.append("Filters > DEC is not in the workflow order: the entries at positions "
+                        "0..%d created %s, expected %s" % (len(MENU) - 1, order, MENU))
     if problems:
-        fail("\n  ".join(["%d problem(s):" % len(problems)] + problems))
-    print("PASS: all six DEC filters created through Filters > DEC in the GUI")
+        guitest.fail("\n  ".join(["%d problem(s):" % len(problems)] + problems))
+    print("PASS: %d DEC filters created through the menus in the GUI; Filters > DEC in the "
+          "workflow order (%d entries)" % (len(FILTERS), len(MENU)))
     return 0
 
 

@@ -314,8 +314,9 @@ def main():
                 raise AssertionError("%s properties %s != %s" % (name, sorted(have), sorted(props)))
             hints = sm.GetHints()
             menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
-            if menu is None or menu.GetAttribute("category") != "DEC":
-                raise AssertionError("%s is not in the DEC menu category" % name)
+            # A plain ShowInMenu; Plugin/DECFiltersMenu.xml makes Filters > DEC (xml.menu).
+            if menu is None or menu.GetAttribute("category") is not None:
+                raise AssertionError("%s has no plain ShowInMenu hint" % name)
             doc = sm.GetDocumentation()
             if not (doc and doc.GetDescription() and doc.GetDescription().strip()):
                 raise AssertionError("%s has no documentation" % name)
@@ -397,7 +398,35 @@ def main():
                 raise AssertionError("%s should offer point arrays only: %s" % (name, entries))
         return " ".join(details)
 
+    def xml_menu():
+        """Plugin/DECFiltersMenu.xml lists every filter of the plugin once, in category DEC with
+        preserve_order, and no other proxy (test_gui_menu.py checks the order in the GUI)."""
+        import xml.etree.ElementTree as ElementTree
+        path = os.path.join(SOURCE_DIR, "Plugin", "DECFiltersMenu.xml")
+        root = ElementTree.parse(path).getroot()
+        categories = root.findall("Category")
+        if root.tag != "ParaViewFilters" or len(categories) != 1:
+            raise AssertionError("%s: root %s with %d categories"
+                                 % (path, root.tag, len(categories)))
+        category = categories[0]
+        if category.get("name") != "DEC" or category.get("preserve_order") != "1":
+            raise AssertionError("%s: category %s" % (path, category.attrib))
+        listed = [(e.get("group"), e.get("name")) for e in category.findall("Proxy")]
+        pdm = servermanager.ProxyManager().SMProxyManager.GetProxyDefinitionManager()
+        iterator = pdm.NewSingleGroupIterator("filters")
+        plugin = set()
+        iterator.InitTraversal()
+        while not iterator.IsDoneWithTraversal():
+            if iterator.GetProxyName().startswith("DEC"):
+                plugin.add(("filters", iterator.GetProxyName()))
+            iterator.GoToNextItem()
+        if len(listed) != len(set(listed)) or set(listed) != plugin:
+            raise AssertionError("the menu lists %s; the plugin's filters are %s"
+                                 % (listed, sorted(plugin)))
+        return "(%d filters)" % len(listed)
+
     check("xml.definitions", xml_definitions)
+    check("xml.menu", xml_menu)
     check("xml.enumerations", xml_enumerations)
     check("xml.ranges", xml_ranges)
     check("xml.field_array_selection", xml_field_array_selection)

@@ -128,7 +128,11 @@ def xml_enumerations():
 
 
 def test_plugin_is_one_xml_file_per_proxy():
-    for path in glob.glob(os.path.join(PLUGIN, "*.xml")):
+    """One proxy per file, named after it; besides them only the menu configuration."""
+    paths = glob.glob(os.path.join(PLUGIN, "*.xml"))
+    menus = [p for p in paths if ET.parse(p).getroot().tag == "ParaViewFilters"]
+    assert [os.path.basename(p) for p in menus] == ["DECFiltersMenu.xml"], menus
+    for path in set(paths) - set(menus):
         proxies = list(ET.parse(path).getroot().iter("SourceProxy"))
         assert len(proxies) == 1, path
         assert os.path.basename(path) == proxies[0].get("name") + ".xml"

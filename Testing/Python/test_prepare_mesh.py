@@ -1195,7 +1195,8 @@ for name, default in expected.items():
     assert f.GetPropertyValue(name) == default, (name, f.GetPropertyValue(name))
 hints = proxy.GetHints()
 menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
-assert menu is not None and menu.GetAttribute("category") == "DEC"
+# A plain ShowInMenu: Plugin/DECFiltersMenu.xml places it, first, in Filters > DEC.
+assert menu is not None and menu.GetAttribute("category") is None
 f.UpdatePipeline()
 out = sm.Fetch(f)
 fd = out.GetFieldData()
