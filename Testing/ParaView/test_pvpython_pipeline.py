@@ -34,6 +34,7 @@ from paraview.simple import (
     Calculator,
     Clean,
     Delete,
+    IDSelectionSource,
     LoadPlugin,
     Triangulate,
     XMLPolyDataReader,
@@ -67,7 +68,19 @@ PROXIES = {
                       "IntrinsicDelaunay", "Formulation", "TimeScale",
                       "KeepFactorizations"}),
     "DECAngleDefect": ("DEC Angle Defect", {"Input", "DualType"}),
+    "DECGeodesicDistance": ("DEC Geodesic Distance",
+                            {"Input", "Selection", "SelectInputArray", "SourcePointIds",
+                             "TimeFactor", "BoundaryCondition", "IntrinsicDelaunay",
+                             "AvoidUnderflow", "KeepFactorizations", "OutputArrayName"}),
+    "DECPoissonSolve": ("DEC Poisson Solve",
+                        {"Input", "DirichletSelection", "SelectInputArray", "DirichletValues",
+                         "FixedPoints", "BoundaryCondition", "Mass", "Formulation",
+                         "IntrinsicDelaunay", "KeepFactorizations", "OutputArrayName"}),
 }
+
+# The selection inputs (XML name "Selection"; Python name, from the label) of the filters
+# that take the GUI's active selection, as ParaView's Extract Selection does.
+SELECTION_INPUTS = {"DECGeodesicDistance": "Selection", "DECPoissonSolve": "DirichletSelection"}
 
 # Enumeration texts and the integer each must set (the C++ enum values).
 ENUMS = {
@@ -96,6 +109,8 @@ DEFAULTS = {
                      "OutputArrayName": "Heat", "ReportTimeSteps": 0, "IntrinsicDelaunay": 0,
                      "Formulation": 1, "TimeScale": 1},
     "DECAngleDefect": {"DualType": 0},
+    "DECGeodesicDistance": {},
+    "DECPoissonSolve": {},
 }
 
 FIELD = 2  # vtkDataObject::FIELD == FIELD_ASSOCIATION_NONE
@@ -341,7 +356,7 @@ def main():
                 if sel.GetNumberOfElements() != 5:
                     raise AssertionError("%s.SelectInputArray is not 5 elements" % name)
             Delete(proxy)
-        return "(6 proxies)"
+        return "(%d proxies)" % len(PROXIES)
 
     def xml_enumerations():
         count = 0
@@ -425,8 +440,53 @@ def main():
                                  % (listed, sorted(plugin)))
         return "(%d filters)" % len(listed)
 
+    def xml_selection_inputs():
+        """Selection inputs as Extract Selection's, and Source Point Ids a repeatable integer
+        property with a minimum of 0 (the list widget); the selection hint does not make the
+        input required (the filters are created from the menu with one input)."""
+        details = []
+        selection_source = IDSelectionSource(FieldType="POINT", IDs=[0, 1])
+        for name, python_name in SELECTION_INPUTS.items():
+            proxy = ns[name](Input=calc)
+            prop = proxy.SMProxy.GetProperty("Selection")
+            if prop is None or not prop.IsA("vtkSMInputProperty"):
+                raise AssertionError("%s has no input property Selection" % name)
+            if proxy.GetProperty(python_name) is None:
+                raise AssertionError("%s: no Python property %s" % (name, python_name))
+            hints = prop.GetHints()
+            if not hints or hints.FindNestedElementByName("SelectionInput") is None:
+                raise AssertionError("%s.Selection has no SelectionInput hint" % name)
+            groups = prop.FindDomain("vtkSMProxyGroupDomain")
+            types = prop.FindDomain("vtkSMDataTypeDomain")
+            if groups is None or sorted(groups.GetGroup(i) for i in range(
+                    groups.GetNumberOfGroups())) != ["filters", "sources"]:
+                raise AssertionError("%s.Selection: ProxyGroupDomain %s" % (name, groups))
+            if types is None or not types.IsInDomain(selection_source.SMProxy) \
+                    or types.IsInDomain(calc.SMProxy):
+                raise AssertionError("%s.Selection: DataTypeDomain takes no vtkSelection only"
+                                     % name)
+            if prop.GetNumberOfProxies() != 0:
+                raise AssertionError("%s.Selection is not empty by default" % name)
+            helper = proxy.SMProxy.GetHints().FindNestedElementByName("InitializationHelper")
+            if helper is None or helper.GetAttribute("class") != \
+                    "vtkSMExtractSelectionProxyInitializationHelper":
+                raise AssertionError("%s copies no active selection when created" % name)
+            Delete(proxy)
+            details.append("%s.%s" % (name, python_name))
+        Delete(selection_source)
+        geodesic = ns["DECGeodesicDistance"](Input=calc)
+        ids = geodesic.GetProperty("SourcePointIds").SMProperty
+        rng = ids.FindDomain("vtkSMIntRangeDomain")
+        if not (ids.IsA("vtkSMIntVectorProperty") and ids.GetRepeatable()
+                and ids.GetNumberOfElements() == 0 and rng is not None
+                and rng.GetMinimumExists(0) and rng.GetMinimum(0) == 0):
+            raise AssertionError("SourcePointIds is not a repeatable int property with min 0")
+        Delete(geodesic)
+        return " ".join(details) + ", SourcePointIds"
+
     check("xml.definitions", xml_definitions)
     check("xml.menu", xml_menu)
+    check("xml.selection_inputs", xml_selection_inputs)
     check("xml.enumerations", xml_enumerations)
     check("xml.ranges", xml_ranges)
     check("xml.field_array_selection", xml_field_array_selection)
@@ -547,6 +607,81 @@ def main():
         close(cell_array(fetch(dm), "DualArea"), mesh.barycentric, 1e-12,
               "barycentric DualArea vs area / 3")
 
+    def selections():
+        """The active selection of the render view's tools, made as in the GUI (the same
+        proxies), is copied into the filters when they are created: Select Points On (ids)
+        for Geodesic Distance and Poisson Solve, Select Points Through (a frustum) for
+        Geodesic Distance. The sources are compared with what ParaView's own Extract
+        Selection extracts from the same selection. Source Point Ids = [0, 5] adds two."""
+        from paraview import selection as pvselection
+        from paraview.simple import (ClearSelection, CreateRenderView, ExtractSelection,
+                                     Render, ResetCamera, SetActiveSource, Show)
+        view = CreateRenderView()
+        view.ViewSize = [400, 400]
+        try:
+            Show(calc, view)
+            ResetCamera(view)
+            Render(view)
+            details = []
+            for tool in ("SelectSurfacePoints", "SelectPointsThrough"):
+                ClearSelection(calc)
+                SetActiveSource(calc)
+                getattr(pvselection, tool)(Rectangle=[120, 120, 280, 280], View=view)
+                if calc.GetSelectionInput(0) is None:
+                    raise AssertionError("%s made no selection" % tool)
+                extract = ExtractSelection(Input=calc)
+                original = numpy_support.vtk_to_numpy(
+                    fetch(extract).GetPointData().GetArray("vtkOriginalPointIds"))
+                selected = np.unique(original)
+                if not 0 < len(selected) < mesh.V // 2:
+                    raise AssertionError("%s selected %d of %d points"
+                                         % (tool, len(selected), mesh.V))
+                # "None": calc's active scalars (coordsZ) would be the default source array.
+                geodesic = ns["DECGeodesicDistance"](Input=calc,
+                                                     SelectInputArray=["POINTS", "None"])
+                if geodesic.Selection is None:
+                    raise AssertionError("%s: the active selection was not copied" % tool)
+                d = point_array(fetch(geodesic), "GeodesicDistance")
+                zeros = np.flatnonzero(d == 0.0)
+                if not np.array_equal(zeros, selected):
+                    raise AssertionError("%s: distance 0 at %s, Extract Selection gives %s"
+                                         % (tool, zeros.tolist(), selected.tolist()))
+                if not (np.all(np.isfinite(d)) and d.min() >= 0.0
+                        and np.all(np.delete(d, zeros) > 0)):
+                    raise AssertionError("%s: distance not finite, negative or 0 elsewhere"
+                                         % tool)
+                if tool == "SelectSurfacePoints":
+                    extra = [i for i in (0, 5) if i not in selected]
+                    geodesic.SourcePointIds = [0, 5]
+                    d2 = point_array(fetch(geodesic), "GeodesicDistance")
+                    if sorted(np.flatnonzero(d2 == 0.0).tolist()) != sorted(
+                            selected.tolist() + extra):
+                        raise AssertionError("SourcePointIds [0, 5] did not add sources")
+                    # The optional arrays explicitly None: in a session where another DEC filter
+                    # made an array, pvpython defaults them to that array's name.
+                    poisson = ns["DECPoissonSolve"](Input=calc,
+                                                    SelectInputArray=["POINTS", "coordsZ"],
+                                                    DirichletValues=["POINTS", "None"],
+                                                    FixedPoints=["POINTS", "None"])
+                    if poisson.DirichletSelection is None:
+                        raise AssertionError("Poisson: the active selection was not copied")
+                    out = fetch(poisson)
+                    u = point_array(out, "Solution")
+                    held = int(out.GetFieldData().GetArray("NumberOfFixedPoints").GetValue(0))
+                    if (held != len(selected) or np.any(u[selected] != 0.0)
+                            or not np.all(np.isfinite(u))):
+                        raise AssertionError("Poisson: %d held for %d selected, u there %s"
+                                             % (held, len(selected), u[selected]))
+                    Delete(poisson)
+                details.append("%s:%d" % (tool, len(selected)))
+                Delete(geodesic)
+                Delete(extract)
+            ClearSelection(calc)
+            return "(" + ", ".join(details) + ")"
+        finally:
+            Delete(view)  # a render view left at exit aborts pvpython (GLXBadContext)
+
+    check("selections", selections)
     check("DECLaplacian", laplacian)
     check("DECExteriorDerivative", exterior_derivative)
     check("DECHodgeStar", hodge_star)

@@ -256,11 +256,12 @@ def test_every_kind_of_selection_paraview_makes_gives_its_points():
     pd = meshes.icosphere(3)
     a, b = [3, 77, 300, 301], [300, 301, 500]
     cases = {
-        "add": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0|s1"), sorted(set(a) | set(b))),
+        "add": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0|s1"),
+                sorted(set(a) | set(b))),
         "subtract": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0&!s1"), [3, 77]),
         "toggle": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0^s1"), [3, 77, 500]),
-        "invert": (selection_of({"s0": id_node(np.arange(2, pd.GetNumberOfPoints()), inverse=True)}),
-                   [0, 1]),
+        "invert": (selection_of({"s0": id_node(np.arange(2, pd.GetNumberOfPoints()),
+                                               inverse=True)}), [0, 1]),
     }
     triangle = pd.GetCell(5)
     cases["cells"] = (selection_of({"s0": id_node([5], vtkSelectionNode.CELL)}),
