@@ -107,6 +107,16 @@ def run_script(path):
             event(shell + "/PythonShellRunScriptDialog", "filesSelected", path))
 
 
+def load_plugin_from_dialog():
+    """Tools > Manage Plugins > Load New, the plugin file, Close: what a user does once."""
+    dialog = MAIN + "/PluginManagerDialog"
+    return (event(MAIN + "/menubar", "activate", "menuTools") +
+            event(MAIN + "/menubar/menuTools", "activate", "actionManage_Plugins") +
+            event(dialog + "/splitter/localGroup/loadLocal", "activate") +
+            event(dialog + "/pqFileDialog", "filesSelected", PLUGIN) +
+            event(dialog + "/buttonBox/1QPushButton0", "activate"))
+
+
 def playback(events):
     return '<?xml version="1.0" ?>\n<pqevents>\n' + "".join(events) + "</pqevents>\n"
 
@@ -128,25 +138,28 @@ def work_folder(name):
     return work
 
 
-def run_paraview(work, events, timeout=TIMEOUT, blocked_hint=""):
-    """Play `events` (a list of playback lines) in the paraview GUI with the plugin; return
-    its output. Fails the test when paraview is missing, exits non-zero or does not finish
-    within `timeout` seconds (a modal dialog the playback does not expect blocks it:
-    `blocked_hint` names the likely one)."""
+def run_paraview(work, events, timeout=TIMEOUT, blocked_hint="", load_plugin=True,
+                 name="events"):
+    """Play `events` (a list of playback lines) in the paraview GUI, with the plugin loaded
+    by --plugins=DECPlugin unless not `load_plugin`; return its output. Fails the test when
+    paraview is missing, exits non-zero or does not finish within `timeout` seconds (a modal
+    dialog the playback does not expect blocks it: `blocked_hint` names the likely one)."""
     if not os.path.exists(PLUGIN):
         fail("plugin not found at %s (set VTKDEC_PLUGIN)" % PLUGIN)
     paraview = shutil.which("paraview")
     xvfb = shutil.which("xvfb-run")
     if not paraview or not xvfb:
         fail("needs paraview and xvfb-run on PATH (found %s, %s)" % (paraview, xvfb))
-    events_file = os.path.join(work, "events.xml")
+    events_file = os.path.join(work, name + ".xml")
     with open(events_file, "w") as f:
         f.write(playback(events))
     env = dict(os.environ)
     env["PV_PLUGIN_PATH"] = os.environ.get("PV_PLUGIN_PATH") or PLUGIN_DIR
-    command = [xvfb, "-a", "-s", "-screen 0 1280x1024x24", paraview, "--dr",
-               "--plugins=DECPlugin", "--test-directory=" + work,
-               "--test-script=" + events_file, "--exit"]
+    if not load_plugin:
+        del env["PV_PLUGIN_PATH"]  # nothing found by name: the playback loads the file
+    command = [xvfb, "-a", "-s", "-screen 0 1280x1024x24", paraview, "--dr"]
+    command += ["--plugins=DECPlugin"] if load_plugin else []
+    command += ["--test-directory=" + work, "--test-script=" + events_file, "--exit"]
     print("running: " + " ".join(command))
     sys.stdout.flush()
     try:
@@ -157,7 +170,7 @@ def run_paraview(work, events, timeout=TIMEOUT, blocked_hint=""):
         output = exc.stdout.decode(errors="replace") if isinstance(exc.stdout, bytes) else exc.stdout
         fail("paraview did not finish within %d s%s" % (timeout, blocked_hint), output)
     log = proc.stdout
-    with open(os.path.join(work, "paraview.log"), "w") as f:
+    with open(os.path.join(work, name + ".log"), "w") as f:
         f.write(log)
     if proc.returncode != 0:
         fail("paraview exited with %d (event playback failed: a menu entry or widget missing?)"

@@ -20,9 +20,12 @@ check script, run in the GUI's Python shell, records every pipeline object, the
 proxies' menu hints, facts about the applied filters' outputs and the proxies
 those keystrokes created, in creation order, in a JSON file; colours
 DECLaplacian1 by its result and saves a screenshot of the GUI's render view to
-<build>/Testing/gui_screenshot.png. The driver asserts on the exit code, the
-JSON (the created order must be MENU, the workflow order of
-Plugin/DECFiltersMenu.xml) and the screenshot's pixels.
+<build>/Testing/gui_screenshot.png. A second, short playback starts paraview
+without --plugins, loads the plugin as the README tells users to (Tools > Manage
+Plugins > Load New, the .so file) and triggers the first and the last entry of
+Filters > DEC. The driver asserts on the exit codes, the JSON (the created
+order must be MENU, the workflow order of Plugin/DECFiltersMenu.xml) and the
+screenshot's pixels.
 
 Environment: as guitest.py (VTKDEC_PLUGIN, PV_PLUGIN_PATH, VTKDEC_BUILD_DIR).
 """
@@ -77,6 +80,28 @@ def events_xml(check_script):
         xml += [select_in_pipeline(TOPOLOGY), menu_by_position("menuFilters", "DEC", position)]
     xml.append(run_script(check_script))
     return xml
+
+
+# Runs in the GUI of the second playback: the pipeline objects' XML names, in creation order.
+CREATED_SCRIPT = r'''
+import json
+from paraview.simple import GetSources
+created = sorted((p.SMProxy.GetGlobalID(), p.GetXMLName()) for p in GetSources().values())
+with open(%(result)r, "w") as f:
+    json.dump({"created": [name for _, name in created], "errors": []}, f)
+'''
+
+
+def dialog_events_xml(created_script):
+    """The plugin loaded through Tools > Manage Plugins (no --plugins): Filters > DEC is
+    there, in the same order (its first and its last entry, on Triangulate1)."""
+    return [open_python_shell(), guitest.load_plugin_from_dialog(),
+            menu("menuSources", "Alphabetical", "SphereSource"), accept(),
+            menu("menuFilters", "Alphabetical", "Triangulate"), accept(),
+            menu_by_position("menuFilters", "DEC", 0),
+            select_in_pipeline(TRIANGULATE),
+            menu_by_position("menuFilters", "DEC", len(MENU) - 1),
+            run_script(created_script)]
 
 
 # Runs inside the paraview GUI's Python shell. Records facts; the driver judges.
@@ -201,6 +226,13 @@ def main():
         f.write(CHECK_SCRIPT % {"result": result, "screenshot": screenshot, "filters": FILTERS})
     log = guitest.run_paraview(work, events_xml(check_script))
     facts = guitest.read_facts(result, log)
+    created_result = os.path.join(work, "created.json")
+    created_script = os.path.join(work, "created.py")
+    with open(created_script, "w") as f:
+        f.write(CREATED_SCRIPT % {"result": created_result})
+    dialog_log = guitest.run_paraview(work, dialog_events_xml(created_script), timeout=120,
+                                      load_plugin=False, name="manage_plugins")
+    created = guitest.read_facts(created_result, dialog_log)["created"]
 
     problems = []
     n_points = facts.get("triangulate_points", 0)
@@ -269,10 +301,16 @@ def main():
     if order != MENU:
         problems.append("Filters > DEC is not in the workflow order: the entries at positions "
                         "0..%d created %s, expected %s" % (len(MENU) - 1, order, MENU))
+    print("loaded with Tools > Manage Plugins, created: %s" % created)
+    if created != ["SphereSource", "TriangleFilter", MENU[0], MENU[-1]]:
+        problems.append("with the plugin loaded through Tools > Manage Plugins, the first and "
+                        "last entries of Filters > DEC created %s, expected %s and %s"
+                        % (created[2:], MENU[0], MENU[-1]))
     if problems:
         guitest.fail("\n  ".join(["%d problem(s):" % len(problems)] + problems))
     print("PASS: %d DEC filters created through the menus in the GUI; Filters > DEC in the "
-          "workflow order (%d entries)" % (len(FILTERS), len(MENU)))
+          "workflow order (%d entries), also when loaded through Tools > Manage Plugins"
+          % (len(FILTERS), len(MENU)))
     return 0
 
 
