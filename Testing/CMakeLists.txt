@@ -20,14 +20,18 @@ mark_as_advanced(VTKDEC_XVFB_RUN VTKDEC_PVPYTHON)
 # Tests that render need an X display; xvfb-run -a gives each test its own.
 # Each test starts its search for a free display at its own number so that
 # tests started at the same moment by ctest -j do not race for one display;
-# 24-bit depth because xvfb-run's default (8 bit) has no usable GL visual.
+# 24-bit depth because xvfb-run's default (8 bit) has no usable GL visual;
+# -noreset because Xvfb otherwise resets when its last client disconnects, and
+# a connection made during the reset fails: pvpython opens and closes a window
+# to probe OpenGL before its render window, which then failed ("bad X server
+# connection", abort) in about one run in four on a loaded machine.
 set(vtkdec_display_number 200)
 function (vtkdec_display_wrapper out)
   if (VTKDEC_XVFB_RUN)
     math(EXPR next "${vtkdec_display_number} + 7")
     set(vtkdec_display_number "${next}" PARENT_SCOPE)
     set("${out}" "${VTKDEC_XVFB_RUN}" -a -n "${vtkdec_display_number}"
-      -s "-screen 0 1280x1024x24" PARENT_SCOPE)
+      -s "-screen 0 1280x1024x24 -noreset" PARENT_SCOPE)
   else ()
     set("${out}" "" PARENT_SCOPE)
   endif ()

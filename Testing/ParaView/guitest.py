@@ -6,7 +6,7 @@ playback file from the helpers below (menu clicks, Apply, mouse drags in the
 render view, widget edits, running a Python script in the GUI's Python shell),
 then ``run_paraview`` starts the real ``paraview`` client under its own Xvfb::
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" paraview --dr --plugins=DECPlugin \\
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" paraview --dr --plugins=DECPlugin \\
         --test-directory=<work> --test-script=<events.xml> --exit
 
 with PV_PLUGIN_PATH set to the plugin folder. The playback fails (non-zero exit)
@@ -157,7 +157,8 @@ def run_paraview(work, events, timeout=TIMEOUT, blocked_hint="", load_plugin=Tru
     env["PV_PLUGIN_PATH"] = os.environ.get("PV_PLUGIN_PATH") or PLUGIN_DIR
     if not load_plugin:
         del env["PV_PLUGIN_PATH"]  # nothing found by name: the playback loads the file
-    command = [xvfb, "-a", "-s", "-screen 0 1280x1024x24", paraview, "--dr"]
+    # -noreset: see Testing/CMakeLists.txt (a connection during a server reset fails).
+    command = [xvfb, "-a", "-s", "-screen 0 1280x1024x24 -noreset", paraview, "--dr"]
     command += ["--plugins=DECPlugin"] if load_plugin else []
     command += ["--test-directory=" + work, "--test-script=" + events_file, "--exit"]
     print("running: " + " ".join(command))
