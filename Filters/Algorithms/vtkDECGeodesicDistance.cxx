@@ -9,6 +9,7 @@
 #include "vtkDECLinearSolver.h"
 #include "vtkDECSelectedPoints.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -92,28 +93,61 @@ void vtkDECGeodesicDistance::ClearSourcePointIds()
 namespace
 {
 /**
- * The sources (isSource[v] != 0): SourcePointIds, the points where the selected point array is
- * non-zero, and the points (or the points of the cells) that the selection on port 1 selects
- * (vtkDECSelectedPoints::Mark), points used by no triangle left out. False with `error` (""
- * when the error was reported through `self` already).
+ * The sources (isSource[v] != 0) among the points of the surface `input` (the filter's
+ * input `original` itself, or the surface extracted from it): the points standing for the
+ * input point ids SourcePointIds, the points where the selected point array is non-zero,
+ * and the points (or the points of the cells) of `original` that the selection on port 1
+ * selects (vtkDECSelectedPoints), points used by no triangle left out. False with `error`
+ * ("" when the error was reported through `self` already).
  */
 bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionInput,
-  vtkPolyData* input, vtkDECComplex* complex, std::vector<unsigned char>& isSource,
-  std::string& error)
+  vtkDataObject* original, vtkPolyData* input, vtkDECComplex* complex,
+  std::vector<unsigned char>& isSource, std::string& error)
 {
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
   isSource.assign(nv, 0);
-  for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
+  if (self->GetNumberOfSourcePointIds() > 0)
   {
-    const vtkIdType id = self->GetSourcePointId(k);
-    if (id < 0 || id >= nv || !core.VertexIsReferenced[id])
+    std::vector<vtkIdType> inputIds;
+    if (!vtkDECSelectedPoints::InputPointIds(original, input, inputIds, error))
     {
-      error = "source point id " + std::to_string(id) + " is not a point of a triangle (the mesh has " +
-        std::to_string(nv) + " points)";
       return false;
     }
-    isSource[id] = 1;
+    vtkDataSet* dataSet = vtkDataSet::SafeDownCast(original);
+    const vtkIdType ni = dataSet ? dataSet->GetNumberOfPoints() : nv;
+    std::vector<unsigned char> wanted(ni, 0);
+    std::vector<unsigned char> reached(ni, 0);
+    for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
+    {
+      const vtkIdType id = self->GetSourcePointId(k);
+      if (id < 0 || id >= ni)
+      {
+        error = "source point id " + std::to_string(id) + " is not a point of the input (it has " +
+          std::to_string(ni) + " points)";
+        return false;
+      }
+      wanted[id] = 1;
+    }
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      const vtkIdType id = inputIds[v];
+      if (id >= 0 && id < ni && wanted[id] && core.VertexIsReferenced[v])
+      {
+        isSource[v] = 1;
+        reached[id] = 1;
+      }
+    }
+    for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
+    {
+      const vtkIdType id = self->GetSourcePointId(k);
+      if (!reached[id])
+      {
+        error = "source point id " + std::to_string(id) + " is not a point of a triangle" +
+          (original == input ? "" : " of the input's surface");
+        return false;
+      }
+    }
   }
   // An array counts only when one was selected; ParaView's "None" (no array of that
   // name on the input) selects nothing.
@@ -145,7 +179,8 @@ bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionIn
       }
     }
   }
-  if (!vtkDECSelectedPoints::Mark(vtkSelection::GetData(selectionInput, 0), input, isSource, error))
+  if (!vtkDECSelectedPoints::Mark(
+        vtkSelection::GetData(selectionInput, 0), original, input, isSource, error))
   {
     error = "Selection: " + error;
     return false;
@@ -180,7 +215,8 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
 
   // ---- sources ---------------------------------------------------------
   std::vector<unsigned char> isSource;
-  if (!ReadSources(this, execution.InputVector[1], input, complex, isSource, error))
+  if (!ReadSources(this, execution.InputVector[1], vtkDataObject::GetData(execution.InputVector[0], 0),
+        input, complex, isSource, error))
   {
     if (!error.empty())
     {

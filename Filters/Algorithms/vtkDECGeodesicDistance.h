@@ -107,7 +107,9 @@
  * and toggle modifiers) and its inverse flag; a selection of cells gives the
  * points of those cells. The union of all three is used; at least one source is
  * needed. A selection that mixes points and cells, or selects other elements, is
- * an error.
+ * an error. Point ids and selections refer to the input's points: for an input
+ * that is not a vtkPolyData (its surface is extracted, see vtkDECAlgorithm) they
+ * are mapped to the surface through vtkOriginalPointIds.
  *
  * Factorizations (CHOLMOD when built with it; field data "DECSolver") of
  * M + t K (Neumann, and Dirichlet when the mesh has a boundary and the

@@ -118,9 +118,10 @@ namespace
  * The held vertices (referenced ones only) and their values (V x ncomp, empty when none
  * are given), from the BoundaryCondition, the optional mask and values arrays,
  * DirichletPointIds and the points of the selection on port 1 (`dirichletSelection`, may
- * be nullptr; vtkDECSelectedPoints::Mark). Warnings go out through `self`; false with `error`.
+ * be nullptr; its ids are those of the filter's input `original`, of which `input` is the
+ * surface: vtkDECSelectedPoints::Mark). Warnings go out through `self`; false with `error`.
  */
-bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkPolyData* input,
+bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkDataObject* original, vtkPolyData* input,
   vtkSelection* dirichletSelection, vtkDECComplexPrivate& core, Eigen::Index ncomp,
   std::vector<unsigned char>& held, Eigen::MatrixXd& heldValues, std::string& error)
 {
@@ -165,7 +166,7 @@ bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkPolyData* input,
       }
       held[v] = 1;
     }
-    if (!vtkDECSelectedPoints::Mark(dirichletSelection, input, held, error))
+    if (!vtkDECSelectedPoints::Mark(dirichletSelection, original, input, held, error))
     {
       error = "Dirichlet selection: " + error;
       return false;
@@ -244,8 +245,9 @@ int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
   this->UpdateProgress(0.1);
   std::vector<unsigned char> held;
   Eigen::MatrixXd heldValues;
-  if (!ReadHeldVertices(this, execution.Input, vtkSelection::GetData(execution.InputVector[1], 0),
-        core, ncomp, held, heldValues, error))
+  if (!ReadHeldVertices(this, vtkDataObject::GetData(execution.InputVector[0], 0),
+        execution.Input, vtkSelection::GetData(execution.InputVector[1], 0), core, ncomp, held,
+        heldValues, error))
   {
     vtkErrorMacro(<< error);
     return 0;

@@ -24,7 +24,9 @@
  *   port 1 selects (SetSelectionConnection; in ParaView the active selection,
  *   copied when the filter is created or with Copy Active Selection; any kind
  *   ParaView makes, evaluated as Extract Selection does, with its expression
- *   and inverse flag; a selection of cells holds the points of those cells).
+ *   and inverse flag; a selection of cells holds the points of those cells; its
+ *   ids are the input's, mapped through vtkOriginalPointIds when the input's
+ *   surface was extracted).
  *   Boundary vertices outside a given selection get the natural (zero-flux
  *   Neumann) condition. The held values
  *   are those of the point array selected with SetInputArrayToProcess(1, ...)

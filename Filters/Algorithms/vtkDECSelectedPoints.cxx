@@ -3,6 +3,7 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkExecutive.h"
 #include "vtkExtractSelection.h"
 #include "vtkIdList.h"
@@ -11,11 +12,41 @@
 #include "vtkPolyData.h"
 #include "vtkSelection.h"
 #include "vtkSelectionNode.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
 
 namespace vtkDECSelectedPoints
 {
-bool Mark(vtkSelection* selection, vtkPolyData* mesh, std::vector<unsigned char>& marked,
-  std::string& error)
+bool InputPointIds(
+  vtkDataObject* input, vtkPolyData* surface, std::vector<vtkIdType>& ids, std::string& error)
+{
+  const vtkIdType n = surface->GetNumberOfPoints();
+  ids.resize(n);
+  if (input == surface)
+  {
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      ids[v] = v;
+    }
+    return true;
+  }
+  vtkDataArray* original = surface->GetPointData()->GetArray("vtkOriginalPointIds");
+  if (!original || original->GetNumberOfTuples() != n)
+  {
+    error = "the surface extracted from the input has no vtkOriginalPointIds to map the "
+            "input's point ids";
+    return false;
+  }
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    ids[v] = static_cast<vtkIdType>(original->GetTuple1(v));
+  }
+  return true;
+}
+
+bool Mark(vtkSelection* selection, vtkDataObject* input, vtkPolyData* surface,
+  std::vector<unsigned char>& marked, std::string& error)
 {
   if (!selection || selection->GetNumberOfNodes() == 0)
   {
@@ -39,50 +70,64 @@ bool Mark(vtkSelection* selection, vtkPolyData* mesh, std::vector<unsigned char>
     }
     field = nodeField;
   }
+  vtkDataSet* dataSet = vtkDataSet::SafeDownCast(input);
+  std::vector<vtkIdType> inputIds;
+  if (!dataSet || !InputPointIds(input, surface, inputIds, error))
+  {
+    error = dataSet ? error : "the input is not a vtkDataSet";
+    return false;
+  }
 
-  vtkNew<vtkPolyData> copy;
-  copy->ShallowCopy(mesh);
+  // Evaluate on (a shallow copy of) the input: the selection's ids are the input's.
+  auto copy = vtkSmartPointer<vtkDataSet>::Take(dataSet->NewInstance());
+  copy->ShallowCopy(dataSet);
   vtkNew<vtkExtractSelection> extract;
   extract->PreserveTopologyOn();
   extract->SetInputData(0, copy);
   extract->SetInputData(1, selection);
-  vtkPolyData* evaluated = extract->GetExecutive()->Update()
-    ? vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))
+  vtkDataSet* evaluated = extract->GetExecutive()->Update()
+    ? vtkDataSet::SafeDownCast(extract->GetOutputDataObject(0))
     : nullptr;
   if (!evaluated)
   {
-    error = "the selection could not be evaluated on the mesh (see the vtkExtractSelection "
+    error = "the selection could not be evaluated on the input (see the vtkExtractSelection "
             "message)";
     return false;
   }
   // No insidedness array: nothing selected (vtkExtractSelection adds none then).
   vtkDataArray* points = evaluated->GetPointData()->GetArray("vtkInsidedness");
   vtkDataArray* cells = evaluated->GetCellData()->GetArray("vtkInsidedness");
-
-  const vtkIdType nv = static_cast<vtkIdType>(marked.size());
-  auto mark = [&](vtkIdType v) {
-    if (v >= 0 && v < nv)
-    {
-      marked[v] = 1;
-    }
-  };
-  for (vtkIdType v = 0; points && v < points->GetNumberOfTuples(); ++v)
+  const vtkIdType ni = dataSet->GetNumberOfPoints();
+  std::vector<unsigned char> selected(ni, 0);
+  for (vtkIdType p = 0; points && p < points->GetNumberOfTuples() && p < ni; ++p)
   {
-    if (points->GetComponent(v, 0) != 0.0)
-    {
-      mark(v);
-    }
+    selected[p] = points->GetComponent(p, 0) != 0.0;
   }
   vtkNew<vtkIdList> cellPoints;
   for (vtkIdType c = 0; cells && c < cells->GetNumberOfTuples(); ++c)
   {
     if (cells->GetComponent(c, 0) != 0.0)
     {
-      mesh->GetCellPoints(c, cellPoints);
+      dataSet->GetCellPoints(c, cellPoints);
       for (vtkIdType k = 0; k < cellPoints->GetNumberOfIds(); ++k)
       {
-        mark(cellPoints->GetId(k));
+        const vtkIdType p = cellPoints->GetId(k);
+        if (p >= 0 && p < ni)
+        {
+          selected[p] = 1;
+        }
       }
+    }
+  }
+
+  const vtkIdType nv = std::min(static_cast<vtkIdType>(marked.size()),
+    static_cast<vtkIdType>(inputIds.size()));
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const vtkIdType p = inputIds[v];
+    if (p >= 0 && p < ni && selected[p])
+    {
+      marked[v] = 1;
     }
   }
   return true;

@@ -296,6 +296,56 @@ def test_selections_that_cannot_give_sources_are_refused():
     assert "Select Points On" in errors[0] and "Source Point Ids" in errors[0], errors
 
 
+def grid_with_unused_points(pd, unused=3):
+    """`pd` as a vtkUnstructuredGrid whose first `unused` points belong to no cell, so the
+    filters' extracted surface numbers the points differently from the input."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE, vtkUnstructuredGrid
+    p, t = meshes.to_arrays(pd)
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.vstack([np.full((unused, 3), 5.0), p]), deep=1))
+    grid = vtkUnstructuredGrid()
+    grid.SetPoints(points)
+    for tri in t + unused:
+        grid.InsertNextCell(VTK_TRIANGLE, 3, [int(i) for i in tri])
+    return grid
+
+
+def test_ids_and_selections_are_the_input_points_of_a_grid():
+    """A non-polydata input has its surface extracted, numbered anew: point ids and
+    selections name the input's points (as ParaView shows them) and are mapped through
+    vtkOriginalPointIds."""
+    pd = meshes.icosphere(3)
+    ids = [3, 77, 300]
+    reference, _, _ = distance(pd, ids)
+    grid = grid_with_unused_points(pd)
+    input_ids = [i + 3 for i in ids]
+    results = {}
+    for how in ("SourcePointIds", "Selection"):
+        f = G()
+        f.SetInputData(grid)
+        if how == "SourcePointIds":
+            for i in input_ids:
+                f.AddSourcePointId(i)
+        else:
+            f.SetInputData(1, selection_of({"s0": id_node(input_ids)}))
+        out, errors, warnings = dectest.run_filter(f)
+        assert not errors and not warnings, (how, errors, warnings)
+        original = vtk_to_numpy(out.GetPointData().GetArray("vtkOriginalPointIds"))
+        assert not np.array_equal(original, np.arange(len(original))), "not renumbered"
+        d = vtk_to_numpy(out.GetPointData().GetArray("GeodesicDistance"))
+        np.testing.assert_allclose(d, reference[original - 3], atol=1e-12, err_msg=how)
+        assert sorted(original[d == 0.0].tolist()) == input_ids, how
+        results[how] = d
+    np.testing.assert_array_equal(results["SourcePointIds"], results["Selection"])
+    f = G()
+    f.SetInputData(grid)
+    f.AddSourcePointId(0)  # a point of no triangle: not on the surface
+    _, errors, _ = dectest.run_filter(f)
+    assert errors and "source point id 0 is not a point of a triangle of the input's surface" \
+        in errors[0], errors
+
+
 def test_no_source_and_bad_ids_are_refused():
     pd = meshes.icosphere(2)
     f = G()

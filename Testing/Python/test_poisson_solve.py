@@ -306,6 +306,29 @@ def test_a_cell_selection_holds_the_points_of_its_cells():
     np.testing.assert_array_equal(u, by_ids)
 
 
+def test_a_selection_names_the_input_points_of_a_grid():
+    """On a non-polydata input (its surface extracted and numbered anew) the selection's ids
+    are the input's points, mapped through vtkOriginalPointIds."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE, vtkUnstructuredGrid
+    pd, _ = disk_problem(8)
+    p, t = meshes.to_arrays(pd)
+    grid = vtkUnstructuredGrid()
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.vstack([[[9.0, 9.0, 9.0]], p]), deep=1))  # point 0 unused
+    grid.SetPoints(points)
+    for tri in t + 1:
+        grid.InsertNextCell(VTK_TRIANGLE, 3, [int(i) for i in tri])
+    f = vtk_to_numpy(pd.GetPointData().GetArray("f"))
+    add_point_array(grid, "f", np.concatenate([[0.0], f]))
+    held = [0, 5, 17]  # of the disk
+    _, _, reference, _ = poisson(pd, DirichletPointIds=id_list(held))
+    _, out, u, _ = poisson(grid, selection=point_selection([i + 1 for i in held]))
+    original = vtk_to_numpy(out.GetPointData().GetArray("vtkOriginalPointIds"))
+    assert out.GetFieldData().GetArray("NumberOfFixedPoints").GetValue(0) == len(held)
+    np.testing.assert_allclose(u, reference[original - 1], atol=1e-12)
+
+
 def test_a_selection_of_nothing_is_warned_and_a_mixed_one_refused():
     from vtkmodules.vtkCommonDataModel import vtkSelectionNode
     pd, _ = disk_problem(8)
