@@ -7,7 +7,9 @@
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECGeodesicSolver.h"
 #include "vtkDECLinearSolver.h"
+#include "vtkDECSelectedPoints.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -15,12 +17,10 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSelection.h"
-#include "vtkSelectionNode.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -93,27 +93,61 @@ void vtkDECGeodesicDistance::ClearSourcePointIds()
 namespace
 {
 /**
- * The sources (isSource[v] != 0): SourcePointIds, the points where the selected point array is
- * non-zero, and the points (or the points of the cells) of an id selection on port 1. False
- * with `error` ("" when the error was reported through `self` already).
+ * The sources (isSource[v] != 0) among the points of the surface `input` (the filter's
+ * input `original` itself, or the surface extracted from it): the points standing for the
+ * input point ids SourcePointIds, the points where the selected point array is non-zero,
+ * and the points (or the points of the cells) of `original` that the selection on port 1
+ * selects (vtkDECSelectedPoints), points used by no triangle left out. False with `error`
+ * ("" when the error was reported through `self` already).
  */
 bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionInput,
-  vtkPolyData* input, vtkDECComplex* complex, std::vector<unsigned char>& isSource,
-  std::string& error)
+  vtkDataObject* original, vtkPolyData* input, vtkDECComplex* complex,
+  std::vector<unsigned char>& isSource, std::string& error)
 {
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
   isSource.assign(nv, 0);
-  for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
+  if (self->GetNumberOfSourcePointIds() > 0)
   {
-    const vtkIdType id = self->GetSourcePointId(k);
-    if (id < 0 || id >= nv || !core.VertexIsReferenced[id])
+    std::vector<vtkIdType> inputIds;
+    if (!vtkDECSelectedPoints::InputPointIds(original, input, inputIds, error))
     {
-      error = "source point id " + std::to_string(id) + " is not a point of a triangle (the mesh has " +
-        std::to_string(nv) + " points)";
       return false;
     }
-    isSource[id] = 1;
+    vtkDataSet* dataSet = vtkDataSet::SafeDownCast(original);
+    const vtkIdType ni = dataSet ? dataSet->GetNumberOfPoints() : nv;
+    std::vector<unsigned char> wanted(ni, 0);
+    std::vector<unsigned char> reached(ni, 0);
+    for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
+    {
+      const vtkIdType id = self->GetSourcePointId(k);
+      if (id < 0 || id >= ni)
+      {
+        error = "source point id " + std::to_string(id) + " is not a point of the input (it has " +
+          std::to_string(ni) + " points)";
+        return false;
+      }
+      wanted[id] = 1;
+    }
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      const vtkIdType id = inputIds[v];
+      if (id >= 0 && id < ni && wanted[id] && core.VertexIsReferenced[v])
+      {
+        isSource[v] = 1;
+        reached[id] = 1;
+      }
+    }
+    for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
+    {
+      const vtkIdType id = self->GetSourcePointId(k);
+      if (!reached[id])
+      {
+        error = "source point id " + std::to_string(id) + " is not a point of a triangle" +
+          (original == input ? "" : " of the input's surface");
+        return false;
+      }
+    }
   }
   // An array counts only when one was selected; ParaView's "None" (no array of that
   // name on the input) selects nothing.
@@ -145,58 +179,25 @@ bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionIn
       }
     }
   }
-  if (vtkSelection* selection = vtkSelection::GetData(selectionInput, 0))
+  if (!vtkDECSelectedPoints::Mark(
+        vtkSelection::GetData(selectionInput, 0), original, input, isSource, error))
   {
-    for (unsigned int n = 0; n < selection->GetNumberOfNodes(); ++n)
-    {
-      vtkSelectionNode* node = selection->GetNode(n);
-      const int field = node->GetFieldType();
-      vtkAbstractArray* list = node->GetSelectionList();
-      vtkDataArray* ids = vtkDataArray::SafeDownCast(list);
-      if (node->GetContentType() != vtkSelectionNode::INDICES || !ids ||
-        (field != vtkSelectionNode::POINT && field != vtkSelectionNode::CELL))
-      {
-        vtkWarningWithObjectMacro(self, "selection node " << n
-                                          << " ignored: only id selections (INDICES) of points or "
-                                             "cells can give sources");
-        continue;
-      }
-      for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
-      {
-        const vtkIdType id = static_cast<vtkIdType>(ids->GetTuple1(i));
-        if (field == vtkSelectionNode::POINT)
-        {
-          if (id >= 0 && id < nv && core.VertexIsReferenced[id])
-          {
-            isSource[id] = 1;
-          }
-        }
-        else if (id >= 0 && id < input->GetNumberOfCells())
-        {
-          vtkIdType npts;
-          const vtkIdType* pts;
-          vtkNew<vtkIdList> cellPoints;
-          input->GetCellPoints(id, npts, pts, cellPoints);
-          for (vtkIdType p = 0; p < npts; ++p)
-          {
-            if (pts[p] >= 0 && pts[p] < nv && core.VertexIsReferenced[pts[p]])
-            {
-              isSource[pts[p]] = 1;
-            }
-          }
-        }
-      }
-    }
+    error = "Selection: " + error;
+    return false;
   }
   vtkIdType numberOfSources = 0;
   for (vtkIdType v = 0; v < nv; ++v)
   {
+    isSource[v] = isSource[v] && core.VertexIsReferenced[v];
     numberOfSources += isSource[v];
   }
   if (numberOfSources == 0)
   {
-    error = "no source point: give SourcePointIds, select a point array that is non-zero "
-            "at the sources, or connect a selection";
+    error = std::string("no source point") +
+      (vtkSelection::GetData(selectionInput, 0) ? " (the selection selects none)" : "") +
+      ": select points on the mesh (in ParaView: Select Points On, then create the filter "
+      "or press Copy Active Selection, and Apply), or give Source Point Ids "
+      "(SourcePointIds), or a point array that is non-zero at the sources";
     return false;
   }
   return true;
@@ -214,7 +215,8 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
 
   // ---- sources ---------------------------------------------------------
   std::vector<unsigned char> isSource;
-  if (!ReadSources(this, execution.InputVector[1], input, complex, isSource, error))
+  if (!ReadSources(this, execution.InputVector[1], vtkDataObject::GetData(execution.InputVector[0], 0),
+        input, complex, isSource, error))
   {
     if (!error.empty())
     {

@@ -11,7 +11,7 @@ import pytest
 import vtkdec
 from vtkdec import meshes
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkIdList, vtkIdTypeArray
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIdTypeArray
 from vtkmodules.vtkCommonDataModel import vtkSelection, vtkSelectionNode
 
 import dectest
@@ -199,6 +199,153 @@ def test_sources_from_ids_array_and_selection_agree():
         by_ids, vtk_to_numpy(out.GetPointData().GetArray("GeodesicDistance")))
 
 
+def id_node(ids, field=vtkSelectionNode.POINT, inverse=False):
+    """An id selection node (content INDICES), as ParaView's Select Points On / Select Cells On
+    make them."""
+    node = vtkSelectionNode()
+    node.SetFieldType(field)
+    node.SetContentType(vtkSelectionNode.INDICES)
+    selected = vtkIdTypeArray()
+    for i in ids:
+        selected.InsertNextValue(int(i))
+    node.SetSelectionList(selected)
+    if inverse:
+        node.GetProperties().Set(vtkSelectionNode.INVERSE(), 1)
+    return node
+
+
+def frustum_node(half_width, near, far):
+    """The frustum of Select Points Through: the box |x|, |y| < half_width, far < z < near, as
+    its 8 homogeneous corners in vtkFrustumSelector's order."""
+    corners = vtkDoubleArray()
+    corners.SetNumberOfComponents(4)
+    for x in (-half_width, half_width):
+        for y in (-half_width, half_width):
+            for z in (near, far):
+                corners.InsertNextTuple4(x, y, z, 1.0)
+    node = vtkSelectionNode()
+    node.SetFieldType(vtkSelectionNode.POINT)
+    node.SetContentType(vtkSelectionNode.FRUSTUM)
+    node.SetSelectionList(corners)
+    return node
+
+
+def selection_of(nodes, expression=None):
+    selection = vtkSelection()
+    for name, node in nodes.items():
+        selection.SetNode(name, node)
+    if expression:
+        selection.SetExpression(expression)
+    return selection
+
+
+def distance_from_selection(pd, selection):
+    f = G()
+    f.SetInputData(pd)
+    f.SetInputData(1, selection)
+    out, errors, warnings = dectest.run_filter(f)
+    assert not errors and not warnings, (errors, warnings)
+    return vtk_to_numpy(out.GetPointData().GetArray("GeodesicDistance")).copy()
+
+
+def test_every_kind_of_selection_paraview_makes_gives_its_points():
+    """The selections of the render view's tools, each against the same sources given as ids:
+    the selection modifiers (add "|", subtract "&!", toggle "^" of ParaView's append
+    selections), Invert Selection, Select Cells On (the cells' points) and the frustum of
+    Select Points Through."""
+    pd = meshes.icosphere(3)
+    a, b = [3, 77, 300, 301], [300, 301, 500]
+    cases = {
+        "add": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0|s1"),
+                sorted(set(a) | set(b))),
+        "subtract": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0&!s1"), [3, 77]),
+        "toggle": (selection_of({"s0": id_node(a), "s1": id_node(b)}, "s0^s1"), [3, 77, 500]),
+        "invert": (selection_of({"s0": id_node(np.arange(2, pd.GetNumberOfPoints()),
+                                               inverse=True)}), [0, 1]),
+    }
+    triangle = pd.GetCell(5)
+    cases["cells"] = (selection_of({"s0": id_node([5], vtkSelectionNode.CELL)}),
+                      sorted(triangle.GetPointId(k) for k in range(3)))
+    p = vtk_to_numpy(pd.GetPoints().GetData())
+    inside = np.flatnonzero((np.abs(p[:, 0]) < 0.3) & (np.abs(p[:, 1]) < 0.3) & (p[:, 2] > 0.5))
+    assert 5 < len(inside) < 40
+    cases["frustum"] = (selection_of({"s0": frustum_node(0.3, 2.0, 0.5)}), inside.tolist())
+    for name, (selection, ids) in cases.items():
+        d = distance_from_selection(pd, selection)
+        by_ids, _, _ = distance(pd, ids)
+        np.testing.assert_array_equal(d, by_ids, err_msg=name)
+        assert sorted(np.flatnonzero(d == 0.0).tolist()) == sorted(ids), name
+        assert np.all(d[np.setdiff1d(np.arange(len(d)), ids)] > 0.0), name
+
+
+def test_selections_that_cannot_give_sources_are_refused():
+    pd = meshes.icosphere(2)
+    f = G()
+    f.SetInputData(pd)
+    f.SetInputData(1, selection_of({"s0": id_node([0]), "s1": id_node([1], vtkSelectionNode.CELL)},
+                                   "s0|s1"))
+    _, errors, _ = dectest.run_filter(f)
+    assert errors and "mixes points and cells" in errors[0], errors
+    f.SetInputData(1, selection_of({"s0": id_node([0], vtkSelectionNode.ROW)}))
+    _, errors, _ = dectest.run_filter(f)
+    assert errors and "only a selection of points or of cells" in errors[0], errors
+    # An empty selection (ids beyond the mesh) selects nothing: no source, said so.
+    f.SetInputData(1, selection_of({"s0": id_node([10 ** 6])}))
+    _, errors, _ = dectest.run_filter(f)
+    assert errors and "no source point (the selection selects none)" in errors[0], errors
+    assert "Select Points On" in errors[0] and "Source Point Ids" in errors[0], errors
+
+
+def grid_with_unused_points(pd, unused=3):
+    """`pd` as a vtkUnstructuredGrid whose first `unused` points belong to no cell, so the
+    filters' extracted surface numbers the points differently from the input."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE, vtkUnstructuredGrid
+    p, t = meshes.to_arrays(pd)
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.vstack([np.full((unused, 3), 5.0), p]), deep=1))
+    grid = vtkUnstructuredGrid()
+    grid.SetPoints(points)
+    for tri in t + unused:
+        grid.InsertNextCell(VTK_TRIANGLE, 3, [int(i) for i in tri])
+    return grid
+
+
+def test_ids_and_selections_are_the_input_points_of_a_grid():
+    """A non-polydata input has its surface extracted, numbered anew: point ids and
+    selections name the input's points (as ParaView shows them) and are mapped through
+    vtkOriginalPointIds."""
+    pd = meshes.icosphere(3)
+    ids = [3, 77, 300]
+    reference, _, _ = distance(pd, ids)
+    grid = grid_with_unused_points(pd)
+    input_ids = [i + 3 for i in ids]
+    results = {}
+    for how in ("SourcePointIds", "Selection"):
+        f = G()
+        f.SetInputData(grid)
+        if how == "SourcePointIds":
+            for i in input_ids:
+                f.AddSourcePointId(i)
+        else:
+            f.SetInputData(1, selection_of({"s0": id_node(input_ids)}))
+        out, errors, warnings = dectest.run_filter(f)
+        assert not errors and not warnings, (how, errors, warnings)
+        original = vtk_to_numpy(out.GetPointData().GetArray("vtkOriginalPointIds"))
+        assert not np.array_equal(original, np.arange(len(original))), "not renumbered"
+        d = vtk_to_numpy(out.GetPointData().GetArray("GeodesicDistance"))
+        np.testing.assert_allclose(d, reference[original - 3], atol=1e-12, err_msg=how)
+        assert sorted(original[d == 0.0].tolist()) == input_ids, how
+        results[how] = d
+    np.testing.assert_array_equal(results["SourcePointIds"], results["Selection"])
+    f = G()
+    f.SetInputData(grid)
+    f.AddSourcePointId(0)  # a point of no triangle: not on the surface
+    _, errors, _ = dectest.run_filter(f)
+    assert errors and "source point id 0 is not a point of a triangle of the input's surface" \
+        in errors[0], errors
+
+
 def test_no_source_and_bad_ids_are_refused():
     pd = meshes.icosphere(2)
     f = G()
@@ -259,7 +406,10 @@ from paraview.simple import LoadPlugin, Sphere, Triangulate, Clean, IDSelectionS
 from paraview import servermanager
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 mesh = Clean(Input=Triangulate(Input=Sphere(ThetaResolution=32, PhiResolution=32)))
-by_ids = DECGeodesicDistance(Input=mesh, SourcePointIds=[0])
+by_ids = DECGeodesicDistance(Input=mesh, SourcePointIds=[0, 5])
+c = servermanager.Fetch(by_ids).GetPointData().GetArray("GeodesicDistance")
+print("TWO", list(by_ids.SourcePointIds), c.GetValue(0), c.GetValue(5), c.GetRange()[0])
+by_ids.SourcePointIds = [0]
 a = servermanager.Fetch(by_ids).GetPointData().GetArray("GeodesicDistance")
 selected = DECGeodesicDistance(Input=mesh, Selection=IDSelectionSource(FieldType="POINT", IDs=[0, 0]))
 b = servermanager.Fetch(selected).GetPointData().GetArray("GeodesicDistance")
@@ -275,6 +425,7 @@ def test_pvpython_proxy_with_ids_and_a_selection(run_pvpython):
     result = run_pvpython(PVPYTHON_SCRIPT, 'geodesic_pv.py')
     lines = dict(line.split(" ", 1) for line in result.stdout.splitlines() if " " in line)
     assert lines.get("RESULT") == "True True True", result.stdout + result.stderr
+    assert lines.get("TWO") == "[0, 5] 0.0 0.0 0.0"
     assert lines.get("PROPS") == str(sorted([
         "AvoidUnderflow", "BoundaryCondition", "Input", "IntrinsicDelaunay", "KeepFactorizations", "OutputArrayName",
         "SelectInputArray", "Selection", "SourcePointIds", "TimeFactor"]))
