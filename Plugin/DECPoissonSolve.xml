@@ -100,11 +100,14 @@
                             default_values="1"
                             number_of_elements="5"
                             element_types="0 0 0 0 2">
+        <!-- attribute_type EdgeFlag: an attribute no mesh here has, so the default is
+             None, never the active scalars (a mask or values the user did not pick). -->
         <ArrayListDomain name="array_list"
                          key_locations="vtkAbstractArray vtkDECComplex"
                          key_names="GUI_HIDE BOOKKEEPING"
                          key_strategies="reject_key reject_key"
                          input_domain_name="input_array"
+                         attribute_type="EdgeFlag"
                          none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input" />
@@ -121,11 +124,14 @@
                             default_values="2"
                             number_of_elements="5"
                             element_types="0 0 0 0 2">
+        <!-- attribute_type EdgeFlag: an attribute no mesh here has, so the default is
+             None, never the active scalars (a mask or values the user did not pick). -->
         <ArrayListDomain name="array_list"
                          key_locations="vtkAbstractArray vtkDECComplex"
                          key_names="GUI_HIDE BOOKKEEPING"
                          key_strategies="reject_key reject_key"
                          input_domain_name="input_array"
+                         attribute_type="EdgeFlag"
                          none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input" />

@@ -92,6 +92,11 @@ with_field = Calculator(Input=prepared, ResultArrayName="height", Function="coor
 with_field.UpdatePipeline()
 lap = DECLaplacian(Input=with_field)
 print("DEFAULT_WITH_FIELD", lap.SelectInputArray[1])
+# A source mask is never defaulted to the active scalars: every non-zero point would be a source.
+geo = DECGeodesicDistance(Input=with_field)
+print("GEODESIC_WITH_FIELD", list(geo.SelectInputArray)[-1])
+poisson = DECPoissonSolve(Input=with_field)
+print("POISSON_MASKS_WITH_FIELD", list(poisson.DirichletValues)[-1], list(poisson.FixedPoints)[-1])
 """
 
 
@@ -110,3 +115,5 @@ def test_plugin_array_menus_leave_out_ids(run_pvpython):
     assert geodesic == "None"
     # A real field is picked when there is one.
     assert "DEFAULT_WITH_FIELD height" in out, out
+    assert "GEODESIC_WITH_FIELD None" in out, out
+    assert "POISSON_MASKS_WITH_FIELD None None" in out, out
