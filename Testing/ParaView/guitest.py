@@ -189,3 +189,19 @@ def read_facts(path, log):
     if errors:
         fail("the GUI script raised:\n" + "\n".join(errors), log)
     return facts
+
+
+def screenshot_stats(path):
+    """(width, height, fraction of non-background pixels, distinct colours) of a PNG."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.util import numpy_support
+    import numpy as np
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    width, height, _ = image.GetDimensions()
+    pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())[:, :3]
+    foreground = np.any(pixels != pixels[0], axis=1)  # pixels[0]: a corner, the background
+    colours = len({tuple(p) for p in pixels[foreground][::7]})
+    return width, height, float(foreground.mean()), colours

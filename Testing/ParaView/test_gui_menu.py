@@ -36,7 +36,7 @@ import sys
 
 import guitest
 from guitest import accept, menu, menu_by_position, open_python_shell, run_script
-from guitest import select_in_pipeline
+from guitest import screenshot_stats, select_in_pipeline
 
 # Proxy name -> label, in the order the playback creates them (DECTopology first: the
 # keyboard walk through the menu starts from it, the first child of Triangulate1;
@@ -195,23 +195,6 @@ except Exception:
 with open(RESULT, "w") as f:
     json.dump(out, f, indent=1, sort_keys=True)
 '''
-
-
-def screenshot_stats(path):
-    """(width, height, fraction of non-background pixels, distinct colours)."""
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util import numpy_support
-    import numpy as np
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())[:, :3]
-    background = pixels[0]  # a corner
-    foreground = np.any(pixels != background, axis=1)
-    colours = len({tuple(p) for p in pixels[foreground][::7]})
-    return width, height, float(foreground.mean()), colours
 
 
 def main():

@@ -59,6 +59,8 @@ import subprocess
 import sys
 import tempfile
 import traceback
+
+from guitest import screenshot_stats
 import xml.etree.ElementTree as ElementTree
 
 import numpy as np
@@ -356,19 +358,6 @@ def close(actual, expected, tol, what):
     if not abs(actual - expected) <= tol:
         raise AssertionError("%s: %.12g, expected %.12g (tolerance %.3g)"
                              % (what, actual, expected, tol))
-
-
-def screenshot_stats(path):
-    """(width, height, fraction of non-background pixels, distinct colours)."""
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())[:, :3]
-    foreground = np.any(pixels != pixels[0], axis=1)  # pixels[0]: a corner, the background
-    colours = len({tuple(p) for p in pixels[foreground][::7]})
-    return width, height, float(foreground.mean()), colours
 
 
 def image_size(path):

@@ -263,3 +263,28 @@ def read_mesh(path):
     triangulate.Update()
     points, triangles = meshes.to_arrays(triangulate.GetOutput())
     return meshes.from_arrays(points, triangles)
+
+
+SOLVER_FILTERS = ("vtkDECGeodesicDistance", "vtkDECHeatSolve", "vtkDECPoissonSolve",
+                  "vtkDECHodgeDecomposition")
+
+
+def solver_filter(name, pd):
+    """One of SOLVER_FILTERS on ``pd``, a mesh with the point array "z": geodesic
+    distance from point 0, heat and Poisson of z, the Hodge decomposition of d z."""
+    import vtkdec
+    if name == "vtkDECHodgeDecomposition":
+        d = vtkdec.vtkDECExteriorDerivative()
+        d.SetInputData(pd)
+        d.SetInputArrayToProcess(0, 0, 0, 0, "z")
+        d.Update()
+        pd = d.GetOutput()
+    f = getattr(vtkdec, name)()
+    f.SetInputData(pd)
+    if name == "vtkDECGeodesicDistance":
+        f.AddSourcePointId(0)
+    elif name == "vtkDECHodgeDecomposition":
+        f.SetInputArrayToProcess(0, 0, 0, 2, "ExteriorDerivative")
+    else:
+        f.SetInputArrayToProcess(0, 0, 0, 0, "z")
+    return f

@@ -8,6 +8,7 @@ update factors again, and nothing is held meanwhile.
 import numpy as np
 import pytest
 
+import dectest
 import vtkdec
 from vtkdec import meshes
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
@@ -18,23 +19,7 @@ def sphere():
     z = numpy_to_vtk(vtk_to_numpy(pd.GetPoints().GetData())[:, 2].copy(), deep=1)
     z.SetName("z")
     pd.GetPointData().AddArray(z)
-    d = vtkdec.vtkDECExteriorDerivative()
-    d.SetInputData(pd)
-    d.SetInputArrayToProcess(0, 0, 0, 0, "z")
-    d.Update()
-    return d.GetOutput()
-
-
-def configure(name, pd):
-    f = getattr(vtkdec, name)()
-    f.SetInputData(pd)
-    if name == "vtkDECGeodesicDistance":
-        f.AddSourcePointId(0)
-    elif name == "vtkDECHodgeDecomposition":
-        f.SetInputArrayToProcess(0, 0, 0, 2, "ExteriorDerivative")
-    else:
-        f.SetInputArrayToProcess(0, 0, 0, 0, "z")
-    return f
+    return pd
 
 
 def change_only_the_data(name, f, pd):
@@ -49,12 +34,11 @@ def change_only_the_data(name, f, pd):
         array.Modified()
 
 
-@pytest.mark.parametrize("name", ["vtkDECGeodesicDistance", "vtkDECHeatSolve",
-                                  "vtkDECPoissonSolve", "vtkDECHodgeDecomposition"])
+@pytest.mark.parametrize("name", dectest.SOLVER_FILTERS)
 @pytest.mark.parametrize("keep", [True, False])
 def test_factorizations_are_kept_or_released(name, keep):
-    pd = sphere()
-    f = configure(name, pd)
+    f = dectest.solver_filter(name, sphere())
+    pd = f.GetInputDataObject(0, 0)
     assert f.GetKeepFactorizations()  # the default
     f.SetKeepFactorizations(keep)
     f.Update()

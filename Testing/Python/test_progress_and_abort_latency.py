@@ -37,23 +37,9 @@ def fresh_mesh():
 
 
 def make(name):
-    pd = fresh_mesh()
-    if name == "vtkDECHodgeDecomposition":
-        d = vtkdec.vtkDECExteriorDerivative()
-        d.SetInputData(pd)
-        d.SetInputArrayToProcess(0, 0, 0, 0, "z")
-        d.Update()
-        pd = d.GetOutput()
-    f = getattr(vtkdec, name)()
-    f.SetInputData(pd)
-    if name == "vtkDECGeodesicDistance":
-        f.AddSourcePointId(0)
-    elif name == "vtkDECHodgeDecomposition":
-        f.SetInputArrayToProcess(0, 0, 0, 2, "ExteriorDerivative")
-    else:
-        f.SetInputArrayToProcess(0, 0, 0, 0, "z")
+    f = dectest.solver_filter(name, fresh_mesh())
     # Build the complex first: the abort is for the solve, not for the mesh.
-    vtkdec.vtkDECComplex.GetSharedComplex(pd)
+    vtkdec.vtkDECComplex.GetSharedComplex(f.GetInputDataObject(0, 0))
     return f
 
 
