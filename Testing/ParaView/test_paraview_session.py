@@ -3,7 +3,8 @@
 
 Run as::
 
-    xvfb-run -a pvpython --dr Testing/ParaView/test_paraview_session.py
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvpython --dr \
+        Testing/ParaView/test_paraview_session.py
 
 It runs Python/examples/paraview_session.py, the session's Python trace, with
 pvpython (under xvfb-run when there is no display) in a temporary folder, on
@@ -33,10 +34,12 @@ LoadState, never from the library:
 * the six screenshots exist, have the default size and are not blank;
 * the saved state loads back in pvpython and re-executes without a VTK error.
 
-The state is loaded in a fresh pvpython running this file as
-``pvpython test_paraview_session.py --dump STATE OUT.npz [--data-directory
-DIR]``, which updates every source, renders every view and saves the arrays
-the checks read (and every VTK error) in OUT.npz; this process only judges.
+The two sessions run one after the other. Their states (and the committed
+one) are then loaded in one fresh pvpython running this file as ``pvpython
+test_paraview_session.py --dump STATE OUT.npz DATA_DIR|- ...``, which loads
+each state (searching its data files under DATA_DIR unless "-"), updates
+every source, renders every view and saves the arrays the checks read (and
+every VTK error) in OUT.npz; this process only judges.
 
 And the committed files are what the script makes: Python/examples/
 paraview_session.pvsm lists the same pipeline proxies (the reader aside when
@@ -59,8 +62,6 @@ import subprocess
 import sys
 import tempfile
 import traceback
-
-from guitest import screenshot_stats
 import xml.etree.ElementTree as ElementTree
 
 import numpy as np
@@ -70,6 +71,8 @@ from scipy.sparse.csgraph import dijkstra
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+from guitest import screenshot_stats  # next to this file
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.environ.get("VTKDEC_SOURCE_DIR") or os.path.normpath(
@@ -204,7 +207,9 @@ class Mesh:
 # --------------------------------------------------------------------------
 def pvpython_command():
     """pvpython on this process's display (ctest gives each test its own Xvfb),
-    or under xvfb-run when there is none."""
+    or under xvfb-run when there is none (-noreset: see Testing/CMakeLists.txt;
+    this process holds no connection, so the server would reset after every
+    pvpython and a connection made during the reset fails)."""
     pvpython = shutil.which("pvpython")
     if pvpython is None:
         raise AssertionError("pvpython not found on PATH")
@@ -213,76 +218,101 @@ def pvpython_command():
     xvfb = shutil.which("xvfb-run")
     if xvfb is None:
         raise AssertionError("no DISPLAY and no xvfb-run to render the screenshots")
-    return [xvfb, "-a", "-s", "-screen 0 1280x1024x24", pvpython, "--dr"]
+    return [xvfb, "-a", "-s", "-screen 0 1280x1024x24 -noreset", pvpython, "--dr"]
 
 
-# What VTK prints when XOpenDisplay fails. The virtual X servers of this machine
-# now and then refuse a new client (about one pvpython start in ten, whatever
-# it runs); such a run is repeated once. Any other failure counts.
-NO_X_CONNECTION = "bad X server connection"
-
-
-def run_pvpython(arguments, folder, log_name):
-    """Run pvpython on arguments in folder; return its output (stdout and stderr)."""
+def start_pvpython(arguments, folder, log_name):
+    """Start pvpython on arguments in folder, its output going to folder/log_name."""
     env = dict(os.environ, VTKDEC_PLUGIN=PLUGIN)
-    for attempt in (1, 2):
-        proc = subprocess.run(pvpython_command() + arguments, env=env, cwd=folder,
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              universal_newlines=True, timeout=TIMEOUT)
-        log = proc.stdout
-        with open(os.path.join(folder, log_name), "w") as handle:
-            handle.write(log)
-        if proc.returncode != 0 and NO_X_CONNECTION in log and attempt == 1:
-            print("note: %s: the X server refused pvpython (%s), run again"
-                  % (log_name, NO_X_CONNECTION))
+    log = open(os.path.join(folder, log_name), "w")
+    proc = subprocess.Popen(pvpython_command() + arguments, env=env, cwd=folder, stdout=log,
+                            stderr=subprocess.STDOUT, universal_newlines=True)
+    return proc, log
+
+
+def run_pvpython(runs):
+    """Run pvpython on each (arguments, folder, log_name) of runs, one after the
+    other; return [(output, None) or (None, error message)] in the same order."""
+    results = []
+    for arguments, folder, log_name in runs:
+        proc, log = start_pvpython(arguments, folder, log_name)
+        try:
+            code = proc.wait(timeout=TIMEOUT)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            code = "killed after %d s" % TIMEOUT
+        log.close()
+        with open(os.path.join(folder, log_name)) as handle:
+            output = handle.read()
+        errors = [line for line in output.splitlines() if "ERR|" in line or "Traceback" in line]
+        if code != 0:
+            results.append((None, "pvpython %s exited with %s:\n%s" % (
+                " ".join(os.path.basename(a) for a in arguments), code,
+                "\n".join(output.splitlines()[-40:]))))
+        elif errors:
+            results.append((None, "pvpython %s reported errors: %s"
+                            % (os.path.basename(arguments[0]), errors[:3])))
+        else:
+            results.append((output, None))
+    return results
+
+
+def run_sessions(sessions):
+    """Run the session script on each {label: (mesh, folder)}; return
+    {label: (facts {NAME: [[tokens]]}, state file) or error message}."""
+    labels = sorted(sessions)
+    runs = []
+    for label in labels:
+        mesh, folder = sessions[label]
+        state = os.path.join(folder, "paraview_session.pvsm")
+        runs.append(([SCRIPT, "--mesh", mesh, "--output", folder, "--state-file", state],
+                     folder, "session.log"))
+    outcome = {}
+    for label, run, (output, error) in zip(labels, runs, run_pvpython(runs)):
+        if error:
+            outcome[label] = error
             continue
-        break
-    if proc.returncode != 0:
-        raise AssertionError("pvpython %s exited with %d:\n%s" % (
-            " ".join(os.path.basename(a) for a in arguments), proc.returncode,
-            "\n".join(log.splitlines()[-40:])))
-    errors = [line for line in log.splitlines() if "ERR|" in line or "Traceback" in line]
-    if errors:
-        raise AssertionError("pvpython %s reported errors: %s" % (arguments[0], errors[:3]))
-    return log
+        facts = {}
+        for line in output.splitlines():
+            match = re.match(r"^([A-Z][A-Z0-9_]*) (.+)$", line)
+            if match:
+                facts.setdefault(match.group(1), []).append(match.group(2).split())
+        outcome[label] = (facts, run[0][-1])
+    return outcome
 
 
-def run_session(mesh, folder):
-    """Run the session script on mesh; return its facts {NAME: [[tokens]]} and the state."""
-    state = os.path.join(folder, "paraview_session.pvsm")
-    log = run_pvpython([SCRIPT, "--mesh", mesh, "--output", folder, "--state-file", state],
-                       folder, "session.log")
-    facts = {}
-    for line in log.splitlines():
-        match = re.match(r"^([A-Z][A-Z0-9_]*) (.+)$", line)
-        if match:
-            facts.setdefault(match.group(1), []).append(match.group(2).split())
-    return facts, state
+def load_states(states, folder):
+    """Load each {label: (state file, data directory or None)} in one fresh
+    pvpython (this file with --dump), re-execute it; return {label: what dump()
+    saved, or an error message}."""
+    labels = sorted(states)
+    arguments = [os.path.abspath(__file__), "--dump"]
+    for label in labels:
+        state, data_directory = states[label]
+        arguments += [state, os.path.join(folder, "reloaded_%s.npz" % label),
+                      data_directory or "-"]
+    (_, error), = run_pvpython([(arguments, folder, "reload.log")])
+    outcome = {}
+    for label in labels:
+        output = os.path.join(folder, "reloaded_%s.npz" % label)
+        if not os.path.isfile(output):
+            outcome[label] = error or "no %s" % output
+            continue
+        with np.load(output, allow_pickle=False) as saved:
+            loaded = {key: saved[key] for key in saved.files}
+        if loaded["errors"].size:
+            outcome[label] = "loading %s gave errors: %s" % (states[label][0],
+                                                            list(loaded["errors"][:2]))
+        else:
+            outcome[label] = loaded
+    return outcome
 
 
-def load_state(state, folder, data_directory=None):
-    """Load state in a fresh pvpython (this file with --dump), re-execute it and
-    return what dump() saved."""
-    output = os.path.join(folder, "reloaded_%s.npz" % os.path.basename(state))
-    arguments = [os.path.abspath(__file__), "--dump", state, output]
-    if data_directory:
-        arguments += ["--data-directory", data_directory]
-    run_pvpython(arguments, folder, "reload.log")
-    with np.load(output, allow_pickle=False) as saved:
-        loaded = {key: saved[key] for key in saved.files}
-    if loaded["errors"].size:
-        raise AssertionError("loading %s gave VTK errors: %s" % (state, list(loaded["errors"][:2])))
-    return loaded
-
-
-def dump(state, output, data_directory=None):
-    """pvpython side of load_state: LoadState, update every source, render every
-    view, and save the outputs the checks need (and every VTK error) in output."""
-    from paraview import servermanager
-    from paraview.simple import Delete, FindSource, GetRenderViews, GetSources, LoadPlugin, \
-        LoadState, Render
-    from paraview.modules.vtkRemotingServerManager import vtkSMCoreUtilities, \
-        vtkSMPropertyHelper
+def dump(jobs):
+    """pvpython side of load_states: for each (state, output, data directory or
+    "-"), LoadState, update every source, render every view, and save the
+    outputs the checks need (and every VTK error or exception) in output."""
+    from paraview.simple import Delete, GetRenderViews, LoadPlugin, ResetSession
     from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
 
     errors = []
@@ -292,7 +322,33 @@ def dump(state, output, data_directory=None):
 
     on_error.CallDataType = "string0"
     vtkOutputWindow.GetInstance().AddObserver(vtkCommand.ErrorEvent, on_error)
-    LoadPlugin(PLUGIN, remote=False, ns=globals())
+    for index, (state, output, data_directory) in enumerate(jobs):
+        if index:
+            # A render view left at ResetSession or at exit makes the X server
+            # report GLXBadContext and the process exit with 1.
+            for view in GetRenderViews():
+                Delete(view)
+            ResetSession()
+        del errors[:]
+        LoadPlugin(PLUGIN, remote=False, ns=globals())
+        try:
+            saved = dump_state(state, None if data_directory == "-" else data_directory)
+        except Exception:  # noqa: BLE001 - reported to the judging process
+            saved = {}
+            errors.append(traceback.format_exc())
+        saved["errors"] = np.array(errors, dtype=str)
+        np.savez(output, **saved)
+        print("DUMPED %s: %d VTK errors" % (state, len(errors)))
+    for view in GetRenderViews():
+        Delete(view)
+
+
+def dump_state(state, data_directory):
+    from paraview import servermanager
+    from paraview.simple import FindSource, GetRenderViews, GetSources, LoadState, Render
+    from paraview.modules.vtkRemotingServerManager import vtkSMCoreUtilities, \
+        vtkSMPropertyHelper
+
     if data_directory:
         LoadState(state, data_directory=data_directory)
     else:
@@ -338,13 +394,7 @@ def dump(state, output, data_directory=None):
     for name in ("DECEdges", "omega", "Exact", "Coexact", "Harmonic"):
         saved[name] = values(hodge.GetFieldData(), name)
     saved["ExactPotential"] = values(hodge.GetPointData(), "ExactPotential")
-    saved["errors"] = np.array(errors, dtype=str)
-    np.savez(output, **saved)
-    # A render view left at exit makes the X server report GLXBadContext and
-    # the process exit with 1.
-    for view in GetRenderViews():
-        Delete(view)
-    print("DUMPED %d sources, %d VTK errors" % (len(sources), len(errors)))
+    return saved
 
 
 def one(facts, name, kind=float):
@@ -395,17 +445,18 @@ def filters_only(sources):
 # --------------------------------------------------------------------------
 # Checks of one run
 # --------------------------------------------------------------------------
-def check_run(label, mesh_file, expected_chi, folder):
-    run = {}
-
+def check_session(label, mesh_file, expected_chi, folder, outcome):
+    """The checks of one session run on its printed facts and screenshots;
+    returns the facts (None when the run failed)."""
     def session():
-        run["facts"], run["state"] = run_session(mesh_file, folder)
-        return "(%d facts)" % len(run["facts"])
+        if isinstance(outcome, str):
+            raise AssertionError(outcome)
+        return "(%d facts)" % len(outcome[0])
 
     check("%s.session_replays" % label, session)
-    if "facts" not in run:
+    if isinstance(outcome, str):
         return None
-    facts = run["facts"]
+    facts = outcome[0]
 
     def topology():
         chi = euler_characteristic(read_file_triangles(mesh_file))
@@ -446,18 +497,21 @@ def check_run(label, mesh_file, expected_chi, folder):
                 raise AssertionError("the two heat screenshots are identical")
         return "(" + ", ".join(stats) + ")"
 
-    def state_reloads():
-        run["loaded"] = load_state(run["state"], folder)
-        return "(%d sources re-executed)" % len(run["loaded"]["sources"])
-
     check("%s.topology" % label, topology)
     check("%s.screenshots" % label, screenshots)
-    check("%s.state_reloads" % label, state_reloads)
-    if "loaded" not in run:
-        return run
+    return facts
 
-    # Everything below reads the outputs of the reloaded state.
-    loaded = run["loaded"]
+
+def check_reloaded(label, facts, loaded):
+    """The checks of the outputs of one session's state, loaded back."""
+    def state_reloads():
+        if isinstance(loaded, str):
+            raise AssertionError(loaded)
+        return "(%d sources re-executed)" % len(loaded["sources"])
+
+    check("%s.state_reloads" % label, state_reloads)
+    if isinstance(loaded, str):
+        return
     mesh = Mesh(loaded["points"], loaded["triangles"])
 
     def curvature():
@@ -584,7 +638,6 @@ def check_run(label, mesh_file, expected_chi, folder):
     check("%s.geodesic_distance" % label, geodesic)
     check("%s.heat_animation" % label, heat)
     check("%s.hodge_decomposition" % label, hodge)
-    return run
 
 
 # --------------------------------------------------------------------------
@@ -593,34 +646,44 @@ def main():
         if not os.path.isfile(path):
             print("FAIL: %s not found at %s" % (what, path))
             return 1
+    spot = os.path.join(SHARED_MESHES, "spot.obj")
+
+    def spot_present():
+        require(os.path.isfile(spot), "shared mesh missing: %s (set VTKDEC_SHARED_MESHES)" % spot)
+
+    check("spot.mesh_present", spot_present)
+    meshes = {"torus": (os.path.join(SOURCE_DIR, "Data", "torus.vtp"), 0)}
+    if os.path.isfile(spot):
+        meshes["spot"] = (spot, 2)
+
     scratch = tempfile.mkdtemp(prefix="vtkdec_session_")
-    runs = {}
     try:
-        torus_folder = os.path.join(scratch, "torus")
-        os.makedirs(torus_folder)
-        runs["torus"] = check_run("torus", os.path.join(SOURCE_DIR, "Data", "torus.vtp"), 0,
-                                  torus_folder)
-
-        spot = os.path.join(SHARED_MESHES, "spot.obj")
-
-        def spot_present():
-            require(os.path.isfile(spot), "shared mesh missing: %s (set VTKDEC_SHARED_MESHES)" % spot)
-
-        check("spot.mesh_present", spot_present)
-        if os.path.isfile(spot):
-            spot_folder = os.path.join(scratch, "spot")
-            os.makedirs(spot_folder)
-            runs["spot"] = check_run("spot", spot, 2, spot_folder)
+        folders = {}
+        for label in meshes:
+            folders[label] = os.path.join(scratch, label)
+            os.makedirs(folders[label])
+        # The sessions run one after the other, then one pvpython loads every state back.
+        sessions = run_sessions({label: (meshes[label][0], folders[label]) for label in meshes})
+        facts = {label: check_session(label, meshes[label][0], meshes[label][1], folders[label],
+                                      sessions[label]) for label in meshes}
+        states = {label: (sessions[label][1], None) for label in meshes
+                  if not isinstance(sessions[label], str)}
+        if os.path.isfile(spot) and os.path.isfile(COMMITTED_STATE):
+            states["committed"] = (COMMITTED_STATE, SHARED_MESHES)
+        loaded = load_states(states, scratch) if states else {}
+        for label in meshes:
+            if facts[label] is not None:
+                check_reloaded(label, facts[label], loaded.get(label, "not loaded"))
 
         def committed_state():
             if not os.path.isfile(COMMITTED_STATE):
                 raise AssertionError("no committed state %s" % COMMITTED_STATE)
             committed, committed_tables = pipeline_of(COMMITTED_STATE)
             compared = []
-            for label, run in runs.items():
-                if not run or "state" not in run or not os.path.isfile(run["state"]):
+            for label in meshes:
+                if isinstance(sessions[label], str):
                     continue
-                produced, produced_tables = pipeline_of(run["state"])
+                produced, produced_tables = pipeline_of(sessions[label][1])
                 same_mesh = label == "spot"  # the committed state is the session on spot.obj
                 a, b = (committed, produced) if same_mesh else (filters_only(committed),
                                                                filters_only(produced))
@@ -640,25 +703,30 @@ def main():
                                glob.glob(os.path.join(COMMITTED_IMAGES, "paraview_*.png")))
             expected = sorted("paraview_%s.png" % name for name in SCREENSHOTS)
             if committed != expected:
-                raise AssertionError("docs/images has %s, the script makes %s" % (committed, expected))
+                raise AssertionError("docs/images has %s, the script makes %s"
+                                     % (committed, expected))
             total = 0
             for name in committed:
                 path = os.path.join(COMMITTED_IMAGES, name)
                 total += os.path.getsize(path)
                 if image_size(path) != SIZE:
-                    raise AssertionError("%s is %s, the script makes %s" % (name, image_size(path), SIZE))
+                    raise AssertionError("%s is %s, the script makes %s"
+                                         % (name, image_size(path), SIZE))
             if total > 800 * 1024:
                 raise AssertionError("the committed screenshots weigh %d KB" % (total // 1024))
             return "(%d images, %d KB)" % (len(committed), total // 1024)
 
         def committed_state_loads():
             require(os.path.isfile(spot), "shared mesh missing: %s" % spot)
-            loaded = load_state(COMMITTED_STATE, scratch, data_directory=SHARED_MESHES)
-            files = [os.path.realpath(f) for f in loaded["reader_files"]]
+            result = loaded.get("committed", "not loaded")
+            if isinstance(result, str):
+                raise AssertionError(result)
+            files = [os.path.realpath(f) for f in result["reader_files"]]
             if files != [os.path.realpath(spot)]:
-                raise AssertionError("the committed state's reader reads %s, not %s" % (files, spot))
+                raise AssertionError("the committed state's reader reads %s, not %s"
+                                     % (files, spot))
             return "(%d sources re-executed, spot.obj found under %s)" % (
-                len(loaded["sources"]), SHARED_MESHES)
+                len(result["sources"]), SHARED_MESHES)
 
         check("committed.state_structure", committed_state)
         check("committed.images", committed_images)
@@ -675,9 +743,9 @@ def main():
 
 
 if __name__ == "__main__":
-    if len(sys.argv) >= 4 and sys.argv[1] == "--dump":  # pvpython test_paraview_session.py
-        dump(sys.argv[2], sys.argv[3],                  # --dump STATE OUT.npz [--data-directory D]
-             sys.argv[5] if len(sys.argv) > 5 and sys.argv[4] == "--data-directory" else None)
+    if len(sys.argv) > 1 and sys.argv[1] == "--dump":  # --dump (STATE OUT.npz DATA_DIR|-)...
+        words = sys.argv[2:]
+        dump([words[k:k + 3] for k in range(0, len(words), 3)])
         sys.exit(0)
     sys.stdout.flush()
     sys.exit(main())
