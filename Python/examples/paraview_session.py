@@ -11,7 +11,8 @@ plugin, saves the screenshots and the state, and prints what it computed.
 
 Run from the repository root (a virtual display for OpenGL)::
 
-    xvfb-run -a pvpython Python/examples/paraview_session.py \\
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \\
+        pvpython Python/examples/paraview_session.py \\
         --output docs/images --state-file Python/examples/paraview_session.pvsm
 
 which regenerates docs/images/paraview_*.png and the example state file.
