@@ -7,12 +7,20 @@
 
 namespace utils = vtkDECFilterUtilities;
 
+vtkDECAlgorithm::vtkDECAlgorithm()
+  : SurfaceCache(new vtkDECSurfaceCache)
+{
+}
+
+vtkDECAlgorithm::~vtkDECAlgorithm() = default;
+
 int vtkDECAlgorithm::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDECExecution execution;
   const utils::Start start = utils::BeginExecution(this, inputVector, outputVector,
-    this->NeedsMetric(), this->ReadsInputForm(), execution, this->CopiesInput());
+    this->NeedsMetric(), this->ReadsInputForm(), execution, this->CopiesInput(),
+    this->SurfaceCache.get());
   if (start != utils::Start::Proceed)
   {
     return start == utils::Start::Finished ? 1 : 0;

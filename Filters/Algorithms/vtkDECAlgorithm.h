@@ -29,7 +29,10 @@
 #include "DECFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // For std::unique_ptr
+
 struct vtkDECExecution;
+struct vtkDECSurfaceCache;
 
 class DECFILTERS_EXPORT vtkDECAlgorithm : public vtkPolyDataAlgorithm
 {
@@ -38,8 +41,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
 protected:
-  vtkDECAlgorithm() = default;
-  ~vtkDECAlgorithm() override = default;
+  vtkDECAlgorithm();
+  ~vtkDECAlgorithm() override;
 
   /// The common start, then Execute(); returns 1 for empty input (warned), 0 on error.
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -61,6 +64,8 @@ protected:
   virtual void ExecutionFinished() {}
 
 private:
+  std::unique_ptr<vtkDECSurfaceCache> SurfaceCache; // the surface of a non-polydata input
+
   vtkDECAlgorithm(const vtkDECAlgorithm&) = delete;
   void operator=(const vtkDECAlgorithm&) = delete;
 };

@@ -247,7 +247,7 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
 
 Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, bool needMetric, bool readForm, Execution& execution,
-  bool copyInput)
+  bool copyInput, vtkDECSurfaceCache* surfaceCache)
 {
   execution.InputVector = inputVector;
   execution.OutputVector = outputVector;
@@ -259,7 +259,7 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
   }
   std::string error;
   execution.Input = SurfaceOf(vtkDataObject::GetData(inputVector[0], 0),
-    execution.ExtractedSurface, execution.SurfaceNote, error);
+    execution.ExtractedSurface, execution.SurfaceNote, error, surfaceCache);
   if (!execution.Input)
   {
     vtkErrorWithObjectMacro(self, << error);
@@ -577,9 +577,16 @@ void OneFormsOnEdges(vtkPolyData* output, vtkDECComplex* complex, vtkPolyData* e
 }
 
 vtkPolyData* SurfaceOf(vtkDataObject* input, vtkSmartPointer<vtkPolyData>& holder,
-  std::string& note, std::string& error)
+  std::string& note, std::string& error, vtkDECSurfaceCache* cache)
 {
   note.clear();
+  if (cache && cache->Surface && input && cache->Source == input &&
+    cache->Time == input->GetMTime())
+  {
+    holder = cache->Surface;
+    note = cache->Note;
+    return holder;
+  }
   if (auto* polydata = vtkPolyData::SafeDownCast(input))
   {
     return polydata;
@@ -607,6 +614,10 @@ vtkPolyData* SurfaceOf(vtkDataObject* input, vtkSmartPointer<vtkPolyData>& holde
     std::to_string(holder->GetNumberOfPolys()) +
     " triangles, extracted and triangulated; vtkOriginalPointIds and vtkOriginalCellIds map "
     "them back to the input";
+  if (cache)
+  {
+    *cache = vtkDECSurfaceCache{ dataset, dataset->GetMTime(), holder, note };
+  }
   return holder;
 }
 

@@ -16,6 +16,7 @@
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
 
 #include <string>
 
@@ -80,8 +81,17 @@ InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input);
 vtkSmartPointer<vtkDECComplex> AcquireComplex(
   vtkAlgorithm* self, vtkPolyData* input, bool needMetric, std::string& error);
 
-/// What the common start of a DEC filter's RequestData found.
 } // namespace vtkDECFilterUtilities
+
+/// The last surface a filter extracted, reused while its input is unchanged (same object and
+/// MTime), so that the complex built on it and the factors keyed by that complex are reused too.
+struct vtkDECSurfaceCache
+{
+  vtkWeakPointer<vtkDataObject> Source;
+  vtkMTimeType Time = 0;
+  vtkSmartPointer<vtkPolyData> Surface;
+  std::string Note;
+};
 
 /// What the common start of a DEC filter's RequestData found (see vtkDECAlgorithm).
 struct vtkDECExecution
@@ -116,7 +126,7 @@ enum class Start
  */
 Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, bool needMetric, bool readForm, Execution& execution,
-  bool copyInput = true);
+  bool copyInput = true, vtkDECSurfaceCache* surfaceCache = nullptr);
 
 /// Error (through `self`) unless the form lives on `where`; `operation` names the filter's job.
 bool RequireElement(vtkAlgorithm* self, const InputForm& form, Element where, const char* operation);
@@ -193,7 +203,7 @@ void MarkBookkeepingArrays(vtkPolyData* output);
  * the output's field data string "DECExtractedSurface".
  */
 vtkPolyData* SurfaceOf(vtkDataObject* input, vtkSmartPointer<vtkPolyData>& holder,
-  std::string& note, std::string& error);
+  std::string& note, std::string& error, vtkDECSurfaceCache* cache = nullptr);
 
 /// Field data string "DECExtractedSurface" = `note`, when a surface was extracted.
 void NoteExtractedSurface(vtkPolyData* output, const std::string& note);

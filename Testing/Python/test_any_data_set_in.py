@@ -136,3 +136,22 @@ def test_plugin_filters_are_offered_for_a_clip_output(run_pvpython):
     assert len(rows) == 5, out + result.stderr
     for _, name, accepted, computed, noted in rows:
         assert (accepted, computed, noted) == ("True", "True", "True"), (name, out)
+
+
+def test_the_surface_of_an_unchanged_grid_is_extracted_once_and_its_factors_reused():
+    """Updating a filter again on the same grid (only a property changed) reuses the extracted
+    surface, hence its complex and the factorization keyed by that complex; a changed grid
+    gives a new surface."""
+    grid = as_unstructured_grid(with_z(meshes.icosphere(3)))
+    heat = vtkdec.vtkDECHeatSolve()
+    heat.SetInputData(grid)
+    heat.SetInputArrayToProcess(0, 0, 0, 0, "z")
+    heat.Update()
+    assert heat.GetNumberOfFactorizations() == 1
+    heat.SetOutputArrayName("other")  # not part of the system
+    heat.Update()
+    assert heat.GetNumberOfFactorizations() == 1
+    assert heat.GetOutput().GetPointData().GetArray("other") is not None
+    grid.GetPoints().Modified()  # the mesh may have moved: extract and factor again
+    heat.Update()
+    assert heat.GetNumberOfFactorizations() == 2
