@@ -13,6 +13,9 @@ packages=(
   liblzma-dev libxml2-dev libnetcdf-dev libgl-dev libpng-dev libtheora-dev libtiff-dev libx11-dev
   zlib1g-dev libdouble-conversion-dev python3-mpi4py libboost-dev python3-dev
   python3-numpy python3-scipy python3-pytest libsuitesparse-dev
+  # An optimised BLAS: CHOLMOD's supernodal factorization runs on BLAS, and Debian's default
+  # reference BLAS makes a heat step at 327k triangles ~1.7x slower.
+  libopenblas0-pthread
   # The fuzz test (libFuzzer) and the sanitizer run.
   clang libclang-rt-14-dev
 )

@@ -16,6 +16,7 @@ set(private_headers
   vtkDECIntrinsicTriangulation.h
   vtkDECLaplaceSystem.h
   vtkDECLinearSolver.h
+  vtkDECParallel.h
   vtkDECParitySets.h
   vtkDECPoissonSolver.h)
 set(private_sources
@@ -27,6 +28,7 @@ set(private_sources
   vtkDECIntrinsicTriangulation.cxx
   vtkDECLaplaceSystem.cxx
   vtkDECLinearSolver.cxx
+  vtkDECParallel.cxx
   vtkDECPoissonSolver.cxx)
 
 vtk_module_add_module(DEC::Core
@@ -34,6 +36,18 @@ vtk_module_add_module(DEC::Core
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(DEC::Core PRIVATE Eigen3::Eigen)
+
+# Threads for the hot loops (vtkDECParallel.h): Debian's VTK has only the Sequential SMP backend.
+if (VTKDEC_USE_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+  if (OpenMP_CXX_FOUND)
+    message(STATUS "vtkDEC: OpenMP ${OpenMP_CXX_VERSION} for the parallel loops")
+    vtk_module_link(DEC::Core PUBLIC OpenMP::OpenMP_CXX)
+    vtk_module_definitions(DEC::Core PUBLIC VTKDEC_HAS_OPENMP=1)
+  else ()
+    message(STATUS "vtkDEC: OpenMP not found, the loops run on one thread")
+  endif ()
+endif ()
 
 if (VTKDEC_USE_CHOLMOD)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)

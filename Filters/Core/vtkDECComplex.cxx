@@ -3,12 +3,14 @@
 #include "vtkDECComplexPrivate.h"
 #include "vtkDECOptions.h"
 #include "vtkDECIntrinsicTriangulation.h"
+#include "vtkDECParallel.h"
 #include "vtkDECParitySets.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMath.h"
 #include "vtkInformation.h"
@@ -33,16 +35,93 @@ vtkInformationKeyMacro(vtkDECComplex, BOOKKEEPING, Integer);
 
 namespace
 {
+/// The half-edge opposite corner `Corner` (= 3t + k) of triangle t, in the bucket of the
+/// smaller end of its edge; `Other` is the larger end.
 struct HalfEdge
 {
-  std::uint64_t Key;  // min * V + max
-  vtkIdType Corner;   // 3t + k: the edge opposite corner k of triangle t
-  bool operator<(const HalfEdge& o) const
-  {
-    return this->Key < o.Key || (this->Key == o.Key && this->Corner < o.Corner);
-  }
+  vtkIdType Other;
+  vtkIdType Corner;
 };
 
+/// 3V doubles from the points' array, read through its own type when it is float or double.
+/// Returns the first point with a non-finite coordinate, or -1.
+vtkIdType CopyPoints(vtkPoints* points, vtkIdType nv, std::vector<double>& out)
+{
+  out.resize(3 * nv);
+  vtkDataArray* data = points ? points->GetData() : nullptr;
+  auto copy = [&](auto* source) {
+    vtkDECParallel::For(0, 3 * nv, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        out[i] = static_cast<double>(source[i]);
+      }
+    });
+  };
+  if (nv == 0)
+  {
+    return -1;
+  }
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(data))
+  {
+    copy(doubles->GetPointer(0));
+  }
+  else if (auto* floats = vtkFloatArray::SafeDownCast(data))
+  {
+    copy(floats->GetPointer(0));
+  }
+  else
+  {
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      points->GetPoint(v, out.data() + 3 * v);
+    }
+  }
+  for (vtkIdType i = 0; i < 3 * nv; ++i)
+  {
+    if (!std::isfinite(out[i]))
+    {
+      return i / 3;
+    }
+  }
+  return -1;
+}
+
+/// Triangles from a cell array's offsets and connectivity (either storage width); "" or the
+/// error that names the first cell that is not a valid triangle.
+template <typename Offsets, typename Connectivity>
+std::string ReadTriangles(const Offsets* offsets, const Connectivity* connectivity, vtkIdType nf,
+  vtkIdType nv, vtkIdType cellOffset, std::vector<std::array<vtkIdType, 3>>& triangles)
+{
+  triangles.resize(nf);
+  for (vtkIdType t = 0; t < nf; ++t)
+  {
+    const vtkIdType npts = static_cast<vtkIdType>(offsets[t + 1] - offsets[t]);
+    if (npts != 3)
+    {
+      return "cell " + std::to_string(cellOffset + t) + " (polygon " + std::to_string(t) +
+        ") has " + std::to_string(npts) +
+        " points; DEC filters need triangles: apply DECPrepareMesh or Triangulate first";
+    }
+    const Connectivity* ids = connectivity + offsets[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (ids[k] < 0 || static_cast<vtkIdType>(ids[k]) >= nv)
+      {
+        return "triangle " + std::to_string(t) + " uses point id " + std::to_string(ids[k]) +
+          " out of range [0, " + std::to_string(nv) + ")";
+      }
+    }
+    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+    {
+      return "triangle " + std::to_string(t) + " (cell " + std::to_string(cellOffset + t) +
+        ") repeats a point id (" + std::to_string(ids[0]) + ", " + std::to_string(ids[1]) + ", " +
+        std::to_string(ids[2]) + "); remove collapsed triangles with DECPrepareMesh first";
+    }
+    triangles[t] = { static_cast<vtkIdType>(ids[0]), static_cast<vtkIdType>(ids[1]),
+      static_cast<vtkIdType>(ids[2]) };
+  }
+  return std::string();
+}
 }
 
 //------------------------------------------------------------------------------
@@ -68,19 +147,15 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
   this->NumberOfVertices = nv;
   this->CellOffset = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
 
-  this->Points.resize(3 * nv);
-  for (vtkIdType v = 0; v < nv; ++v)
+  const vtkIdType bad = CopyPoints(points, nv, this->Points);
+  if (bad >= 0)
   {
-    double* p = this->Points.data() + 3 * v;
-    points->GetPoint(v, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      std::ostringstream msg;
-      msg << "point " << v << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ", "
-          << p[2] << "); if no triangle uses it, DECPrepareMesh (RemoveUnusedPoints) removes it";
-      error = msg.str();
-      return false;
-    }
+    const double* p = this->Point(bad);
+    std::ostringstream msg;
+    msg << "point " << bad << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ", "
+        << p[2] << "); if no triangle uses it, DECPrepareMesh (RemoveUnusedPoints) removes it";
+    error = msg.str();
+    return false;
   }
 
   double extent = 0.0;
@@ -112,84 +187,109 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
 
   vtkCellArray* polys = mesh->GetPolys();
   const vtkIdType nf = polys ? polys->GetNumberOfCells() : 0;
-  this->Triangles.resize(nf);
   if (nf > 0)
   {
-    auto iter = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
-    vtkIdType t = 0;
-    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++t)
+    error = polys->IsStorage64Bit()
+      ? ReadTriangles(polys->GetOffsetsArray64()->GetPointer(0),
+          polys->GetConnectivityArray64()->GetPointer(0), nf, nv, this->CellOffset,
+          this->Triangles)
+      : ReadTriangles(polys->GetOffsetsArray32()->GetPointer(0),
+          polys->GetConnectivityArray32()->GetPointer(0), nf, nv, this->CellOffset,
+          this->Triangles);
+    if (!error.empty())
     {
-      vtkIdType npts;
-      const vtkIdType* ids;
-      iter->GetCurrentCell(npts, ids);
-      if (npts != 3)
-      {
-        error = "cell " + std::to_string(this->CellOffset + t) + " (polygon " + std::to_string(t) +
-          ") has " + std::to_string(npts) +
-          " points; DEC filters need triangles: apply DECPrepareMesh or Triangulate first";
-        return false;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= nv)
-        {
-          error = "triangle " + std::to_string(t) + " uses point id " + std::to_string(ids[k]) +
-            " out of range [0, " + std::to_string(nv) + ")";
-          return false;
-        }
-      }
-      if (ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
-      {
-        error = "triangle " + std::to_string(t) + " (cell " + std::to_string(this->CellOffset + t) +
-          ") repeats a point id (" + std::to_string(ids[0]) + ", " + std::to_string(ids[1]) + ", " +
-          std::to_string(ids[2]) + "); remove collapsed triangles with DECPrepareMesh first";
-        return false;
-      }
-      this->Triangles[t] = { ids[0], ids[1], ids[2] };
+      this->Triangles.clear();
+      return false;
     }
   }
+  this->BuildEdges();
+  return true;
+}
 
-  // Edges: sort the 3F half-edges by their undirected key; runs are edges.
+void vtkDECComplexPrivate::BuildEdges()
+{
+  const vtkIdType nv = this->NumberOfVertices;
+  const vtkIdType nf = this->NumberOfTriangles();
+  // Edges are the runs of half-edges with the same (smaller end, larger end). A counting sort
+  // on the smaller end, stable in corner order, then a sort of each bucket on the larger end
+  // gives them in lexicographic order in O(F) (buckets hold a vertex's valence, ~6).
+  std::vector<vtkIdType> bucket(nv + 1, 0);
+  for (const auto& tri : this->Triangles)
+  {
+    ++bucket[std::min(tri[1], tri[2]) + 1];
+    ++bucket[std::min(tri[2], tri[0]) + 1];
+    ++bucket[std::min(tri[0], tri[1]) + 1];
+  }
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
   std::vector<HalfEdge> halfEdges(3 * nf);
-  const std::uint64_t unv = static_cast<std::uint64_t>(nv);
-  vtkSMPTools::For(0, nf, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType t = begin; t < end; ++t)
+  {
+    std::vector<vtkIdType> cursor(bucket.begin(), bucket.end() - 1);
+    for (vtkIdType t = 0; t < nf; ++t)
     {
       const auto& tri = this->Triangles[t];
       for (int k = 0; k < 3; ++k)
       {
-        const std::uint64_t a = static_cast<std::uint64_t>(tri[(k + 1) % 3]);
-        const std::uint64_t b = static_cast<std::uint64_t>(tri[(k + 2) % 3]);
-        halfEdges[3 * t + k] = { std::min(a, b) * unv + std::max(a, b), 3 * t + k };
+        const vtkIdType a = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
+        halfEdges[cursor[std::min(a, b)]++] = { std::max(a, b), 3 * t + k };
+      }
+    }
+  }
+  vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      // Stable: half-edges of one edge stay in corner (hence triangle) order. Insertion sort
+      // for the usual few entries, a merge sort for a high-valence vertex (no O(n^2)).
+      HalfEdge* first = halfEdges.data() + bucket[v];
+      HalfEdge* last = halfEdges.data() + bucket[v + 1];
+      if (last - first < 2)
+      {
+        continue; // also keeps pointer arithmetic off an empty (null) table
+      }
+      if (last - first > 32)
+      {
+        std::stable_sort(first, last,
+          [](const HalfEdge& x, const HalfEdge& y) { return x.Other < y.Other; });
+        continue;
+      }
+      for (HalfEdge* i = first + 1; i < last; ++i)
+      {
+        const HalfEdge moving = *i;
+        HalfEdge* j = i;
+        for (; j > first && (j - 1)->Other > moving.Other; --j)
+        {
+          *j = *(j - 1);
+        }
+        *j = moving;
       }
     }
   });
-  vtkSMPTools::Sort(halfEdges.begin(), halfEdges.end());
 
   this->TriangleEdges.resize(nf);
   this->TriangleEdgeSigns.resize(nf);
   this->EdgeTriangles.resize(3 * nf);
   this->EdgeTriangleOffsets.clear();
   this->EdgeTriangleOffsets.reserve(3 * nf / 2 + 2);
-  for (std::size_t h = 0; h < halfEdges.size(); ++h)
+  this->Edges.reserve(3 * nf / 2 + 1);
+  for (vtkIdType v = 0; v < nv; ++v)
   {
-    if (h == 0 || halfEdges[h].Key != halfEdges[h - 1].Key)
+    for (vtkIdType h = bucket[v]; h < bucket[v + 1]; ++h)
     {
-      this->EdgeTriangleOffsets.push_back(static_cast<vtkIdType>(h));
-      const vtkIdType i = static_cast<vtkIdType>(halfEdges[h].Key / unv);
-      const vtkIdType j = static_cast<vtkIdType>(halfEdges[h].Key % unv);
-      this->Edges.push_back({ i, j });
+      if (h == bucket[v] || halfEdges[h].Other != halfEdges[h - 1].Other)
+      {
+        this->EdgeTriangleOffsets.push_back(h);
+        this->Edges.push_back({ v, halfEdges[h].Other });
+      }
+      const vtkIdType e = static_cast<vtkIdType>(this->Edges.size()) - 1;
+      const vtkIdType corner = halfEdges[h].Corner;
+      const vtkIdType t = corner / 3;
+      const int k = static_cast<int>(corner % 3);
+      this->TriangleEdges[t][k] = e;
+      const auto& tri = this->Triangles[t];
+      this->TriangleEdgeSigns[t][k] = tri[(k + 1) % 3] < tri[(k + 2) % 3] ? 1 : -1;
+      this->EdgeTriangles[h] = t;
     }
-    const vtkIdType e = static_cast<vtkIdType>(this->Edges.size()) - 1;
-    const vtkIdType corner = halfEdges[h].Corner;
-    const vtkIdType t = corner / 3;
-    const int k = static_cast<int>(corner % 3);
-    this->TriangleEdges[t][k] = e;
-    const auto& tri = this->Triangles[t];
-    this->TriangleEdgeSigns[t][k] = tri[(k + 1) % 3] < tri[(k + 2) % 3] ? 1 : -1;
-    this->EdgeTriangles[h] = t;
   }
-  this->EdgeTriangleOffsets.push_back(static_cast<vtkIdType>(halfEdges.size()));
+  this->EdgeTriangleOffsets.push_back(3 * nf);
 
   this->VertexIsReferenced.assign(nv, 0);
   this->VertexIsBoundary.assign(nv, 0);
@@ -216,7 +316,6 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
       }
     }
   }
-  return true;
 }
 
 void vtkDECComplexPrivate::Reset()
@@ -456,23 +555,37 @@ const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
       k = end;
     }
   }
-  // Duplicates: the same vertex set, whatever the order (sort, then compare runs).
-  std::vector<std::pair<std::array<vtkIdType, 3>, vtkIdType>> keys(nf);
-  for (vtkIdType t = 0; t < nf; ++t)
+  // Duplicates: the same vertex set, whatever the order. Such triangles have the same three
+  // edges, so they meet on the smallest one with the same opposite corner: group the triangles
+  // of each edge that is their smallest by that corner (O(F), no global sort).
+  std::vector<std::pair<vtkIdType, vtkIdType>> group; // (opposite corner, triangle)
+  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
   {
-    auto key = this->Triangles[t];
-    std::sort(key.begin(), key.end());
-    keys[t] = { key, t };
-  }
-  vtkSMPTools::Sort(keys.begin(), keys.end());
-  for (std::size_t k = 1; k < keys.size(); ++k)
-  {
-    if (keys[k].first == keys[k - 1].first)
+    group.clear();
+    for (vtkIdType h = this->EdgeTriangleOffsets[e]; h < this->EdgeTriangleOffsets[e + 1]; ++h)
     {
-      ++defects->DuplicateTriangles;
-      if (defects->FirstDuplicateTriangle < 0 || keys[k].second < defects->FirstDuplicateTriangle)
+      const vtkIdType t = this->EdgeTriangles[h];
+      const auto& te = this->TriangleEdges[t];
+      if (std::min({ te[0], te[1], te[2] }) == e)
       {
-        defects->FirstDuplicateTriangle = keys[k].second;
+        group.emplace_back(this->Triangles[t][this->EdgeSlot(t, e)], t);
+      }
+    }
+    if (group.size() < 2)
+    {
+      continue;
+    }
+    std::sort(group.begin(), group.end());
+    for (std::size_t k = 1; k < group.size(); ++k)
+    {
+      if (group[k].first == group[k - 1].first)
+      {
+        // All but the lowest-numbered triangle of a set are duplicates.
+        ++defects->DuplicateTriangles;
+        if (defects->FirstDuplicateTriangle < 0 || group[k].second < defects->FirstDuplicateTriangle)
+        {
+          defects->FirstDuplicateTriangle = group[k].second;
+        }
       }
     }
   }
@@ -487,7 +600,7 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeLengths()
   if (lengths.size() != this->Edges.size())
   {
     lengths.resize(this->Edges.size());
-    vtkSMPTools::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
+    vtkDECParallel::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType e = begin; e < end; ++e)
       {
         lengths[e] = this->Distance(this->Point(this->Edges[e][0]), this->Point(this->Edges[e][1]));
@@ -504,7 +617,7 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleAreas()
   if (areas.size() != this->Triangles.size())
   {
     areas.resize(this->Triangles.size());
-    vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+    vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType t = begin; t < end; ++t)
       {
         const auto& tri = this->Triangles[t];
@@ -541,7 +654,7 @@ template <typename Function>
 void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& values, Function f)
 {
   values.resize(3 * core.Triangles.size());
-  vtkSMPTools::For(0, core.NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+  vtkDECParallel::For(0, core.NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
       const auto& tri = core.Triangles[t];
@@ -710,7 +823,7 @@ const std::vector<unsigned char>& vtkDECComplexPrivate::TriangleIsDegenerate()
     const auto& areas = this->TriangleAreas();
     const auto& lengths = this->EdgeLengths();
     flags.resize(this->Triangles.size());
-    vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+    vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType t = begin; t < end; ++t)
       {
         const auto& te = this->TriangleEdges[t];
@@ -734,7 +847,7 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType
   }
   const auto& lengths = this->EdgeLengths();
   centers.resize(3 * this->Triangles.size());
-  vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+  vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
       const auto& tri = this->Triangles[t];
@@ -798,7 +911,7 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeDualLengths(int dualType)
     dualType == vtkDECComplex::Circumcentric ? nullptr : &this->TriangleDualPoints(dualType);
   dual.resize(this->Edges.size());
   // Gather per edge over its incident triangles (CSR), so the loop is parallel.
-  vtkSMPTools::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
+  vtkDECParallel::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType e = begin; e < end; ++e)
     {
       double sum = 0.0;
@@ -844,7 +957,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
     dualType == vtkDECComplex::Incentric ? &this->TriangleDualPoints(dualType) : nullptr;
   // Per-corner areas in parallel, then a serial scatter (no atomics needed).
   std::vector<double> corner(3 * this->Triangles.size());
-  vtkSMPTools::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+  vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
       const auto& tri = this->Triangles[t];
@@ -960,15 +1073,30 @@ const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D0()
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
   if (!this->D0Cache)
   {
-    std::vector<Triplet> triplets;
-    triplets.reserve(2 * this->Edges.size());
-    for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+    // Column v holds the edges at v, ascending (edge ids are in (i, j) order): -1 where v is
+    // the edge's tail i, +1 where it is its head j. Written in place, in O(E).
+    const vtkIdType ne = this->NumberOfEdges();
+    this->D0Cache.reset(new SparseMatrix(ne, this->NumberOfVertices));
+    SparseMatrix& d0 = *this->D0Cache;
+    d0.resizeNonZeros(2 * ne);
+    int* outer = d0.outerIndexPtr();
+    std::fill(outer, outer + this->NumberOfVertices + 1, 0);
+    for (const auto& edge : this->Edges)
     {
-      triplets.emplace_back(static_cast<int>(e), static_cast<int>(this->Edges[e][0]), -1.0);
-      triplets.emplace_back(static_cast<int>(e), static_cast<int>(this->Edges[e][1]), 1.0);
+      ++outer[edge[0] + 1];
+      ++outer[edge[1] + 1];
     }
-    this->D0Cache.reset(new SparseMatrix(this->NumberOfEdges(), this->NumberOfVertices));
-    this->D0Cache->setFromTriplets(triplets.begin(), triplets.end());
+    std::partial_sum(outer, outer + this->NumberOfVertices + 1, outer);
+    std::vector<int> cursor(outer, outer + this->NumberOfVertices);
+    for (vtkIdType e = 0; e < ne; ++e)
+    {
+      for (int end = 0; end < 2; ++end)
+      {
+        const int slot = cursor[this->Edges[e][end]]++;
+        d0.innerIndexPtr()[slot] = static_cast<int>(e);
+        d0.valuePtr()[slot] = end == 0 ? -1.0 : 1.0;
+      }
+    }
   }
   return *this->D0Cache;
 }
@@ -978,37 +1106,73 @@ const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D1()
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
   if (!this->D1Cache)
   {
-    std::vector<Triplet> triplets;
-    triplets.reserve(3 * this->Triangles.size());
-    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
-    {
-      for (int k = 0; k < 3; ++k)
+    // Column e holds the triangles at e: the edge-triangle table itself (ascending).
+    const vtkIdType ne = this->NumberOfEdges();
+    this->D1Cache.reset(new SparseMatrix(this->NumberOfTriangles(), ne));
+    SparseMatrix& d1 = *this->D1Cache;
+    d1.resizeNonZeros(static_cast<Eigen::Index>(this->EdgeTriangles.size()));
+    vtkDECParallel::For(0, ne, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType e = begin; e < end; ++e)
       {
-        triplets.emplace_back(static_cast<int>(t), static_cast<int>(this->TriangleEdges[t][k]),
-          static_cast<double>(this->TriangleEdgeSigns[t][k]));
+        d1.outerIndexPtr()[e] = static_cast<int>(this->EdgeTriangleOffsets[e]);
+        for (vtkIdType h = this->EdgeTriangleOffsets[e]; h < this->EdgeTriangleOffsets[e + 1]; ++h)
+        {
+          const vtkIdType t = this->EdgeTriangles[h];
+          d1.innerIndexPtr()[h] = static_cast<int>(t);
+          d1.valuePtr()[h] = static_cast<double>(this->EdgeSign(t, e));
+        }
       }
-    }
-    this->D1Cache.reset(new SparseMatrix(this->NumberOfTriangles(), this->NumberOfEdges()));
-    this->D1Cache->setFromTriplets(triplets.begin(), triplets.end());
+    });
+    d1.outerIndexPtr()[ne] = static_cast<int>(this->EdgeTriangles.size());
   }
   return *this->D1Cache;
 }
 
 vtkDECComplexPrivate::SparseMatrix vtkDECComplexPrivate::Stiffness(const Vector& w) const
 {
-  std::vector<Triplet> triplets;
-  triplets.reserve(4 * this->Edges.size());
+  // Column c: its neighbours below c, the diagonal, its neighbours above c, each run ascending
+  // (edges come in (i, j) order). Written in place in O(E); the diagonal sums w over the edges
+  // at c in edge order.
+  const vtkIdType nv = this->NumberOfVertices;
+  std::vector<int> below(nv, 0), degree(nv, 0);
+  for (const auto& edge : this->Edges)
+  {
+    ++below[edge[1]];
+    ++degree[edge[0]];
+    ++degree[edge[1]];
+  }
+  SparseMatrix k(nv, nv);
+  int* outer = k.outerIndexPtr();
+  outer[0] = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    outer[v + 1] = outer[v] + degree[v] + (degree[v] > 0 ? 1 : 0); // no entry at isolated points
+  }
+  k.resizeNonZeros(outer[nv]);
+  int* inner = k.innerIndexPtr();
+  double* value = k.valuePtr();
+  std::vector<int> lowCursor(outer, outer + nv), highCursor(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (degree[v] > 0)
+    {
+      const int diagonal = outer[v] + below[v];
+      inner[diagonal] = static_cast<int>(v);
+      value[diagonal] = 0.0;
+      highCursor[v] = diagonal + 1;
+    }
+  }
   for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
   {
-    const int i = static_cast<int>(this->Edges[e][0]);
-    const int j = static_cast<int>(this->Edges[e][1]);
-    triplets.emplace_back(i, i, w[e]);
-    triplets.emplace_back(j, j, w[e]);
-    triplets.emplace_back(i, j, -w[e]);
-    triplets.emplace_back(j, i, -w[e]);
+    const vtkIdType i = this->Edges[e][0], j = this->Edges[e][1];
+    const int lower = lowCursor[j]++;  // row i < j of column j
+    const int upper = highCursor[i]++; // row j > i of column i
+    inner[lower] = static_cast<int>(i);
+    inner[upper] = static_cast<int>(j);
+    value[lower] = value[upper] = -w[e];
+    value[outer[i] + below[i]] += w[e];
+    value[outer[j] + below[j]] += w[e];
   }
-  SparseMatrix k(this->NumberOfVertices, this->NumberOfVertices);
-  k.setFromTriplets(triplets.begin(), triplets.end());
   return k;
 }
 
@@ -1377,83 +1541,170 @@ vtkIdType vtkDECComplex::GetOperatorColumns(int op)
   }
 }
 
+namespace
+{
+/// A diagonal matrix with d on its diagonal (every entry stored, zeros too).
+vtkDECComplexPrivate::SparseMatrix DiagonalMatrix(const double* d, Eigen::Index n)
+{
+  vtkDECComplexPrivate::SparseMatrix m(n, n);
+  m.resizeNonZeros(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    m.outerIndexPtr()[i] = static_cast<int>(i);
+    m.innerIndexPtr()[i] = static_cast<int>(i);
+    m.valuePtr()[i] = d[i];
+  }
+  m.outerIndexPtr()[n] = static_cast<int>(n);
+  return m;
+}
+
+/// Error through `self` (naming `caller`) unless operator `op` of `dualType` can be given.
+bool CheckOperatorRequest(
+  vtkDECComplex* self, int op, int dualType, bool haveArrays, const char* caller)
+{
+  if (!haveArrays || op < vtkDECComplex::D0 || op > vtkDECComplex::MixedMass)
+  {
+    vtkErrorWithObjectMacro(self, << caller << ": unknown operator " << op << " or null output arrays");
+    return false;
+  }
+  if (dualType < vtkDECComplex::Barycentric || dualType > vtkDECComplex::Incentric)
+  {
+    vtkErrorWithObjectMacro(self, << caller << ": unknown dual type " << dualType);
+    return false;
+  }
+  if (op != vtkDECComplex::D0 && op != vtkDECComplex::D1 && !self->IsMetricValid())
+  {
+    vtkErrorWithObjectMacro(self, << caller << ": triangle " << self->GetFirstDegenerateTriangle()
+                                  << " has zero area; the mesh has no metric");
+    return false;
+  }
+  return true;
+}
+
+/// Operator `op` (a vtkDECComplex::Operators code) as stored: column-major.
+vtkDECComplexPrivate::SparseMatrix OperatorMatrix(vtkDECComplexPrivate& p, int op, int dualType)
+{
+  switch (op)
+  {
+    case vtkDECComplex::D0:
+      return p.D0();
+    case vtkDECComplex::D1:
+      return p.D1();
+    case vtkDECComplex::Star0:
+    case vtkDECComplex::Mass:
+    {
+      const auto& areas = p.VertexDualAreas(dualType);
+      return DiagonalMatrix(areas.data(), static_cast<Eigen::Index>(areas.size()));
+    }
+    case vtkDECComplex::Star1:
+    {
+      const vtkDECComplexPrivate::Vector star = p.Star1(dualType);
+      return DiagonalMatrix(star.data(), star.size());
+    }
+    case vtkDECComplex::Star2:
+    {
+      const vtkDECComplexPrivate::Vector star = p.Star2();
+      return DiagonalMatrix(star.data(), star.size());
+    }
+    case vtkDECComplex::Laplacian:
+      return -p.Stiffness(p.Star1(dualType));
+    case vtkDECComplex::MixedMass:
+    default:
+    {
+      const auto& mixed = p.VertexMixedAreas();
+      return DiagonalMatrix(mixed.data(), static_cast<Eigen::Index>(mixed.size()));
+    }
+  }
+}
+}
+
 bool vtkDECComplex::GetOperator(
   int op, int dualType, vtkIdTypeArray* rows, vtkIdTypeArray* cols, vtkDoubleArray* values)
 {
-  if (!rows || !cols || !values || op < D0 || op > MixedMass)
+  if (!CheckOperatorRequest(this, op, dualType, rows && cols && values, "GetOperator"))
   {
-    vtkErrorMacro("GetOperator: unknown operator " << op << " or null output arrays");
     return false;
   }
-  if (dualType < Barycentric || dualType > Incentric)
-  {
-    vtkErrorMacro("GetOperator: unknown dual type " << dualType);
-    return false;
-  }
-  auto& p = *this->Private;
-  if (op != D0 && op != D1 && !this->IsMetricValid())
-  {
-    vtkErrorMacro("GetOperator: triangle " << this->GetFirstDegenerateTriangle()
-                                           << " has zero area; the mesh has no metric");
-    return false;
-  }
-  vtkDECComplexPrivate::SparseMatrix matrix;
-  auto diagonal = [](const vtkDECComplexPrivate::Vector& d) {
-    vtkDECComplexPrivate::SparseMatrix m(d.size(), d.size());
-    std::vector<vtkDECComplexPrivate::Triplet> triplets;
-    triplets.reserve(d.size());
-    for (Eigen::Index i = 0; i < d.size(); ++i)
-    {
-      triplets.emplace_back(static_cast<int>(i), static_cast<int>(i), d[i]);
-    }
-    m.setFromTriplets(triplets.begin(), triplets.end());
-    return m;
-  };
-  switch (op)
-  {
-    case D0:
-      matrix = p.D0();
-      break;
-    case D1:
-      matrix = p.D1();
-      break;
-    case Star0:
-    case Mass:
-      matrix = diagonal(p.Star0(dualType));
-      break;
-    case Star1:
-      matrix = diagonal(p.Star1(dualType));
-      break;
-    case Star2:
-      matrix = diagonal(p.Star2());
-      break;
-    case Laplacian:
-      matrix = -p.Stiffness(p.Star1(dualType));
-      break;
-    case MixedMass:
-    {
-      const auto& mixed = p.VertexMixedAreas();
-      matrix = diagonal(
-        Eigen::Map<const vtkDECComplexPrivate::Vector>(mixed.data(), mixed.size()));
-      break;
-    }
-    default:
-      return false;
-  }
+  const vtkDECComplexPrivate::SparseMatrix matrix = OperatorMatrix(*this->Private, op, dualType);
   const vtkIdType nnz = matrix.nonZeros();
   rows->SetNumberOfValues(nnz);
   cols->SetNumberOfValues(nnz);
   values->SetNumberOfValues(nnz);
-  vtkIdType n = 0;
-  for (int c = 0; c < matrix.outerSize(); ++c)
-  {
-    for (vtkDECComplexPrivate::SparseMatrix::InnerIterator it(matrix, c); it; ++it, ++n)
+  vtkIdType* r = rows->GetPointer(0);
+  vtkIdType* c = cols->GetPointer(0);
+  double* v = values->GetPointer(0);
+  const int* outer = matrix.outerIndexPtr();
+  const int* inner = matrix.innerIndexPtr();
+  const double* value = matrix.valuePtr();
+  vtkDECParallel::For(0, matrix.outerSize(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType column = begin; column < end; ++column)
     {
-      rows->SetValue(n, it.row());
-      cols->SetValue(n, it.col());
-      values->SetValue(n, it.value());
+      for (int n = outer[column]; n < outer[column + 1]; ++n)
+      {
+        r[n] = inner[n];
+        c[n] = column;
+        v[n] = value[n];
+      }
     }
+  });
+  return true;
+}
+
+bool vtkDECComplex::GetOperatorCSR(int op, int dualType, vtkIdTypeArray* rowOffsets,
+  vtkIdTypeArray* columns, vtkDoubleArray* values)
+{
+  if (!CheckOperatorRequest(this, op, dualType, rowOffsets && columns && values, "GetOperatorCSR"))
+  {
+    return false;
   }
+  auto& p = *this->Private;
+  if (op == D0 || op == D1)
+  {
+    // Row e of d0 is (i: -1, j: +1) with i < j; row t of d1 its three edges, ascending, with
+    // their signs: written straight from the tables.
+    const vtkIdType n = op == D0 ? p.NumberOfEdges() : p.NumberOfTriangles();
+    const int width = op == D0 ? 2 : 3;
+    rowOffsets->SetNumberOfValues(n + 1);
+    columns->SetNumberOfValues(width * n);
+    values->SetNumberOfValues(width * n);
+    vtkIdType* offset = rowOffsets->GetPointer(0);
+    vtkIdType* column = columns->GetPointer(0);
+    double* value = values->GetPointer(0);
+    vtkDECParallel::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        offset[r] = width * r;
+        if (op == D0)
+        {
+          column[2 * r] = p.Edges[r][0];
+          column[2 * r + 1] = p.Edges[r][1];
+          value[2 * r] = -1.0;
+          value[2 * r + 1] = 1.0;
+          continue;
+        }
+        const auto& te = p.TriangleEdges[r];
+        int order[3] = { 0, 1, 2 };
+        std::sort(order, order + 3, [&te](int a, int b) { return te[a] < te[b]; });
+        for (int k = 0; k < 3; ++k)
+        {
+          column[3 * r + k] = te[order[k]];
+          value[3 * r + k] = static_cast<double>(p.TriangleEdgeSigns[r][order[k]]);
+        }
+      }
+    });
+    offset[n] = width * n;
+    return true;
+  }
+  // Every other operator is symmetric: its stored column-major form is its CSR form.
+  const vtkDECComplexPrivate::SparseMatrix matrix = OperatorMatrix(p, op, dualType);
+  const vtkIdType nnz = matrix.nonZeros();
+  const vtkIdType n = matrix.outerSize();
+  rowOffsets->SetNumberOfValues(n + 1);
+  columns->SetNumberOfValues(nnz);
+  values->SetNumberOfValues(nnz);
+  std::copy(matrix.outerIndexPtr(), matrix.outerIndexPtr() + n + 1, rowOffsets->GetPointer(0));
+  std::copy(matrix.innerIndexPtr(), matrix.innerIndexPtr() + nnz, columns->GetPointer(0));
+  std::copy(matrix.valuePtr(), matrix.valuePtr() + nnz, values->GetPointer(0));
   return true;
 }
 

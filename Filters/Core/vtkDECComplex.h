@@ -155,6 +155,16 @@ public:
   bool GetOperator(int op, int dualType, vtkIdTypeArray* rows, vtkIdTypeArray* cols,
     vtkDoubleArray* values);
 
+  /**
+   * The same operator in compressed sparse row form, the layout of
+   * scipy.sparse.csr_matrix((values, columns, rowOffsets)): row r holds the
+   * entries rowOffsets[r] to rowOffsets[r + 1] - 1 of columns and values, with
+   * ascending columns and no duplicates. Same checks and return as GetOperator;
+   * written straight from the stored matrix (no triplets, no sort).
+   */
+  bool GetOperatorCSR(int op, int dualType, vtkIdTypeArray* rowOffsets, vtkIdTypeArray* columns,
+    vtkDoubleArray* values);
+
   /// Number of rows/columns of an operator.
   vtkIdType GetOperatorRows(int op);
   vtkIdType GetOperatorColumns(int op);

@@ -38,6 +38,8 @@ public:
   bool Build(vtkPolyData* mesh, std::string& error);
   /// Forget everything (an empty complex).
   void Reset();
+  /// Edges, incidences and the vertex flags from Triangles (called by Build).
+  void BuildEdges();
 
   // ---- topology (filled by Build) -------------------------------------
   vtkIdType NumberOfVertices = 0;

@@ -92,6 +92,13 @@ def _shared_complex(polydata):
     return complex_
 
 
+def _view(array):
+    """A numpy view of a VTK array's values (empty arrays give an empty numpy array)."""
+    if array.GetNumberOfTuples() == 0:
+        return np.zeros(0, dtype=numpy_support.get_numpy_array_type(array.GetDataType()))
+    return numpy_support.vtk_to_numpy(array)
+
+
 def operators(polydata, dual_type="circumcentric"):
     """All DEC operators of a triangle mesh as ``scipy.sparse.csr_matrix``.
 
@@ -130,18 +137,13 @@ def operators(polydata, dual_type="circumcentric"):
                                      complex_.GetNumberOfDegenerateTriangles()))
     matrices = {}
     for name, code in _OPERATOR_CODES:
-        rows, cols, vals = vtkIdTypeArray(), vtkIdTypeArray(), vtkDoubleArray()
-        if not complex_.GetOperator(code, dual, rows, cols, vals):
-            raise ValueError("vtkDECComplex.GetOperator failed for %s" % name)
+        offsets, cols, vals = vtkIdTypeArray(), vtkIdTypeArray(), vtkDoubleArray()
+        if not complex_.GetOperatorCSR(code, dual, offsets, cols, vals):
+            raise ValueError("vtkDECComplex.GetOperatorCSR failed for %s" % name)
         shape = (complex_.GetOperatorRows(code), complex_.GetOperatorColumns(code))
-        if vals.GetNumberOfTuples() == 0:
-            matrices[name] = scipy.sparse.csr_matrix(shape, dtype=np.float64)
-            continue
+        # The VTK arrays' memory, shared (no copy): numpy keeps each array alive.
         matrices[name] = scipy.sparse.csr_matrix(
-            (numpy_support.vtk_to_numpy(vals).copy(),
-             (numpy_support.vtk_to_numpy(rows).copy(),
-              numpy_support.vtk_to_numpy(cols).copy())),
-            shape=shape)
+            (_view(vals), _view(cols), _view(offsets)), shape=shape, copy=False)
     return Operators(**matrices)
 
 

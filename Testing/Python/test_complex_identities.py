@@ -180,3 +180,84 @@ def test_right_triangle_hypotenuse_has_zero_circumcentric_star():
     assert abs(star1[2]) < 1e-15
     # Legs: (|e|/2) cot(45 deg) / |e| = 1/2.
     np.testing.assert_allclose(star1[:2], [0.5, 0.5], rtol=1e-14)
+
+
+def coo_operator(complex_, code, dual):
+    """An operator through GetOperator's triplets, assembled by scipy (sums duplicates)."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    rows, cols, vals = vtkIdTypeArray(), vtkIdTypeArray(), vtkDoubleArray()
+    assert complex_.GetOperator(code, dual, rows, cols, vals)
+    shape = (complex_.GetOperatorRows(code), complex_.GetOperatorColumns(code))
+    if vals.GetNumberOfTuples() == 0:
+        return sp.csr_matrix(shape)
+    return sp.csr_matrix(
+        (vtk_to_numpy(vals), (vtk_to_numpy(rows), vtk_to_numpy(cols))), shape=shape)
+
+
+def test_csr_form_of_every_operator_is_canonical_and_equals_its_triplets(mesh):
+    """GetOperatorCSR (what vtkdec.operators hands to scipy without a copy) gives sorted,
+    duplicate-free rows and the same matrix as GetOperator's triplets."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    _, pd, _, _ = mesh
+    complex_ = vtkdec.vtkDECComplex()
+    assert complex_.Build(pd)
+    C = vtkdec.vtkDECComplex
+    for code in (C.D0, C.D1, C.Star0, C.Star1, C.Star2, C.Laplacian, C.Mass, C.MixedMass):
+        for dual in (C.Barycentric, C.Circumcentric, C.Incentric):
+            offsets, cols, vals = vtkIdTypeArray(), vtkIdTypeArray(), vtkDoubleArray()
+            assert complex_.GetOperatorCSR(code, dual, offsets, cols, vals)
+            shape = (complex_.GetOperatorRows(code), complex_.GetOperatorColumns(code))
+            indptr, indices = vtk_to_numpy(offsets), vtk_to_numpy(cols)
+            assert len(indptr) == shape[0] + 1 and indptr[0] == 0
+            assert indptr[-1] == len(indices) == vals.GetNumberOfTuples()
+            for r in range(shape[0]):
+                row = indices[indptr[r]:indptr[r + 1]]
+                assert np.all(np.diff(row) > 0), (code, r)  # ascending, no duplicate
+            csr = sp.csr_matrix((vtk_to_numpy(vals), indices, indptr), shape=shape)
+            difference = csr - coo_operator(complex_, code, dual)
+            assert difference.nnz == 0 or abs(difference).max() == 0.0, (code, dual)
+
+
+def test_csr_form_refuses_what_get_operator_refuses():
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray
+    complex_ = vtkdec.vtkDECComplex()
+    assert complex_.Build(meshes.icosphere(1))
+    arrays = (vtkIdTypeArray(), vtkIdTypeArray(), vtkDoubleArray())
+    shown = complex_.GetGlobalWarningDisplay()  # a process-wide switch: put it back
+    complex_.GlobalWarningDisplayOff()
+    try:
+        assert not complex_.GetOperatorCSR(99, vtkdec.vtkDECComplex.Circumcentric, *arrays)
+        assert not complex_.GetOperatorCSR(vtkdec.vtkDECComplex.Laplacian, 7, *arrays)
+    finally:
+        complex_.SetGlobalWarningDisplay(shown)
+
+
+def fan(count):
+    """A disk of `count` triangles around vertex 0, numbered in shuffled order."""
+    angles = np.linspace(0.0, 2.0 * np.pi, count, endpoint=False)
+    rim = np.random.default_rng(3).permutation(count) + 1  # the id of the k-th rim point
+    points = np.zeros((count + 1, 3))
+    points[rim] = np.c_[np.cos(angles), np.sin(angles), 0 * angles]
+    triangles = np.array([[0, rim[k], rim[(k + 1) % count]] for k in range(count)])
+    return meshes.from_arrays(points, triangles), triangles
+
+
+@pytest.mark.parametrize("count", [5, 33, 400])
+def test_edges_of_a_high_valence_vertex_are_sorted_and_incident_triangles_ascend(count):
+    """The edge sort takes another path for a vertex of valence over 32: the same table."""
+    from vtkmodules.vtkCommonCore import vtkIdTypeArray
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    pd, triangles = fan(count)
+    complex_ = vtkdec.vtkDECComplex()
+    assert complex_.Build(pd)
+    edges = vtkIdTypeArray()
+    complex_.GetEdges(edges)
+    np.testing.assert_array_equal(vtk_to_numpy(edges).reshape(-1, 2), reference_edges(triangles))
+    ops = vtkdec.operators(pd)
+    assert (ops.d1 @ ops.d0).count_nonzero() == 0
+    # Every spoke (0, j) lies on exactly two triangles; the rim edges on one.
+    degree = np.asarray(abs(ops.d1).sum(axis=0)).ravel()
+    table = vtk_to_numpy(edges).reshape(-1, 2)
+    np.testing.assert_array_equal(degree, np.where(table[:, 0] == 0, 2, 1))
