@@ -222,6 +222,27 @@
           on). Read-only.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="LinearSolver"
+                         command="SetLinearSolver"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Direct" />
+          <Entry value="2" text="Iterative" />
+        </EnumerationDomain>
+        <Documentation>
+          How the implicit steps solve their system. Automatic (default):
+          conjugate gradients preconditioned by the diagonal when the step is
+          short enough for them to be cheaper than a factorization over all the
+          steps, the sparse Cholesky factorization otherwise. Direct: always
+          factor (fastest when the same matrix is solved again and again: the
+          factor is kept). Iterative: conjugate gradients whenever the system
+          is diagonally dominant. The field data string DECSolver names the
+          solver that ran.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="KeepFactorizations"
                          command="SetKeepFactorizations"
                          number_of_elements="1"

@@ -31,6 +31,8 @@ vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, NumberOfSteps, int, 1, VTK_INT_MA
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, DiffusionCoefficient, double, 0.0, VTK_DOUBLE_MAX);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, Scheme, int, BACKWARD_EULER, CRANK_NICOLSON);
 vtkDECSetClampedPropertyMacro(vtkDECHeatSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
+vtkDECSetClampedPropertyMacro(
+  vtkDECHeatSolve, LinearSolver, int, LINEAR_SOLVER_AUTOMATIC, LINEAR_SOLVER_ITERATIVE);
 
 namespace utils = vtkDECFilterUtilities;
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
@@ -119,6 +121,11 @@ bool SolverOptions(vtkDECHeatSolve* self, vtkDECComplex* complex,
     ? vtkDECHeatSolver::BoundaryType::Dirichlet
     : vtkDECHeatSolver::BoundaryType::Neumann;
   options.DiffusionCoefficient = self->GetDiffusionCoefficient();
+  options.Solver = self->GetLinearSolver() == vtkDECHeatSolve::LINEAR_SOLVER_DIRECT
+    ? vtkDECLinearSolver::Method::Direct
+    : self->GetLinearSolver() == vtkDECHeatSolve::LINEAR_SOLVER_ITERATIVE
+    ? vtkDECLinearSolver::Method::Iterative
+    : vtkDECLinearSolver::Method::Automatic;
   options.TimeStep = self->GetTime() * timeScale / self->GetNumberOfSteps();
   return vtkDECFilterUtilities::ToCoreOptions(laplace, options.Laplace, error);
 }
@@ -258,7 +265,9 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
   utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
   utils::SetFieldValue<vtkDoubleArray>(output, "HeatTime", steps * dt);
   utils::SetFieldValue<vtkStringArray>(output, "DECSolver",
-    report.Implicit ? vtkDECLinearSolver::BackendName() : "none (explicit)");
+    report.Implicit ? report.SolverName.c_str() : "none (explicit)");
+  utils::SetFieldValue<vtkIdTypeArray>(
+    output, "DECSolverIterations", static_cast<vtkIdType>(report.Iterations));
   utils::AddEdgesArray(output, complex);
   utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, solver.GetSystem().Flips);
   return 1;
@@ -282,6 +291,7 @@ void vtkDECHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DiffusionCoefficient: " << this->DiffusionCoefficient << "\n";
   os << indent << "Scheme: " << this->Scheme << "\n";
   os << indent << "BoundaryCondition: " << this->BoundaryCondition << "\n";
+  os << indent << "LinearSolver: " << this->LinearSolver << "\n";
   os << indent << "IntrinsicDelaunay: " << this->IntrinsicDelaunay << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
   os << indent << "ReportTimeSteps: " << this->ReportTimeSteps << "\n";

@@ -43,9 +43,11 @@
  * vertices are held, M + alpha dt K stays well conditioned at any time (its
  * limit is the harmonic extension of the held values).
  *
- * One sparse Cholesky factorization (CHOLMOD when built with it, Eigen's
- * SimplicialLDLT otherwise; field data string "DECSolver" says which) per
- * execution, reused for every step. The factor is kept between executions and
+ * The implicit steps solve with one sparse Cholesky factorization (CHOLMOD when built
+ * with it, Eigen's SimplicialLDLT otherwise) reused for every step, or, for short steps,
+ * with conjugate gradients and no factorization at all (see LinearSolver); field data
+ * string "DECSolver" says which ran, and "DECSolverIterations" the conjugate-gradient
+ * iterations summed over the steps (0 for a factorization). The factor is kept between executions and
  * reused as long as the system matrix is the same: same mesh (complex), Mass,
  * Formulation, Scheme, BoundaryCondition and alpha * dt. Changing u0, the output name,
  * or Time together with NumberOfSteps at a fixed step does not refactor. The
@@ -101,6 +103,12 @@ public:
   {
     NEUMANN = vtkDECOptions::Neumann,
     DIRICHLET = vtkDECOptions::Dirichlet
+  };
+  enum LinearSolverTypes
+  {
+    LINEAR_SOLVER_AUTOMATIC = vtkDECOptions::AutomaticSolver,
+    LINEAR_SOLVER_DIRECT = vtkDECOptions::DirectSolver,
+    LINEAR_SOLVER_ITERATIVE = vtkDECOptions::IterativeSolver
   };
 
   /// How Time is measured (see TimeScale).
@@ -160,6 +168,25 @@ public:
   ///@}
 
   ///@{
+  /**
+   * How the implicit steps solve M' u' = b. LINEAR_SOLVER_AUTOMATIC (default): conjugate
+   * gradients preconditioned by the diagonal when M' is diagonally dominant after Jacobi
+   * scaling (a short step: c dt small against the squared edge lengths) and the predicted
+   * iterations of all NumberOfSteps steps cost less than one factorization; the sparse
+   * Cholesky factorization otherwise. LINEAR_SOLVER_DIRECT: always factor (best for many
+   * executions with the same matrix: the factor is kept). LINEAR_SOLVER_ITERATIVE: conjugate
+   * gradients whenever M' allows them (diagonally dominant), the factorization otherwise.
+   * Conjugate gradients stop at a relative residual of 1e-13 and hand over to the
+   * factorization if they ever stall. Field data "DECSolver" names the one that ran.
+   */
+  virtual void SetLinearSolver(int value); // clamped to [LINEAR_SOLVER_AUTOMATIC, LINEAR_SOLVER_ITERATIVE] with a warning
+  vtkGetMacro(LinearSolver, int);
+  void SetLinearSolverToAutomatic() { this->SetLinearSolver(LINEAR_SOLVER_AUTOMATIC); }
+  void SetLinearSolverToDirect() { this->SetLinearSolver(LINEAR_SOLVER_DIRECT); }
+  void SetLinearSolverToIterative() { this->SetLinearSolver(LINEAR_SOLVER_ITERATIVE); }
+  ///@}
+
+  ///@{
   /// Cotan weights of the intrinsic Delaunay triangulation (edge flips). Default off.
   vtkSetMacro(IntrinsicDelaunay, bool);
   vtkGetMacro(IntrinsicDelaunay, bool);
@@ -194,7 +221,8 @@ public:
   /// Number of sparse factorizations done by this filter so far.
   vtkGetMacro(NumberOfFactorizations, int);
 
-  /// The sparse Cholesky backend: "CHOLMOD" or "Eigen SimplicialLDLT".
+  /// The sparse Cholesky backend: "CHOLMOD" or "Eigen SimplicialLDLT". An iterative run
+  /// writes "conjugate gradients (Jacobi)" to "DECSolver" instead.
   static const char* GetSolverName();
 
 protected:
@@ -211,6 +239,7 @@ protected:
   double DiffusionCoefficient = 1.0;
   int Scheme = BACKWARD_EULER;
   int BoundaryCondition = NEUMANN;
+  int LinearSolver = LINEAR_SOLVER_AUTOMATIC;
   bool IntrinsicDelaunay = false;
   std::string OutputArrayName = "Heat";
   bool ReportTimeSteps = false;

@@ -157,8 +157,10 @@ vtkDECLaplaceSystem::SparseMatrix vtkDECFactorizationCache::Assemble(
 }
 
 std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
-  const vtkDECSystemKey& key, bool& factored, std::string& error, const vtkDECProgress& progress)
+  const vtkDECSystemKey& key, bool& factored, std::string& error, const vtkDECProgress& progress,
+  vtkDECLinearSolver::Method method, long long solves)
 {
+  using Method = vtkDECLinearSolver::Method;
   factored = false;
   error.clear();
   std::lock_guard<std::mutex> lock(CacheMutex);
@@ -171,7 +173,14 @@ std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
     if (entries[i].Complex == key.Complex && entries[i].Key == key)
     {
       auto solver = entries[i].Solver.lock();
-      if (solver)
+      // A factor serves every request; an iterative solver serves the requests that allow
+      // it, and an automatic one only while iterating stays cheaper for its solves.
+      const bool serves = solver &&
+        (solver->GetMethod() == Method::Direct || method == Method::Iterative ||
+          (method == Method::Automatic &&
+            vtkDECLinearSolver::IterativeIsCheaper(
+              solver->GetSize(), solver->GetPredictedIterations(), solves)));
+      if (serves)
       {
         Entry hit = entries[i];
         entries.erase(entries.begin() + i);
@@ -196,12 +205,39 @@ std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
     return nullptr; // aborted
   }
   auto solver = std::make_shared<vtkDECLinearSolver>();
-  if (!solver->Factorize(matrix, error, vtkDECStageProgress(progress, 0.2, 1.0)))
+  int iterations = 0;
+  if (method == Method::Automatic)
   {
-    return nullptr;
+    method = vtkDECLinearSolver::ChooseMethod(matrix, solves, iterations);
   }
-  factored = true;
-  ++Factorizations;
+  else if (method == Method::Iterative && vtkDECLinearSolver::PredictIterations(matrix) == 0)
+  {
+    method = Method::Direct; // no bound on the iterations: factor
+  }
+  if (method == Method::Iterative)
+  {
+    if (!solver->PrepareIterative(matrix, error))
+    {
+      return nullptr;
+    }
+    if (progress)
+    {
+      progress(1.0);
+    }
+  }
+  else
+  {
+    if (!solver->Factorize(matrix, error, vtkDECStageProgress(progress, 0.2, 1.0)))
+    {
+      return nullptr;
+    }
+    factored = true;
+    ++Factorizations;
+  }
+  // An entry for the key that this one supersedes (an iterative solver, now factored).
+  entries.erase(std::remove_if(entries.begin(), entries.end(),
+                  [&key](const Entry& entry) { return entry.Complex == key.Complex && entry.Key == key; }),
+    entries.end());
   if (entries.size() >= MaximumEntries)
   {
     entries.erase(entries.begin());

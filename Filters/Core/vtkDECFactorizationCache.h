@@ -23,6 +23,7 @@
 #include "DECCoreModule.h" // For export macro
 
 #include "vtkDECLaplaceSystem.h"
+#include "vtkDECLinearSolver.h"
 #include "vtkType.h"
 
 #include <cstddef>
@@ -32,7 +33,6 @@
 #include <vector>
 
 class vtkDECComplex;
-class vtkDECLinearSolver;
 
 /// A stage's progress: a fraction in [0, 1]; returns false when the user aborted.
 using vtkDECProgress = std::function<bool(double)>;
@@ -90,15 +90,24 @@ public:
   static constexpr std::size_t MaximumEntries = 32;
 
   /**
-   * The factor of the system `key` names, shared with every holder of an equal key.
+   * The solver of the system `key` names, shared with every holder of an equal key.
    * `factored` is true when this call had to factor (the caller counts it). Returns nullptr
    * with `error` when the matrix cannot be built or factored. `progress` (optional)
    * hears the assembly (0.2), the ordering (0.52) and the end of the factorization (1);
    * when it returns false the work stops there and Acquire returns nullptr with an
    * empty `error` (aborted).
+   *
+   * `method`: Direct (a factor), Iterative (conjugate gradients, no factorization, when
+   * the matrix is diagonally dominant after Jacobi scaling; a factor otherwise), or
+   * Automatic: vtkDECLinearSolver::ChooseMethod() for `solves` solves. A factor held for
+   * the key is always returned (its solves are the cheapest); an iterative solver to
+   * Iterative requests, and to Automatic ones while iterating stays cheaper for their
+   * `solves`. A new solver for a key replaces the one held for it.
    */
   static std::shared_ptr<const vtkDECLinearSolver> Acquire(const vtkDECSystemKey& key,
-    bool& factored, std::string& error, const vtkDECProgress& progress = nullptr);
+    bool& factored, std::string& error, const vtkDECProgress& progress = nullptr,
+    vtkDECLinearSolver::Method method = vtkDECLinearSolver::Method::Direct,
+    long long solves = 1);
 
   /// The matrix `key` names, built from the key alone.
   static vtkDECLaplaceSystem::SparseMatrix Assemble(const vtkDECSystemKey& key, std::string& error);

@@ -168,6 +168,8 @@ bool vtkDECHeatSolver::Advance(Eigen::MatrixXd& u, const Eigen::MatrixXd& u0, in
   aborted = false;
   this->Report.Factorizations = 0;
   this->Report.Implicit = false;
+  this->Report.SolverName.clear();
+  this->Report.Iterations = 0;
   if (!(steps > firstStep && this->NumberOfFree > 0))
   {
     return true;
@@ -288,6 +290,7 @@ bool vtkDECHeatSolver::AdvanceLongTime(Eigen::MatrixXd& u, int firstStep, int st
     this->Report.Factorizations += factored ? 1 : 0;
   }
   this->Report.Implicit = true;
+  this->Report.SolverName = vtkDECLinearSolver::BackendName();
   auto pseudoInverse = [&](const Eigen::MatrixXd& b) {
     Eigen::MatrixXd y = numberOfUnpinned > 0
       ? vtkDECLaplaceSystem::SolveOnUnknowns(*this->PinnedFactor, b, pinnedIndex, numberOfUnpinned)
@@ -358,7 +361,8 @@ bool vtkDECHeatSolver::AdvanceImplicit(Eigen::MatrixXd& u, int firstStep, int st
   this->StepFactor = vtkDECFactorizationCache::Acquire(
     vtkDECSystemKey::Make(this->Complex, vtkDECSystemKey::Kind::ShiftedLaplace,
       this->Settings.Laplace, shift, this->FreeIndex),
-    factored, why, vtkDECStageProgress(progress, 0.1, 0.2));
+    factored, why, vtkDECStageProgress(progress, 0.1, 0.2), this->Settings.Solver,
+    static_cast<long long>(steps - firstStep) * u.cols());
   if (!this->StepFactor && why.empty())
   {
     aborted = true;
@@ -383,6 +387,7 @@ bool vtkDECHeatSolver::AdvanceImplicit(Eigen::MatrixXd& u, int firstStep, int st
   }
   this->Report.Factorizations += factored ? 1 : 0;
   this->Report.Implicit = true;
+  this->Report.SolverName = this->StepFactor->MethodName();
   this->Report.ImpreciseDirichlet = ratio > LongTimeRatio && conserved.Mass.size() > 0 &&
     (conserved.Mass.array() > 0.0).any();
 
@@ -398,6 +403,7 @@ bool vtkDECHeatSolver::AdvanceImplicit(Eigen::MatrixXd& u, int firstStep, int st
   const Eigen::MatrixXd heldFlux = stiffness * held;
   const bool crankNicolson = this->Settings.Scheme == SchemeType::CrankNicolson;
   Eigen::MatrixXd rhs(this->NumberOfFree, u.cols());
+  Eigen::MatrixXd guess(this->NumberOfFree, u.cols()); // u_n: close to u_(n+1) for small steps
   for (int step = firstStep; step < steps; ++step)
   {
     // rhs = M u_n - (K u_n for Crank-Nicolson) - (held boundary flux), free rows only.
@@ -412,13 +418,15 @@ bool vtkDECHeatSolver::AdvanceImplicit(Eigen::MatrixXd& u, int firstStep, int st
       {
         auto row = rhs.row(this->FreeIndex[v]);
         row = mass[v] * u.row(v) - shift * heldFlux.row(v);
+        guess.row(this->FreeIndex[v]) = u.row(v);
         if (crankNicolson)
         {
           row -= shift * flux.row(v);
         }
       }
     }
-    const Eigen::MatrixXd next = this->StepFactor->Solve(rhs);
+    const Eigen::MatrixXd next = this->StepFactor->Solve(rhs, guess);
+    this->Report.Iterations += this->StepFactor->GetLastIterations();
     for (std::size_t v = 0; v < nv; ++v)
     {
       if (this->Free[v])

@@ -25,6 +25,7 @@
 #include "DECCoreModule.h" // For export macro
 
 #include "vtkDECLaplaceSystem.h"
+#include "vtkDECLinearSolver.h"
 
 #include <functional>
 #include <memory>
@@ -32,7 +33,6 @@
 #include <vector>
 
 class vtkDECComplex;
-class vtkDECLinearSolver;
 
 class DECCORE_EXPORT vtkDECHeatSolver
 {
@@ -55,6 +55,9 @@ public:
     BoundaryType Boundary = BoundaryType::Neumann;
     double DiffusionCoefficient = 1.0; ///< alpha
     double TimeStep = 0.001;           ///< dt
+    /// How the implicit steps solve (Automatic: conjugate gradients when they are cheaper
+    /// than a factorization for this many steps, see vtkDECLinearSolver::ChooseMethod)
+    vtkDECLinearSolver::Method Solver = vtkDECLinearSolver::Method::Automatic;
   };
   /// shift max(K_vv / M_v) above which the long-time path is taken.
   static constexpr double LongTimeRatio = 1e10;
@@ -70,6 +73,8 @@ public:
     bool ImpreciseDirichlet = false; ///< Ratio > LongTimeRatio with held and conserved parts
     int Factorizations = 0;          ///< factorizations this call had to do
     bool Implicit = false;           ///< a factor was used (solver name applies)
+    std::string SolverName;          ///< the linear solver of the implicit steps
+    long long Iterations = 0;        ///< conjugate-gradient iterations, summed over the steps
   };
 
   /**

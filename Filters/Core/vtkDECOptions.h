@@ -24,8 +24,9 @@
  * A setter refuses a code its property does not list (warning, the property
  * keeps its value).
  *
- * Boundary conditions and output locations are shared the same way
- * (Neumann 0, Dirichlet 1, Average 2; Triangles 0, Vertices 1, Both 2).
+ * Boundary conditions, output locations and linear solvers are shared the same way
+ * (Neumann 0, Dirichlet 1, Average 2; Triangles 0, Vertices 1, Both 2; Automatic 0,
+ * Direct 1, Iterative 2).
  *
  * The meaning of each choice (where the dual vertex sits, what the masses
  * are) is stated once in docs/conventions.md.
@@ -61,6 +62,14 @@ public:
     Neumann = 0,
     Dirichlet = 1,
     Average = 2
+  };
+
+  /// How a solver filter solves its linear systems (LinearSolver property).
+  enum LinearSolvers
+  {
+    AutomaticSolver = 0, ///< conjugate gradients where predicted cheaper, a factorization otherwise
+    DirectSolver = 1,    ///< sparse Cholesky (CHOLMOD), factored once and reused
+    IterativeSolver = 2  ///< Jacobi-preconditioned conjugate gradients (well-conditioned systems)
   };
 
   /// Where a vector-calculus filter writes its result.

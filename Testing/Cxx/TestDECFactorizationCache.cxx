@@ -190,6 +190,48 @@ int TestDECFactorizationCache(int, char*[])
       "two solvers of the same system share the factor");
   }
 
+  // Iterative entries: conjugate gradients are prepared without a factorization, solve like the
+  // factor, and give way to a factor that a Direct request makes for the same key.
+  {
+    using Method = vtkDECLinearSolver::Method;
+    auto fresh = TestDEC::Complex(sphere);
+    const Key key = Key::Make(fresh, Key::Kind::ShiftedLaplace, base, 1e-4, AllVertices(fresh));
+    bool factored = true;
+    std::string error;
+    auto iterative = vtkDECFactorizationCache::Acquire(key, factored, error, nullptr, Method::Iterative);
+    Check(iterative && !factored && iterative->GetMethod() == Method::Iterative,
+      "an Iterative request on M + s K (small s) prepares conjugate gradients, no factor");
+    Check(iterative->GetPredictedIterations() > 0, "M + s K with a small s has an iteration bound");
+    auto again = vtkDECFactorizationCache::Acquire(key, factored, error, nullptr, Method::Automatic);
+    Check(again == iterative && !factored, "an Automatic request shares the iterative solver");
+    auto direct = vtkDECFactorizationCache::Acquire(key, factored, error, nullptr, Method::Direct);
+    Check(direct && factored && direct->GetMethod() == Method::Direct,
+      "a Direct request factors the system that was only iterated");
+    auto later = vtkDECFactorizationCache::Acquire(key, factored, error, nullptr, Method::Iterative);
+    Check(later == direct && !factored, "the factor then serves every request");
+    const Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(fresh->GetNumberOfVertices(), 2);
+    const Eigen::MatrixXd x1 = iterative->Solve(rhs);
+    const Eigen::MatrixXd x2 = direct->Solve(rhs);
+    Check((x1 - x2).lpNorm<Eigen::Infinity>() < 1e-11 * x2.lpNorm<Eigen::Infinity>(),
+      "conjugate gradients and the factor solve alike");
+    Check(iterative->GetLastIterations() > 0 && direct->GetLastIterations() == 0,
+      "iterations are counted for conjugate gradients only");
+
+    // K with one vertex pinned is not diagonally dominant: no bound, so an Iterative request
+    // factors it.
+    std::vector<int> index = AllVertices(fresh);
+    index[0] = -1;
+    for (std::size_t v = 1; v < index.size(); ++v)
+    {
+      index[v] = static_cast<int>(v) - 1;
+    }
+    auto pinned = vtkDECFactorizationCache::Acquire(
+      Key::Make(fresh, Key::Kind::Stiffness, base, 0.0, index), factored, error, nullptr,
+      Method::Iterative);
+    Check(pinned && factored && pinned->GetMethod() == Method::Direct,
+      "an Iterative request on a system without an iteration bound factors it");
+  }
+
   // The cache holds factors weakly and complexes by weak pointers: a freed complex never matches.
   {
     const std::size_t entries = vtkDECFactorizationCache::GetNumberOfEntries();

@@ -66,7 +66,7 @@ PROXIES = {
                       "DiffusionCoefficient", "Scheme", "BoundaryCondition", "Mass",
                       "OutputArrayName", "ReportTimeSteps", "TimestepValues",
                       "IntrinsicDelaunay", "Formulation", "TimeScale",
-                      "KeepFactorizations"}),
+                      "LinearSolver", "KeepFactorizations"}),
     "DECAngleDefect": ("DEC Angle Defect", {"Input", "DualType"}),
     "DECGeodesicDistance": ("DEC Geodesic Distance",
                             {"Input", "Selection", "SelectInputArray", "SourcePointIds",

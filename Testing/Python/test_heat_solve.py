@@ -110,6 +110,7 @@ def test_dirichlet_on_a_closed_mesh_warns_and_acts_like_neumann():
 def test_factorization_is_reused_across_executions():
     pd, _ = with_coordinate(meshes.icosphere(3))
     solver = H()
+    solver.SetLinearSolverToDirect()  # factor reuse is what is tested
     solver.SetTimeScaleToAbsolute()  # times below are absolute
     solver.SetInputData(pd)
     solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")
@@ -236,6 +237,7 @@ def test_backward_euler_step_solves_with_the_laplacian_of_its_formulation(formul
 def test_changing_the_formulation_or_the_mass_refactors():
     pd, _ = with_coordinate(meshes.obtuse_grid(8, shear=1.4))
     solver = H()
+    solver.SetLinearSolverToDirect()  # factor reuse is what is tested
     solver.SetTimeScaleToAbsolute()  # times below are absolute
     solver.SetInputData(pd)
     solver.SetInputArrayToProcess(0, 0, 0, 0, "u0")

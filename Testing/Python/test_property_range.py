@@ -28,6 +28,7 @@ RANGES = [
     ("vtkDECHeatSolve", "NumberOfSteps", 1, None),
     ("vtkDECHeatSolve", "Scheme", 0, 2),
     ("vtkDECHeatSolve", "BoundaryCondition", 0, 1),
+    ("vtkDECHeatSolve", "LinearSolver", 0, 2),
     ("vtkDECPoissonSolve", "BoundaryCondition", 0, 1),
     ("vtkDECSharp", "Location", 0, 2),
     ("vtkDECGeodesicDistance", "BoundaryCondition", 0, 2),
