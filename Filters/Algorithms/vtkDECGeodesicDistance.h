@@ -121,7 +121,11 @@
  * new single sources only cost solves. Several sources in a component need one more
  * factorization, of K with all the sources held, kept while the set of
  * sources stays the same. GetNumberOfFactorizations() counts them over the filter's
- * life. The mass is the mixed one (vtkDECLaplacian), computed on the
+ * life. The Poisson system does not depend on the heat, only on the sources, so
+ * it is factored on a second thread while the heat system is factored and
+ * solved (OpenBLAS runs single-threaded meanwhile, so that the two really
+ * overlap): on the 327k-triangle sphere, 2 cores, one source takes 1.8 s
+ * instead of 3.1 s one after the other. The mass is the mixed one (vtkDECLaplacian), computed on the
  * triangulation in use.
  *
  * Output: the point array "GeodesicDistance" (OutputArrayName), a primal

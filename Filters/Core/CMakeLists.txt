@@ -35,7 +35,7 @@ vtk_module_add_module(DEC::Core
   CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(DEC::Core PRIVATE Eigen3::Eigen)
+vtk_module_link(DEC::Core PRIVATE Eigen3::Eigen ${CMAKE_DL_LIBS})
 
 # Threads for the hot loops (vtkDECParallel.h): Debian's VTK has only the Sequential SMP backend.
 if (VTKDEC_USE_OPENMP)

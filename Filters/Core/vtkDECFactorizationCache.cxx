@@ -163,36 +163,46 @@ std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
   using Method = vtkDECLinearSolver::Method;
   factored = false;
   error.clear();
-  std::lock_guard<std::mutex> lock(CacheMutex);
-  auto& entries = Entries();
-  entries.erase(std::remove_if(entries.begin(), entries.end(),
-                  [](const Entry& entry) { return !entry.Complex || entry.Solver.expired(); }),
-    entries.end());
-  for (std::size_t i = 0; i < entries.size(); ++i)
-  {
-    if (entries[i].Complex == key.Complex && entries[i].Key == key)
+  // A factor serves every request; an iterative solver serves the requests that allow it,
+  // and an automatic one only while iterating stays cheaper for its solves.
+  auto held = [&]() -> std::shared_ptr<const vtkDECLinearSolver> {
+    auto& entries = Entries();
+    entries.erase(std::remove_if(entries.begin(), entries.end(),
+                    [](const Entry& entry) { return !entry.Complex || entry.Solver.expired(); }),
+      entries.end());
+    for (std::size_t i = 0; i < entries.size(); ++i)
     {
-      auto solver = entries[i].Solver.lock();
-      // A factor serves every request; an iterative solver serves the requests that allow
-      // it, and an automatic one only while iterating stays cheaper for its solves.
-      const bool serves = solver &&
-        (solver->GetMethod() == Method::Direct || method == Method::Iterative ||
-          (method == Method::Automatic &&
-            vtkDECLinearSolver::IterativeIsCheaper(
-              solver->GetSize(), solver->GetPredictedIterations(), solves)));
-      if (serves)
+      if (entries[i].Complex == key.Complex && entries[i].Key == key)
       {
-        Entry hit = entries[i];
-        entries.erase(entries.begin() + i);
-        entries.push_back(std::move(hit));
-        if (progress)
+        auto solver = entries[i].Solver.lock();
+        if (solver &&
+          (solver->GetMethod() == Method::Direct || method == Method::Iterative ||
+            (method == Method::Automatic &&
+              vtkDECLinearSolver::IterativeIsCheaper(
+                solver->GetSize(), solver->GetPredictedIterations(), solves))))
         {
-          progress(1.0);
+          Entry hit = entries[i];
+          entries.erase(entries.begin() + i);
+          entries.push_back(std::move(hit)); // most recently used last
+          return solver;
         }
-        return solver;
       }
     }
+    return nullptr;
+  };
+  std::unique_lock<std::mutex> lock(CacheMutex);
+  if (auto solver = held())
+  {
+    lock.unlock();
+    if (progress)
+    {
+      progress(1.0);
+    }
+    return solver;
   }
+  // Assembled and factored without the lock, so that two systems can be factored at once
+  // (the geodesic solver factors its Poisson system beside its heat system).
+  lock.unlock();
   std::string why;
   const vtkDECLaplaceSystem::SparseMatrix matrix = Assemble(key, why);
   if (!why.empty())
@@ -232,9 +242,12 @@ std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
       return nullptr;
     }
     factored = true;
-    ++Factorizations;
   }
-  // An entry for the key that this one supersedes (an iterative solver, now factored).
+  lock.lock();
+  Factorizations += factored ? 1 : 0;
+  auto& entries = Entries();
+  // An entry for the key that this one supersedes (an iterative solver, now factored, or
+  // the same system made meanwhile by another thread).
   entries.erase(std::remove_if(entries.begin(), entries.end(),
                   [&key](const Entry& entry) { return entry.Complex == key.Complex && entry.Key == key; }),
     entries.end());

@@ -8,11 +8,14 @@
 #include "vtkDECIntrinsicTriangulation.h"
 #include "vtkDECLaplaceSystem.h"
 #include "vtkDECLinearSolver.h"
+#include "vtkDECParallel.h"
 #include "vtkMath.h"
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <sstream>
 
@@ -28,6 +31,30 @@ constexpr double ReliableHeat = 1e-8;
 constexpr double ReliableHeatMMatrix = 1e-30;
 /// At most this many rescaled solves per heat computation.
 constexpr int MaxSolves = 10000;
+
+/// A factor made on another thread.
+struct BackgroundFactor
+{
+  std::shared_ptr<const vtkDECLinearSolver> Solver;
+  bool Factored = false;
+  std::string Error;
+};
+
+/// Waits for a background factorization on every way out of Compute, telling it to stop
+/// (it does, between its symbolic and numeric steps) when nobody took its result.
+struct BackgroundJoin
+{
+  std::atomic<bool>& Stop;
+  std::future<BackgroundFactor>& Future;
+  ~BackgroundJoin()
+  {
+    if (this->Future.valid())
+    {
+      this->Stop = true;
+      this->Future.wait();
+    }
+  }
+};
 
 /// Number the vertices with keep[v] != 0: index[v] = 0, 1, ... or -1.
 int NumberVertices(const std::vector<unsigned char>& keep, std::vector<int>& index)
@@ -199,6 +226,61 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
     return true;
   }
 
+  // ---- the Poisson system: known from the sources, factored beside the heat system ----
+  // Sources per component: one source is held by the pinned (Neumann) system and a shift;
+  // several are all held at phi = 0 (Dirichlet), which needs its own factorization.
+  const auto& components = core.VertexComponents();
+  const vtkIdType nc = core.NumberOfComponents();
+  std::vector<vtkIdType> count(nc, 0);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (isSource[v])
+    {
+      ++count[components[v]];
+    }
+  }
+  const bool severalSources = std::any_of(count.begin(), count.end(), [](vtkIdType n) { return n > 1; });
+  if (severalSources && cache.PoissonSources != isSource)
+  {
+    // The unknowns: the points of components with a source, except the sources (phi = 0).
+    std::vector<unsigned char> keep(nv, 0);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      keep[v] = core.VertexIsReferenced[v] && components[v] >= 0 && count[components[v]] > 0 &&
+        !isSource[v];
+    }
+    cache.SourcePoissonSize = NumberVertices(keep, cache.SourcePoissonIndex);
+    cache.PoissonSources = isSource;
+  }
+  const std::vector<int>& poissonIndex = severalSources ? cache.SourcePoissonIndex : cache.PoissonIndex;
+  const int poissonSize = severalSources ? cache.SourcePoissonSize : cache.PoissonSize;
+  // Its factorization does not wait for the heat: on a second thread it overlaps the heat
+  // system's (the two take about as long; CHOLMOD's numeric step hardly uses two cores).
+  std::atomic<bool> stopPoisson(false);
+  std::future<BackgroundFactor> poissonFactor;
+  vtkDECParallel::SingleThreadedBlas blasOnEachThread; // outlives the join below
+  BackgroundJoin joinPoisson{ stopPoisson, poissonFactor };
+  if (poissonSize > 0)
+  {
+    tri.Stiffness(); // assembled once, here, rather than by both threads
+    const vtkDECSystemKey key = vtkDECSystemKey::Make(
+      complex, vtkDECSystemKey::Kind::TriangulationStiffness, laplace, 1.0, poissonIndex);
+    poissonFactor = std::async(std::launch::async, [key, &stopPoisson]() {
+      BackgroundFactor made;
+      try
+      {
+        made.Solver = vtkDECFactorizationCache::Acquire(key, made.Factored, made.Error,
+          [&stopPoisson](double) { return !stopPoisson.load(); });
+      }
+      catch (const std::exception& e)
+      {
+        made.Solver.reset();
+        made.Error = std::string("the Poisson factorization failed: ") + e.what();
+      }
+      return made;
+    });
+  }
+
   const bool useNeumann = options.Boundary != BoundaryType::Dirichlet || !cache.HasBoundary;
   const bool useDirichlet = cache.HasBoundary;
   // A factor, its progress on [begin, end]; false when it failed (`error`) or was aborted
@@ -234,7 +316,6 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
   }
 
   // ---- heat, in rescaled pieces ------------------------------------------
-  const auto& components = core.VertexComponents();
   std::vector<unsigned char> componentHasSource(core.NumberOfComponents(), 0);
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(nv);
   for (vtkIdType v = 0; v < nv; ++v)
@@ -433,38 +514,30 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
       divergence[f[i]] += 0.5 * (cache.Cotangents[3 * t + i2] * e1 + cache.Cotangents[3 * t + i1] * e2);
     }
   }
-  // Sources per component: one source is held by the pinned (Neumann) system and a shift;
-  // several are all held at phi = 0 (Dirichlet), which needs its own factorization.
-  const vtkIdType nc = core.NumberOfComponents();
-  std::vector<vtkIdType> count(nc, 0);
-  for (vtkIdType v = 0; v < nv; ++v)
+  // The Poisson factor from the other thread.
+  std::shared_ptr<const vtkDECLinearSolver> poisson;
+  if (poissonSize > 0)
   {
-    if (isSource[v])
+    progress(0.65);
+    BackgroundFactor made = poissonFactor.get();
+    if (!made.Solver)
     {
-      ++count[components[v]];
+      error = made.Error.empty() ? "the Poisson factorization was stopped" : made.Error;
+      cache.PoissonSources.clear();
+      return false;
     }
+    result.Factorizations += made.Factored ? 1 : 0;
+    poisson = made.Solver;
+    progress(0.9);
   }
-  const bool severalSources = std::any_of(count.begin(), count.end(), [](vtkIdType n) { return n > 1; });
+  (severalSources ? cache.SourcePoisson : cache.Poisson) = poisson;
   Eigen::VectorXd phi = Eigen::VectorXd::Zero(nv);
+  if (poisson)
+  {
+    phi = vtkDECLaplaceSystem::SolveOnUnknowns(*poisson, -divergence, poissonIndex, poissonSize).col(0);
+  }
   if (!severalSources)
   {
-    if (cache.PoissonSize > 0)
-    {
-      if (!factor(cache.Poisson, vtkDECSystemKey::Kind::TriangulationStiffness, 1.0,
-            cache.PoissonIndex, 0.65, 0.9))
-      {
-        return result.Aborted;
-      }
-    }
-    else
-    {
-      cache.Poisson.reset();
-    }
-    if (cache.Poisson)
-    {
-      phi = vtkDECLaplaceSystem::SolveOnUnknowns(
-        *cache.Poisson, -divergence, cache.PoissonIndex, cache.PoissonSize).col(0);
-    }
     // phi is defined up to a constant per component: make it 0 at the source.
     std::vector<double> shift(nc, 0.0);
     for (vtkIdType v = 0; v < nv; ++v)
@@ -480,39 +553,6 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
       {
         phi[v] -= shift[components[v]];
       }
-    }
-  }
-  else
-  {
-    // The unknowns: the points of components with a source, except the sources (phi = 0).
-    if (cache.PoissonSources != isSource)
-    {
-      std::vector<unsigned char> keep(nv, 0);
-      for (vtkIdType v = 0; v < nv; ++v)
-      {
-        keep[v] = core.VertexIsReferenced[v] && components[v] >= 0 && count[components[v]] > 0 &&
-          !isSource[v];
-      }
-      cache.SourcePoissonSize = NumberVertices(keep, cache.SourcePoissonIndex);
-      cache.PoissonSources = isSource;
-    }
-    if (cache.SourcePoissonSize > 0)
-    {
-      if (!factor(cache.SourcePoisson, vtkDECSystemKey::Kind::TriangulationStiffness, 1.0,
-            cache.SourcePoissonIndex, 0.65, 0.9))
-      {
-        cache.PoissonSources.clear();
-        return result.Aborted;
-      }
-    }
-    else
-    {
-      cache.SourcePoisson.reset();
-    }
-    if (cache.SourcePoisson)
-    {
-      phi = vtkDECLaplaceSystem::SolveOnUnknowns(*cache.SourcePoisson, -divergence, cache.SourcePoissonIndex,
-        cache.SourcePoissonSize).col(0);
     }
   }
   progress(0.95);

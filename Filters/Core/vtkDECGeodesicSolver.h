@@ -14,7 +14,8 @@
  *
  * The mesh-dependent pieces (cotangents, layouts, unknowns) are kept between calls while the
  * complex and the options are unchanged; the factors come from vtkDECFactorizationCache and
- * are held by this object. Nothing here warns: Result says what a filter may tell its user.
+ * are held by this object. The Poisson factor, known from the sources alone, is made on a
+ * second thread while the heat is factored and solved. Nothing here warns: Result says what a filter may tell its user.
  */
 
 #ifndef vtkDECGeodesicSolver_h

@@ -40,6 +40,14 @@ double vtkDECIntrinsicTriangulation::HeronArea(double a, double b, double c)
   {
     return 0.0;
   }
+  if (a >= 0x1p-64 && a <= 0x1p64)
+  {
+    // p (a fourth power of the lengths) cannot overflow here, nor underflow unless the
+    // triangle is degenerate far below rounding: no rescaling needed (frexp and ldexp
+    // cost more than the formula).
+    const double p = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+    return p > 0.0 ? 0.25 * std::sqrt(p) : 0.0;
+  }
   // At unit scale (a power of two, exact): p is a fourth power of the lengths.
   int exponent = 0;
   std::frexp(a, &exponent);
@@ -51,6 +59,30 @@ double vtkDECIntrinsicTriangulation::HeronArea(double a, double b, double c)
 }
 
 void vtkDECIntrinsicTriangulation::Build(vtkDECComplexPrivate& core, bool flip)
+{
+  this->Connect(core, flip);
+  // Every operator on the triangulation reads these: computed once.
+  this->Areas.resize(this->Triangles.size());
+  this->Cotangents.assign(3 * this->Triangles.size(), 0.0);
+  for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+  {
+    const auto& te = this->TriangleEdges[t];
+    const double l[3] = { this->EdgeLengths[te[0]], this->EdgeLengths[te[1]],
+      this->EdgeLengths[te[2]] };
+    const double a = HeronArea(l[0], l[1], l[2]);
+    this->Areas[t] = a;
+    if (!(a > 0.0))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Cotangents[3 * t + k] = Cotangent(l[(k + 1) % 3], l[(k + 2) % 3], l[k], a);
+    }
+  }
+}
+
+void vtkDECIntrinsicTriangulation::Connect(vtkDECComplexPrivate& core, bool flip)
 {
   this->NumberOfVertices = core.NumberOfVertices;
   this->Triangles = core.Triangles;
@@ -223,39 +255,6 @@ void vtkDECIntrinsicTriangulation::Build(vtkDECComplexPrivate& core, bool flip)
   }
 }
 
-std::vector<double> vtkDECIntrinsicTriangulation::TriangleAreas() const
-{
-  std::vector<double> areas(this->Triangles.size());
-  for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
-  {
-    const auto& te = this->TriangleEdges[t];
-    areas[t] =
-      HeronArea(this->EdgeLengths[te[0]], this->EdgeLengths[te[1]], this->EdgeLengths[te[2]]);
-  }
-  return areas;
-}
-
-std::vector<double> vtkDECIntrinsicTriangulation::CornerCotangents() const
-{
-  std::vector<double> cots(3 * this->Triangles.size(), 0.0);
-  for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
-  {
-    const auto& te = this->TriangleEdges[t];
-    const double l[3] = { this->EdgeLengths[te[0]], this->EdgeLengths[te[1]],
-      this->EdgeLengths[te[2]] };
-    const double a = HeronArea(l[0], l[1], l[2]);
-    if (!(a > 0.0))
-    {
-      continue;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      cots[3 * t + k] = Cotangent(l[(k + 1) % 3], l[(k + 2) % 3], l[k], a);
-    }
-  }
-  return cots;
-}
-
 const vtkDECIntrinsicTriangulation::SparseMatrix& vtkDECIntrinsicTriangulation::Stiffness() const
 {
   std::lock_guard<std::mutex> lock(this->StiffnessMutex);
@@ -263,7 +262,7 @@ const vtkDECIntrinsicTriangulation::SparseMatrix& vtkDECIntrinsicTriangulation::
   {
     return this->StiffnessMatrix;
   }
-  const auto cots = this->CornerCotangents();
+  const auto& cots = this->CornerCotangents();
   std::vector<double> weights(this->Edges.size(), 0.0);
   for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
   {
@@ -292,8 +291,8 @@ const vtkDECIntrinsicTriangulation::SparseMatrix& vtkDECIntrinsicTriangulation::
 
 Eigen::VectorXd vtkDECIntrinsicTriangulation::Mass(int massType) const
 {
-  const auto areas = this->TriangleAreas();
-  const auto cots = this->CornerCotangents();
+  const auto& areas = this->TriangleAreas();
+  const auto& cots = this->CornerCotangents();
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(this->NumberOfVertices);
   for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
   {

@@ -61,10 +61,11 @@ public:
 
   vtkIdType NumberOfTriangles() const { return static_cast<vtkIdType>(this->Triangles.size()); }
 
-  /// Area of each triangle (Heron, in Kahan's stable form).
-  std::vector<double> TriangleAreas() const;
-  /// Cotangent of the angle at corner k of triangle t (index 3t + k), from the lengths.
-  std::vector<double> CornerCotangents() const;
+  /// Area of each triangle (Heron, in Kahan's stable form), computed by Build.
+  const std::vector<double>& TriangleAreas() const { return this->Areas; }
+  /// Cotangent of the angle at corner k of triangle t (index 3t + k), from the lengths
+  /// (0 in a triangle of zero area), computed by Build.
+  const std::vector<double>& CornerCotangents() const { return this->Cotangents; }
   /**
    * Cotan stiffness K = sum over edges of (cot a + cot b) / 2 (e_i - e_j)(e_i - e_j)^T, V x V.
    * Assembled on the first call and kept (thread-safe): every system built on
@@ -81,6 +82,11 @@ public:
   static double HeronArea(double a, double b, double c);
 
 private:
+  /// The triangles, their edges and lengths; the flips.
+  void Connect(vtkDECComplexPrivate& core, bool flip);
+
+  std::vector<double> Areas;
+  std::vector<double> Cotangents;
   mutable std::mutex StiffnessMutex;
   mutable bool StiffnessAssembled = false;
   mutable SparseMatrix StiffnessMatrix;

@@ -5,6 +5,57 @@
 #include <omp.h>
 #endif
 
+#include <dlfcn.h>
+
+#include <mutex>
+
+namespace
+{
+// OpenBLAS's thread count, found at run time: the module links the generic libblas.so.3,
+// which may be OpenBLAS, the reference BLAS or another alternative.
+using GetThreads = int (*)();
+using SetThreads = void (*)(int);
+std::mutex BlasMutex;
+int BlasUsers = 0;
+int BlasThreadsBefore = 0;
+
+GetThreads FindGet()
+{
+  return reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+}
+SetThreads FindSet()
+{
+  return reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+}
+}
+
+vtkDECParallel::SingleThreadedBlas::SingleThreadedBlas()
+{
+  std::lock_guard<std::mutex> lock(BlasMutex);
+  if (BlasUsers++ == 0)
+  {
+    const GetThreads get = FindGet();
+    const SetThreads set = FindSet();
+    BlasThreadsBefore = get && set ? get() : 0;
+    if (BlasThreadsBefore > 1)
+    {
+      set(1);
+    }
+  }
+}
+
+vtkDECParallel::SingleThreadedBlas::~SingleThreadedBlas()
+{
+  std::lock_guard<std::mutex> lock(BlasMutex);
+  if (--BlasUsers == 0 && BlasThreadsBefore > 1)
+  {
+    if (const SetThreads set = FindSet())
+    {
+      set(BlasThreadsBefore);
+    }
+  }
+}
+
 int vtkDECParallel::NumberOfThreads()
 {
 #ifdef VTKDEC_HAS_OPENMP

@@ -11,6 +11,13 @@
  *
  * Each call hands disjoint ranges [begin, end) to `functor`, which must only write to slots
  * of its own range (no reductions): results are the same, bit for bit, on any number of threads.
+ *
+ * SingleThreadedBlas: while one is alive, OpenBLAS (when it is the process's BLAS) runs its
+ * calls on the calling thread. Two sparse factorizations on two threads (the geodesic solver's
+ * heat and Poisson systems) then really run at once; with OpenBLAS's own thread pool they
+ * queue for it (measured on the 327k-triangle sphere, 2 cores: 2.4 s for the pair instead of
+ * 0.85 s). CHOLMOD's supernodes on a surface are small, so a lone factorization loses nothing
+ * (1.26 s against 1.33 s). The previous thread count is restored when the last one ends.
  */
 
 #ifndef vtkDECParallel_h
@@ -28,6 +35,15 @@ constexpr vtkIdType SerialBelow = 16384;
 
 /// Number of threads For() may use (1 without OpenMP).
 DECCORE_EXPORT int NumberOfThreads();
+
+class DECCORE_EXPORT SingleThreadedBlas
+{
+public:
+  SingleThreadedBlas();
+  ~SingleThreadedBlas();
+  SingleThreadedBlas(const SingleThreadedBlas&) = delete;
+  SingleThreadedBlas& operator=(const SingleThreadedBlas&) = delete;
+};
 
 template <typename Functor>
 void For(vtkIdType begin, vtkIdType end, Functor&& functor)
