@@ -83,7 +83,8 @@ def measurement(name, kind):
 
 
 # Table rows: (job, label, (vtkDEC measurement, result key),
-# [(peer label, measurement, result key)], target ratio or None for "ahead").
+# [(peer label, measurement, result key[, target of this peer alone])],
+# target ratio or None for "ahead"). A peer's own target "informational" sets none.
 ROWS = [
     ("operators", "complex + every operator (into scipy.sparse)",
      ("v_operators", "main"),
@@ -95,7 +96,9 @@ ROWS = [
     ("curvature", "curvature (vtkDECCurvature: H, K, k1, k2 in one run)",
      ("v_curvature", "main"),
      [("vtkCurvatures Mean", "p_vtk_mean", "main"),
-      ("vtkCurvatures Gaussian", "p_vtk_gauss", "main"),
+      # Informational: vtkCurvatures computes K alone here, vtkDECCurvature H, K, k1 and k2;
+      # the Gaussian-curvature job is the angle defect row.
+      ("vtkCurvatures Gaussian (K alone)", "p_vtk_gauss", "main", "informational"),
       ("vtkCurvatures Mean + Gaussian (two filters)", "p_vtk_both", "main")], 0.5),
     ("heat", "one heat step (backward Euler, t = 1e-3)",
      ("v_heat", "main"),
@@ -781,15 +784,18 @@ def report(levels, rows, results):
         triangles = "{:,}".format(20 * 4 ** level)
         for job, label, (vname, vkey), peers, target in rows:
             vruns, vfailed = _runs(results, level, vname, vkey)
-            for plabel, pname, pkey in peers:
+            for plabel, pname, pkey, *own in peers:
+                goal_of_peer = own[0] if own else target
                 pruns, pfailed = _runs(results, level, pname, pkey)
                 if vruns and pruns:
                     ratio = statistics.median(r["time"] for r in vruns) / \
                         statistics.median(r["time"] for r in pruns)
-                    if target is None:
+                    if goal_of_peer == "informational":
+                        goal = "informational"
+                    elif goal_of_peer is None:
                         goal = "ahead " + ("✓" if ratio < 1 else "✗")
                     else:
-                        goal = "≤ %g %s" % (target, "✓" if ratio <= target else "✗")
+                        goal = "≤ %g %s" % (goal_of_peer, "✓" if ratio <= goal_of_peer else "✗")
                     ratio = "%.2f" % ratio
                 else:
                     ratio = goal = "–"
@@ -820,7 +826,7 @@ def report(levels, rows, results):
                 out.append("  - %s: %s (%.0f %%), peak +%s" % (
                     stage, _fmt_s(seconds), 100.0 * seconds / max(run["time"], 1e-12),
                     _fmt_mb(mb)))
-            for plabel, pname, pkey in peers:
+            for plabel, pname, pkey, *_ in peers:
                 pruns, _ = _runs(results, level, pname, pkey)
                 if pruns and len(_median_run(pruns)["stages"]) > 1:
                     out.append("  - peer %s: %s" % (plabel, ", ".join(

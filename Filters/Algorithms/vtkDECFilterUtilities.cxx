@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECParallel.h"
 #include "vtkDECIntrinsicTriangulation.h"
 #include "vtkDECLinearSolver.h"
 
@@ -405,6 +406,7 @@ vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element w
     total = output->GetNumberOfCells();
   }
   array->SetNumberOfTuples(total);
+  vtkDECParallel::AdviseHugePages(array->GetPointer(0), sizeof(double) * total * ncomp);
   array->Fill(0.0);
   for (vtkIdType i = 0; i < values.rows(); ++i)
   {
@@ -535,6 +537,7 @@ vtkSmartPointer<vtkCellArray> PrimalEdgeLines(const vtkDECComplexPrivate& core)
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfTuples(ne + 1);
   connectivity->SetNumberOfTuples(2 * ne);
+  vtkDECParallel::AdviseHugePages(connectivity->GetPointer(0), sizeof(vtkIdType) * 2 * ne);
   vtkIdType* off = offsets->GetPointer(0);
   vtkIdType* conn = connectivity->GetPointer(0);
   vtkSMPTools::For(0, ne, [&](vtkIdType begin, vtkIdType end) {

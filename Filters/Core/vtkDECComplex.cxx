@@ -12,6 +12,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkTypeInt32Array.h"
 #include "vtkMath.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerKey.h"
@@ -25,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 
@@ -43,10 +45,26 @@ struct HalfEdge
   vtkIdType Corner;
 };
 
+/// After resizeNonZeros: the values and indices not yet written go on huge pages.
+void AdviseStorage(vtkDECComplexPrivate::SparseMatrix& matrix)
+{
+  const std::size_t nnz = static_cast<std::size_t>(matrix.data().allocatedSize());
+  vtkDECParallel::AdviseHugePages(matrix.valuePtr(), nnz * sizeof(double));
+  vtkDECParallel::AdviseHugePages(matrix.innerIndexPtr(), nnz * sizeof(int));
+}
+
+/// A VTK array just sized by SetNumberOfValues (allocated, not yet written): on huge pages.
+void AdviseArray(vtkDataArray* array)
+{
+  vtkDECParallel::AdviseHugePages(array->GetVoidPointer(0),
+    static_cast<std::size_t>(array->GetDataSize()) * array->GetDataTypeSize());
+}
+
 /// 3V doubles from the points' array, read through its own type when it is float or double.
 /// Returns the first point with a non-finite coordinate, or -1.
 vtkIdType CopyPoints(vtkPoints* points, vtkIdType nv, std::vector<double>& out)
 {
+  vtkDECParallel::ReserveLarge(out, 3 * nv);
   out.resize(3 * nv);
   vtkDataArray* data = points ? points->GetData() : nullptr;
   auto copy = [&](auto* source) {
@@ -92,6 +110,7 @@ template <typename Offsets, typename Connectivity>
 std::string ReadTriangles(const Offsets* offsets, const Connectivity* connectivity, vtkIdType nf,
   vtkIdType nv, vtkIdType cellOffset, std::vector<std::array<vtkIdType, 3>>& triangles)
 {
+  vtkDECParallel::ReserveLarge(triangles, nf);
   triangles.resize(nf);
   for (vtkIdType t = 0; t < nf; ++t)
   {
@@ -213,34 +232,28 @@ void vtkDECComplexPrivate::BuildEdges()
   // Edges are the runs of half-edges with the same (smaller end, larger end). A counting sort
   // on the smaller end, stable in corner order, then a sort of each bucket on the larger end
   // gives them in lexicographic order in O(F) (buckets hold a vertex's valence, ~6).
-  std::vector<vtkIdType> bucket(nv + 1, 0);
-  for (const auto& tri : this->Triangles)
-  {
-    ++bucket[std::min(tri[1], tri[2]) + 1];
-    ++bucket[std::min(tri[2], tri[0]) + 1];
-    ++bucket[std::min(tri[0], tri[1]) + 1];
-  }
-  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
-  std::vector<HalfEdge> halfEdges(3 * nf);
-  {
-    std::vector<vtkIdType> cursor(bucket.begin(), bucket.end() - 1);
-    for (vtkIdType t = 0; t < nf; ++t)
-    {
-      const auto& tri = this->Triangles[t];
-      for (int k = 0; k < 3; ++k)
-      {
-        const vtkIdType a = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
-        halfEdges[cursor[std::min(a, b)]++] = { std::max(a, b), 3 * t + k };
-      }
-    }
-  }
+  // Half-edge 3t + k is the edge opposite corner k of triangle t.
+  auto smallerEnd = [this](vtkIdType h) {
+    const auto& tri = this->Triangles[h / 3];
+    const int k = static_cast<int>(h % 3);
+    return std::min(tri[(k + 1) % 3], tri[(k + 2) % 3]);
+  };
+  // Every slot is written by the sort: no zero fill first.
+  std::unique_ptr<HalfEdge[]> halfEdges(new HalfEdge[3 * nf]);
+  vtkDECParallel::AdviseHugePages(halfEdges.get(), sizeof(HalfEdge) * 3 * nf);
+  std::vector<vtkIdType> bucket;
+  vtkDECParallel::CountingSort(3 * nf, nv, smallerEnd, bucket, [&](vtkIdType h, vtkIdType slot) {
+    const auto& tri = this->Triangles[h / 3];
+    const int k = static_cast<int>(h % 3);
+    halfEdges[slot] = { std::max(tri[(k + 1) % 3], tri[(k + 2) % 3]), h };
+  });
   vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
       // Stable: half-edges of one edge stay in corner (hence triangle) order. Insertion sort
       // for the usual few entries, a merge sort for a high-valence vertex (no O(n^2)).
-      HalfEdge* first = halfEdges.data() + bucket[v];
-      HalfEdge* last = halfEdges.data() + bucket[v + 1];
+      HalfEdge* first = halfEdges.get() + bucket[v];
+      HalfEdge* last = halfEdges.get() + bucket[v + 1];
       if (last - first < 2)
       {
         continue; // also keeps pointer arithmetic off an empty (null) table
@@ -264,32 +277,56 @@ void vtkDECComplexPrivate::BuildEdges()
     }
   });
 
+  // Edges are numbered in (smaller end, larger end) order: count each bucket's distinct ends,
+  // then every bucket writes its own edges and half-edge slots (each slot is written once).
+  std::vector<vtkIdType> firstEdge(nv + 1, 0);
+  vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      vtkIdType distinct = 0;
+      for (vtkIdType h = bucket[v]; h < bucket[v + 1]; ++h)
+      {
+        distinct += h == bucket[v] || halfEdges[h].Other != halfEdges[h - 1].Other ? 1 : 0;
+      }
+      firstEdge[v + 1] = distinct;
+    }
+  });
+  std::partial_sum(firstEdge.begin(), firstEdge.end(), firstEdge.begin());
+  const vtkIdType ne = firstEdge[nv];
+  vtkDECParallel::ReserveLarge(this->TriangleEdges, nf);
   this->TriangleEdges.resize(nf);
   this->TriangleEdgeSigns.resize(nf);
+  vtkDECParallel::ReserveLarge(this->EdgeTriangles, 3 * nf);
   this->EdgeTriangles.resize(3 * nf);
   this->EdgeTriangleOffsets.clear();
-  this->EdgeTriangleOffsets.reserve(3 * nf / 2 + 2);
-  this->Edges.reserve(3 * nf / 2 + 1);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    for (vtkIdType h = bucket[v]; h < bucket[v + 1]; ++h)
+  vtkDECParallel::ReserveLarge(this->EdgeTriangleOffsets, ne + 1);
+  this->EdgeTriangleOffsets.resize(ne + 1);
+  this->Edges.clear();
+  vtkDECParallel::ReserveLarge(this->Edges, ne);
+  this->Edges.resize(ne);
+  vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
     {
-      if (h == bucket[v] || halfEdges[h].Other != halfEdges[h - 1].Other)
+      vtkIdType e = firstEdge[v] - 1;
+      for (vtkIdType h = bucket[v]; h < bucket[v + 1]; ++h)
       {
-        this->EdgeTriangleOffsets.push_back(h);
-        this->Edges.push_back({ v, halfEdges[h].Other });
+        if (h == bucket[v] || halfEdges[h].Other != halfEdges[h - 1].Other)
+        {
+          ++e;
+          this->EdgeTriangleOffsets[e] = h;
+          this->Edges[e] = { v, halfEdges[h].Other };
+        }
+        const vtkIdType corner = halfEdges[h].Corner;
+        const vtkIdType t = corner / 3;
+        const int k = static_cast<int>(corner % 3);
+        this->TriangleEdges[t][k] = e;
+        const auto& tri = this->Triangles[t];
+        this->TriangleEdgeSigns[t][k] = tri[(k + 1) % 3] < tri[(k + 2) % 3] ? 1 : -1;
+        this->EdgeTriangles[h] = t;
       }
-      const vtkIdType e = static_cast<vtkIdType>(this->Edges.size()) - 1;
-      const vtkIdType corner = halfEdges[h].Corner;
-      const vtkIdType t = corner / 3;
-      const int k = static_cast<int>(corner % 3);
-      this->TriangleEdges[t][k] = e;
-      const auto& tri = this->Triangles[t];
-      this->TriangleEdgeSigns[t][k] = tri[(k + 1) % 3] < tri[(k + 2) % 3] ? 1 : -1;
-      this->EdgeTriangles[h] = t;
     }
-  }
-  this->EdgeTriangleOffsets.push_back(3 * nf);
+  });
+  this->EdgeTriangleOffsets[ne] = 3 * nf;
 
   this->VertexIsReferenced.assign(nv, 0);
   this->VertexIsBoundary.assign(nv, 0);
@@ -434,6 +471,159 @@ vtkIdType vtkDECComplexPrivate::NumberOfComponents()
   return this->ComponentCount;
 }
 
+namespace
+{
+using Defects = vtkDECComplexPrivate::Defects;
+
+/// Edges whose triangles cross them the same way (two forward or two backward).
+void FindOrientationConflicts(const vtkDECComplexPrivate& core, Defects& defects)
+{
+  auto& conflict = defects.EdgeHasOrientationConflict;
+  conflict.assign(core.NumberOfEdges(), 0);
+  vtkDECParallel::For(0, core.NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType e = begin; e < end; ++e)
+    {
+      int forward = 0, backward = 0;
+      for (vtkIdType h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)
+      {
+        (core.EdgeSign(core.EdgeTriangles[h], e) > 0 ? forward : backward)++;
+      }
+      conflict[e] = forward > 1 || backward > 1 ? 1 : 0;
+    }
+  });
+  const auto first = std::find(conflict.begin(), conflict.end(), 1);
+  if (first != conflict.end())
+  {
+    defects.FirstOrientationConflict = static_cast<vtkIdType>(first - conflict.begin());
+    defects.OrientationConflicts = std::count(first, conflict.end(), 1);
+  }
+}
+
+/**
+ * Fans around each vertex: the triangles at v, joined where they share an edge at v (i.e. the
+ * other end w of that edge), are one fan; a vertex with two or more fans is a bow tie. Corners
+ * are grouped by vertex with a counting sort, then each vertex joins its own few corners
+ * locally (by shared w), so the work is O(F) with one random read per corner.
+ */
+void FindBowTies(const vtkDECComplexPrivate& core, std::vector<unsigned char>& bowTie)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  const vtkIdType nf = core.NumberOfTriangles();
+  std::unique_ptr<vtkIdType[]> corners(new vtkIdType[3 * nf]); // every slot is written
+  vtkDECParallel::AdviseHugePages(corners.get(), sizeof(vtkIdType) * 3 * nf);
+  std::vector<vtkIdType> start;
+  vtkDECParallel::CountingSort(
+    3 * nf, nv, [&core](vtkIdType corner) { return core.Triangles[corner / 3][corner % 3]; },
+    start, [&corners](vtkIdType corner, vtkIdType slot) { corners[slot] = corner; });
+  vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<std::array<vtkIdType, 2>> ends; // (other end w, corner index), large fans
+    std::vector<int> parent;
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      const vtkIdType c = start[v + 1] - start[v];
+      if (c < 2)
+      {
+        continue;
+      }
+      parent.resize(c);
+      std::iota(parent.begin(), parent.end(), 0);
+      auto find = [&parent](int x) {
+        while (parent[x] != x)
+        {
+          x = parent[x] = parent[parent[x]];
+        }
+        return x;
+      };
+      int fans = static_cast<int>(c);
+      auto join = [&](int i, int j) {
+        const int ri = find(i), rj = find(j);
+        if (ri != rj)
+        {
+          parent[std::max(ri, rj)] = std::min(ri, rj);
+          --fans;
+        }
+      };
+      ends.resize(2 * c);
+      for (vtkIdType i = 0; i < c; ++i)
+      {
+        const vtkIdType corner = corners[start[v] + i];
+        const auto& tri = core.Triangles[corner / 3];
+        const int k = static_cast<int>(corner % 3);
+        ends[2 * i] = { tri[(k + 1) % 3], i };
+        ends[2 * i + 1] = { tri[(k + 2) % 3], i };
+      }
+      if (c <= 16)
+      {
+        for (vtkIdType i = 0; i < 2 * c; ++i)
+        {
+          for (vtkIdType j = i + 1; j < 2 * c; ++j)
+          {
+            if (ends[i][0] == ends[j][0])
+            {
+              join(static_cast<int>(ends[i][1]), static_cast<int>(ends[j][1]));
+            }
+          }
+        }
+      }
+      else
+      {
+        std::sort(ends.begin(), ends.end());
+        for (vtkIdType i = 1; i < 2 * c; ++i)
+        {
+          if (ends[i][0] == ends[i - 1][0])
+          {
+            join(static_cast<int>(ends[i][1]), static_cast<int>(ends[i - 1][1]));
+          }
+        }
+      }
+      bowTie[v] = fans > 1 ? 1 : 0;
+    }
+  });
+}
+
+/// Triangles with the vertex set of a lower-numbered one.
+void FindDuplicateTriangles(const vtkDECComplexPrivate& core, Defects& defects)
+{
+  // Such triangles have the same three edges, so they meet on their smallest edge with the
+  // same opposite corner: triangle t is a duplicate when a lower-numbered triangle of its
+  // smallest edge has t's corner opposite it (edges list their triangles in ascending order).
+  // O(F), no sort; the other triangles of an ordinary edge are one, half of them lower.
+  std::mutex merge;
+  vtkDECParallel::For(0, core.NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType count = 0, first = -1;
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const auto& te = core.TriangleEdges[t];
+      const int k = te[0] < te[1] ? (te[0] < te[2] ? 0 : 2) : (te[1] < te[2] ? 1 : 2);
+      const vtkIdType e = te[k];
+      const vtkIdType opposite = core.Triangles[t][k];
+      for (vtkIdType h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)
+      {
+        const vtkIdType u = core.EdgeTriangles[h];
+        if (u >= t)
+        {
+          break;
+        }
+        if (core.Triangles[u][core.EdgeSlot(u, e)] == opposite)
+        {
+          first = first < 0 ? t : first; // ranges ascend: the first found is the lowest
+          ++count;
+          break;
+        }
+      }
+    }
+    if (count > 0)
+    {
+      std::lock_guard<std::mutex> lock(merge); // a sum and a minimum: any order gives the same
+      defects.DuplicateTriangles += count;
+      defects.FirstDuplicateTriangle = defects.FirstDuplicateTriangle < 0
+        ? first
+        : std::min(defects.FirstDuplicateTriangle, first);
+    }
+  });
+}
+}
+
 const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
 {
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
@@ -444,86 +634,50 @@ const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
   auto defects = std::unique_ptr<Defects>(new Defects);
   const vtkIdType nv = this->NumberOfVertices;
   const vtkIdType nf = this->NumberOfTriangles();
-  auto cornerOf = [&](vtkIdType t, vtkIdType v) { return 3 * t + this->CornerSlot(t, v); };
-  auto signOf = [&](vtkIdType t, vtkIdType e) { return this->EdgeSign(t, e); };
-  // Fans: the corners of v in triangles sharing an edge at v are one fan; a
-  // vertex with more corners than joins + 1 has several fans (a bow tie).
-  // Flips: parity(t1) xor parity(t2) = (s1 == s2) across an edge with two
-  // triangles; a contradiction makes the component non-orientable.
-  vtkDECParitySets fans(3 * nf), flips(nf);
-  std::vector<vtkIdType> corners(nv, 0), joins(nv, 0);
-  for (const auto& tri : this->Triangles)
+  FindOrientationConflicts(*this, *defects);
+
+  defects->VertexIsNonManifold.assign(nv, 0);
+  FindBowTies(*this, defects->VertexIsNonManifold);
+  const auto firstBowTie =
+    std::find(defects->VertexIsNonManifold.begin(), defects->VertexIsNonManifold.end(), 1);
+  if (firstBowTie != defects->VertexIsNonManifold.end())
   {
-    ++corners[tri[0]];
-    ++corners[tri[1]];
-    ++corners[tri[2]];
+    defects->FirstNonManifoldVertex =
+      static_cast<vtkIdType>(firstBowTie - defects->VertexIsNonManifold.begin());
+    defects->NonManifoldVertices = std::count(firstBowTie, defects->VertexIsNonManifold.end(), 1);
   }
-  defects->EdgeHasOrientationConflict.assign(this->NumberOfEdges(), 0);
-  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+
+  const std::vector<vtkIdType>& component = this->VertexComponents();
+  defects->ComponentIsOrientable.assign(this->NumberOfComponents(), 1);
+  if (defects->OrientationConflicts > 0)
   {
-    const vtkIdType h0 = this->EdgeTriangleOffsets[e];
-    const vtkIdType degree = this->EdgeDegree(e);
-    int forward = 0, backward = 0;
-    for (vtkIdType h = h0; h < h0 + degree; ++h)
+    // Flips: parity(t1) xor parity(t2) = (s1 == s2) across an edge with two triangles; a
+    // contradiction makes the component non-orientable. Without a conflict every relation
+    // says "same parity", which nothing can contradict.
+    vtkDECParitySets flips(nf);
+    for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
     {
-      (signOf(this->EdgeTriangles[h], e) > 0 ? forward : backward)++;
-    }
-    if (forward > 1 || backward > 1)
-    {
-      defects->EdgeHasOrientationConflict[e] = 1;
-      if (defects->OrientationConflicts++ == 0)
+      if (this->EdgeDegree(e) == 2)
       {
-        defects->FirstOrientationConflict = e;
+        const vtkIdType h0 = this->EdgeTriangleOffsets[e];
+        const vtkIdType s = this->EdgeTriangles[h0], t = this->EdgeTriangles[h0 + 1];
+        flips.Union(s, t, this->EdgeSign(s, e) == this->EdgeSign(t, e) ? 1 : 0);
       }
     }
-    const vtkIdType first = this->EdgeTriangles[h0];
-    for (vtkIdType h = h0 + 1; h < h0 + degree; ++h)
+    for (vtkIdType t = 0; t < nf; ++t)
     {
-      const vtkIdType t = this->EdgeTriangles[h];
-      for (vtkIdType v : this->Edges[e])
+      unsigned char& orientable = defects->ComponentIsOrientable[component[this->Triangles[t][0]]];
+      if (orientable && flips.IsOdd(t))
       {
-        if (fans.Union(cornerOf(first, v), cornerOf(t, v), 0) == 1)
+        orientable = 0;
+        if (defects->NonOrientableComponents++ == 0)
         {
-          ++joins[v];
+          defects->FirstNonOrientableTriangle = t;
         }
       }
     }
-    if (degree == 2)
-    {
-      const vtkIdType t = this->EdgeTriangles[h0 + 1];
-      flips.Union(first, t, signOf(first, e) == signOf(t, e) ? 1 : 0);
-    }
   }
-  defects->VertexIsNonManifold.assign(nv, 0);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (corners[v] - joins[v] > 1)
-    {
-      defects->VertexIsNonManifold[v] = 1;
-      if (defects->NonManifoldVertices++ == 0)
-      {
-        defects->FirstNonManifoldVertex = v;
-      }
-    }
-  }
-  const std::vector<vtkIdType>& component = this->VertexComponents();
-  defects->ComponentIsOrientable.assign(this->NumberOfComponents(), 1);
-  for (vtkIdType t = 0; t < nf; ++t)
-  {
-    unsigned char& orientable = defects->ComponentIsOrientable[component[this->Triangles[t][0]]];
-    if (orientable && flips.IsOdd(t))
-    {
-      orientable = 0;
-      if (defects->NonOrientableComponents++ == 0)
-      {
-        defects->FirstNonOrientableTriangle = t;
-      }
-    }
-  }
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    defects->ReferencedPoints += this->VertexIsReferenced[v] ? 1 : 0;
-  }
+  defects->ReferencedPoints = this->NumberOfReferencedVertices;
   if (nf >= 16 && 2 * this->NumberOfComponents() >= nf)
   {
     // Pieces of one or two triangles (a soup of triangles, or of quads split in two): count
@@ -555,40 +709,7 @@ const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
       k = end;
     }
   }
-  // Duplicates: the same vertex set, whatever the order. Such triangles have the same three
-  // edges, so they meet on the smallest one with the same opposite corner: group the triangles
-  // of each edge that is their smallest by that corner (O(F), no global sort).
-  std::vector<std::pair<vtkIdType, vtkIdType>> group; // (opposite corner, triangle)
-  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
-  {
-    group.clear();
-    for (vtkIdType h = this->EdgeTriangleOffsets[e]; h < this->EdgeTriangleOffsets[e + 1]; ++h)
-    {
-      const vtkIdType t = this->EdgeTriangles[h];
-      const auto& te = this->TriangleEdges[t];
-      if (std::min({ te[0], te[1], te[2] }) == e)
-      {
-        group.emplace_back(this->Triangles[t][this->EdgeSlot(t, e)], t);
-      }
-    }
-    if (group.size() < 2)
-    {
-      continue;
-    }
-    std::sort(group.begin(), group.end());
-    for (std::size_t k = 1; k < group.size(); ++k)
-    {
-      if (group[k].first == group[k - 1].first)
-      {
-        // All but the lowest-numbered triangle of a set are duplicates.
-        ++defects->DuplicateTriangles;
-        if (defects->FirstDuplicateTriangle < 0 || group[k].second < defects->FirstDuplicateTriangle)
-        {
-          defects->FirstDuplicateTriangle = group[k].second;
-        }
-      }
-    }
-  }
+  FindDuplicateTriangles(*this, *defects);
   this->DefectsCache = std::move(defects);
   return *this->DefectsCache;
 }
@@ -599,6 +720,7 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeLengths()
   auto& lengths = this->EdgeLengthsCache;
   if (lengths.size() != this->Edges.size())
   {
+    vtkDECParallel::ReserveLarge(lengths, this->Edges.size());
     lengths.resize(this->Edges.size());
     vtkDECParallel::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType e = begin; e < end; ++e)
@@ -616,6 +738,7 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleAreas()
   auto& areas = this->TriangleAreasCache;
   if (areas.size() != this->Triangles.size())
   {
+    vtkDECParallel::ReserveLarge(areas, this->Triangles.size());
     areas.resize(this->Triangles.size());
     vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType t = begin; t < end; ++t)
@@ -653,6 +776,7 @@ namespace
 template <typename Function>
 void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& values, Function f)
 {
+  vtkDECParallel::ReserveLarge(values, 3 * core.Triangles.size());
   values.resize(3 * core.Triangles.size());
   vtkDECParallel::For(0, core.NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
@@ -846,6 +970,7 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType
     return centers;
   }
   const auto& lengths = this->EdgeLengths();
+  vtkDECParallel::ReserveLarge(centers, 3 * this->Triangles.size());
   centers.resize(3 * this->Triangles.size());
   vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
@@ -909,6 +1034,7 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeDualLengths(int dualType)
     dualType == vtkDECComplex::Circumcentric ? &this->CornerCotangents() : nullptr;
   const std::vector<double>* centers =
     dualType == vtkDECComplex::Circumcentric ? nullptr : &this->TriangleDualPoints(dualType);
+  vtkDECParallel::ReserveLarge(dual, this->Edges.size());
   dual.resize(this->Edges.size());
   // Gather per edge over its incident triangles (CSR), so the loop is parallel.
   vtkDECParallel::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
@@ -950,13 +1076,29 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
     return areas;
   }
   const auto& triangleAreas = this->TriangleAreas();
-  const auto& lengths = this->EdgeLengths();
+  if (dualType == vtkDECComplex::Barycentric)
+  {
+    // A third of each triangle to each corner, in triangle order.
+    areas.assign(this->NumberOfVertices, 0.0);
+    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+    {
+      const double third = triangleAreas[t] / 3.0;
+      for (vtkIdType v : this->Triangles[t])
+      {
+        areas[v] += third;
+      }
+    }
+    return areas;
+  }
   const std::vector<double>* cots =
     dualType == vtkDECComplex::Circumcentric ? &this->CornerCotangents() : nullptr;
   const std::vector<double>* centers =
     dualType == vtkDECComplex::Incentric ? &this->TriangleDualPoints(dualType) : nullptr;
+  const std::vector<double>* lengths = cots ? &this->EdgeLengths() : nullptr;
   // Per-corner areas in parallel, then a serial scatter (no atomics needed).
-  std::vector<double> corner(3 * this->Triangles.size());
+  std::vector<double> corner;
+  vtkDECParallel::ReserveLarge(corner, 3 * this->Triangles.size());
+  corner.resize(3 * this->Triangles.size());
   vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
@@ -969,7 +1111,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
         if (cots)
         {
           // Voronoi area: edges (k,k1) and (k,k2) are opposite corners k2 and k1.
-          const double l2 = lengths[te[k2]], l1 = lengths[te[k1]];
+          const double l2 = (*lengths)[te[k2]], l1 = (*lengths)[te[k1]];
           value = (l2 * l2 * (*cots)[3 * t + k2] + l1 * l1 * (*cots)[3 * t + k1]) / 8.0;
         }
         else if (centers)
@@ -1079,6 +1221,7 @@ const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D0()
     this->D0Cache.reset(new SparseMatrix(ne, this->NumberOfVertices));
     SparseMatrix& d0 = *this->D0Cache;
     d0.resizeNonZeros(2 * ne);
+    AdviseStorage(d0);
     int* outer = d0.outerIndexPtr();
     std::fill(outer, outer + this->NumberOfVertices + 1, 0);
     for (const auto& edge : this->Edges)
@@ -1111,6 +1254,7 @@ const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D1()
     this->D1Cache.reset(new SparseMatrix(this->NumberOfTriangles(), ne));
     SparseMatrix& d1 = *this->D1Cache;
     d1.resizeNonZeros(static_cast<Eigen::Index>(this->EdgeTriangles.size()));
+    AdviseStorage(d1);
     vtkDECParallel::For(0, ne, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType e = begin; e < end; ++e)
       {
@@ -1149,6 +1293,7 @@ vtkDECComplexPrivate::SparseMatrix vtkDECComplexPrivate::Stiffness(const Vector&
     outer[v + 1] = outer[v] + degree[v] + (degree[v] > 0 ? 1 : 0); // no entry at isolated points
   }
   k.resizeNonZeros(outer[nv]);
+  AdviseStorage(k);
   int* inner = k.innerIndexPtr();
   double* value = k.valuePtr();
   std::vector<int> lowCursor(outer, outer + nv), highCursor(nv);
@@ -1494,6 +1639,7 @@ void vtkDECComplex::GetEdges(vtkIdTypeArray* edges)
   }
   edges->SetNumberOfComponents(2);
   edges->SetNumberOfTuples(this->Private->NumberOfEdges());
+  AdviseArray(edges);
   vtkIdType* out = edges->GetPointer(0);
   for (const auto& e : this->Private->Edges)
   {
@@ -1548,6 +1694,7 @@ vtkDECComplexPrivate::SparseMatrix DiagonalMatrix(const double* d, Eigen::Index 
 {
   vtkDECComplexPrivate::SparseMatrix m(n, n);
   m.resizeNonZeros(n);
+  AdviseStorage(m);
   for (Eigen::Index i = 0; i < n; ++i)
   {
     m.outerIndexPtr()[i] = static_cast<int>(i);
@@ -1607,7 +1754,13 @@ vtkDECComplexPrivate::SparseMatrix OperatorMatrix(vtkDECComplexPrivate& p, int o
       return DiagonalMatrix(star.data(), star.size());
     }
     case vtkDECComplex::Laplacian:
-      return -p.Stiffness(p.Star1(dualType));
+    {
+      // L = -K, negated in place (Eigen's -K would build a second matrix entry by entry).
+      vtkDECComplexPrivate::SparseMatrix laplacian = p.Stiffness(p.Star1(dualType));
+      double* value = laplacian.valuePtr();
+      std::transform(value, value + laplacian.nonZeros(), value, [](double x) { return -x; });
+      return laplacian;
+    }
     case vtkDECComplex::MixedMass:
     default:
     {
@@ -1630,6 +1783,9 @@ bool vtkDECComplex::GetOperator(
   rows->SetNumberOfValues(nnz);
   cols->SetNumberOfValues(nnz);
   values->SetNumberOfValues(nnz);
+  AdviseArray(rows);
+  AdviseArray(cols);
+  AdviseArray(values);
   vtkIdType* r = rows->GetPointer(0);
   vtkIdType* c = cols->GetPointer(0);
   double* v = values->GetPointer(0);
@@ -1650,34 +1806,37 @@ bool vtkDECComplex::GetOperator(
   return true;
 }
 
-bool vtkDECComplex::GetOperatorCSR(int op, int dualType, vtkIdTypeArray* rowOffsets,
-  vtkIdTypeArray* columns, vtkDoubleArray* values)
+namespace
 {
-  if (!CheckOperatorRequest(this, op, dualType, rowOffsets && columns && values, "GetOperatorCSR"))
-  {
-    return false;
-  }
-  auto& p = *this->Private;
-  if (op == D0 || op == D1)
+/// GetOperatorCSR for either index width (Index: vtkIdType or vtkTypeInt32).
+template <typename IndexArray>
+bool WriteOperatorCSR(vtkDECComplexPrivate& p, int op, int dualType, IndexArray* rowOffsets,
+  IndexArray* columns, vtkDoubleArray* values)
+{
+  using Index = typename IndexArray::ValueType;
+  if (op == vtkDECComplex::D0 || op == vtkDECComplex::D1)
   {
     // Row e of d0 is (i: -1, j: +1) with i < j; row t of d1 its three edges, ascending, with
     // their signs: written straight from the tables.
-    const vtkIdType n = op == D0 ? p.NumberOfEdges() : p.NumberOfTriangles();
-    const int width = op == D0 ? 2 : 3;
+    const vtkIdType n = op == vtkDECComplex::D0 ? p.NumberOfEdges() : p.NumberOfTriangles();
+    const int width = op == vtkDECComplex::D0 ? 2 : 3;
     rowOffsets->SetNumberOfValues(n + 1);
     columns->SetNumberOfValues(width * n);
     values->SetNumberOfValues(width * n);
-    vtkIdType* offset = rowOffsets->GetPointer(0);
-    vtkIdType* column = columns->GetPointer(0);
+    AdviseArray(rowOffsets);
+    AdviseArray(columns);
+    AdviseArray(values);
+    Index* offset = rowOffsets->GetPointer(0);
+    Index* column = columns->GetPointer(0);
     double* value = values->GetPointer(0);
     vtkDECParallel::For(0, n, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType r = begin; r < end; ++r)
       {
-        offset[r] = width * r;
-        if (op == D0)
+        offset[r] = static_cast<Index>(width * r);
+        if (op == vtkDECComplex::D0)
         {
-          column[2 * r] = p.Edges[r][0];
-          column[2 * r + 1] = p.Edges[r][1];
+          column[2 * r] = static_cast<Index>(p.Edges[r][0]);
+          column[2 * r + 1] = static_cast<Index>(p.Edges[r][1]);
           value[2 * r] = -1.0;
           value[2 * r + 1] = 1.0;
           continue;
@@ -1687,25 +1846,78 @@ bool vtkDECComplex::GetOperatorCSR(int op, int dualType, vtkIdTypeArray* rowOffs
         std::sort(order, order + 3, [&te](int a, int b) { return te[a] < te[b]; });
         for (int k = 0; k < 3; ++k)
         {
-          column[3 * r + k] = te[order[k]];
+          column[3 * r + k] = static_cast<Index>(te[order[k]]);
           value[3 * r + k] = static_cast<double>(p.TriangleEdgeSigns[r][order[k]]);
         }
       }
     });
-    offset[n] = width * n;
+    offset[n] = static_cast<Index>(width * n);
     return true;
   }
-  // Every other operator is symmetric: its stored column-major form is its CSR form.
+  if (op != vtkDECComplex::Laplacian)
+  {
+    // The stars and masses are diagonal: entry r of row r, straight from their vectors.
+    vtkDECComplexPrivate::Vector owned;
+    const double* diagonal = nullptr;
+    vtkIdType n = 0;
+    if (op == vtkDECComplex::Star0 || op == vtkDECComplex::Mass || op == vtkDECComplex::MixedMass)
+    {
+      const auto& areas = op == vtkDECComplex::MixedMass ? p.VertexMixedAreas()
+                                                         : p.VertexDualAreas(dualType);
+      diagonal = areas.data();
+      n = static_cast<vtkIdType>(areas.size());
+    }
+    else
+    {
+      owned = op == vtkDECComplex::Star1 ? p.Star1(dualType) : p.Star2();
+      diagonal = owned.data();
+      n = owned.size();
+    }
+    rowOffsets->SetNumberOfValues(n + 1);
+    columns->SetNumberOfValues(n);
+    values->SetNumberOfValues(n);
+    AdviseArray(rowOffsets);
+    AdviseArray(columns);
+    AdviseArray(values);
+    Index* offset = rowOffsets->GetPointer(0);
+    Index* column = columns->GetPointer(0);
+    std::iota(offset, offset + n + 1, Index(0));
+    std::iota(column, column + n, Index(0));
+    std::copy(diagonal, diagonal + n, values->GetPointer(0));
+    return true;
+  }
+  // The Laplacian is symmetric: its stored column-major form is its CSR form.
   const vtkDECComplexPrivate::SparseMatrix matrix = OperatorMatrix(p, op, dualType);
   const vtkIdType nnz = matrix.nonZeros();
   const vtkIdType n = matrix.outerSize();
   rowOffsets->SetNumberOfValues(n + 1);
   columns->SetNumberOfValues(nnz);
   values->SetNumberOfValues(nnz);
+  AdviseArray(rowOffsets);
+  AdviseArray(columns);
+  AdviseArray(values);
   std::copy(matrix.outerIndexPtr(), matrix.outerIndexPtr() + n + 1, rowOffsets->GetPointer(0));
   std::copy(matrix.innerIndexPtr(), matrix.innerIndexPtr() + nnz, columns->GetPointer(0));
   std::copy(matrix.valuePtr(), matrix.valuePtr() + nnz, values->GetPointer(0));
   return true;
+}
+}
+
+bool vtkDECComplex::GetOperatorCSR(int op, int dualType, vtkIdTypeArray* rowOffsets,
+  vtkIdTypeArray* columns, vtkDoubleArray* values)
+{
+  return CheckOperatorRequest(
+           this, op, dualType, rowOffsets && columns && values, "GetOperatorCSR") &&
+    WriteOperatorCSR(*this->Private, op, dualType, rowOffsets, columns, values);
+}
+
+bool vtkDECComplex::GetOperatorCSR(int op, int dualType, vtkTypeInt32Array* rowOffsets,
+  vtkTypeInt32Array* columns, vtkDoubleArray* values)
+{
+  // The operators' own index width (Eigen's int): no index exceeds 2^31 - 1.
+  return CheckOperatorRequest(
+           this, op, dualType, rowOffsets && columns && values, "GetOperatorCSR") &&
+    WriteOperatorCSR(*this->Private, op, dualType, rowOffsets, columns, values);
 }
 
 void vtkDECComplex::MarkForm(vtkDataArray* array, int degree, bool dual)

@@ -53,6 +53,7 @@
 class vtkDataArray;
 class vtkDoubleArray;
 class vtkIdTypeArray;
+class vtkTypeInt32Array;
 class vtkInformationIntegerKey;
 class vtkPolyData;
 class vtkDECComplexPrivate;
@@ -161,9 +162,14 @@ public:
    * entries rowOffsets[r] to rowOffsets[r + 1] - 1 of columns and values, with
    * ascending columns and no duplicates. Same checks and return as GetOperator;
    * written straight from the stored matrix (no triplets, no sort).
+   * The vtkTypeInt32Array form hands over 32-bit indices, the width the
+   * operators are stored with and scipy.sparse's own for them: numpy views of
+   * its arrays become a csr_matrix with no copy (vtkdec.operators uses it).
    */
   bool GetOperatorCSR(int op, int dualType, vtkIdTypeArray* rowOffsets, vtkIdTypeArray* columns,
     vtkDoubleArray* values);
+  bool GetOperatorCSR(int op, int dualType, vtkTypeInt32Array* rowOffsets,
+    vtkTypeInt32Array* columns, vtkDoubleArray* values);
 
   /// Number of rows/columns of an operator.
   vtkIdType GetOperatorRows(int op);

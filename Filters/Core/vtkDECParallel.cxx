@@ -6,6 +6,9 @@
 #endif
 
 #include <dlfcn.h>
+#include <sys/mman.h>
+
+#include <cstdint>
 
 #include <mutex>
 
@@ -62,5 +65,26 @@ int vtkDECParallel::NumberOfThreads()
   return std::max(1, omp_get_max_threads());
 #else
   return 1;
+#endif
+}
+
+void vtkDECParallel::AdviseHugePages(void* data, std::size_t bytes)
+{
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  if (!data || bytes < huge)
+  {
+    return;
+  }
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin)
+  {
+    // Advice only: a kernel without THP (or with it off) refuses it and the memory stays as it is.
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+#else
+  (void)data;
+  (void)bytes;
 #endif
 }

@@ -12,6 +12,13 @@
  * Each call hands disjoint ranges [begin, end) to `functor`, which must only write to slots
  * of its own range (no reductions): results are the same, bit for bit, on any number of threads.
  *
+ * AdviseHugePages / ReserveLarge: the complex, its operators and the filters' outputs are tens
+ * of megabytes written once, and a 4 KiB page fault costs more than the work on that page (at
+ * 327k triangles, 22k faults took 40-75 ms of the angle defect's 230 ms). Buffers of 4 MiB
+ * or more are marked for transparent huge pages before their first write, as numpy does for
+ * its arrays: where the kernel offers them (Debian's default THP mode is "madvise"), one
+ * fault maps 2 MiB. Where it does not, nothing changes.
+ *
  * SingleThreadedBlas: while one is alive, OpenBLAS (when it is the process's BLAS) runs its
  * calls on the calling thread. Two sparse factorizations on two threads (the geodesic solver's
  * heat and Poisson systems) then really run at once; with OpenBLAS's own thread pool they
@@ -27,6 +34,8 @@
 #include "vtkType.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <vector>
 
 namespace vtkDECParallel
 {
@@ -44,6 +53,99 @@ public:
   SingleThreadedBlas(const SingleThreadedBlas&) = delete;
   SingleThreadedBlas& operator=(const SingleThreadedBlas&) = delete;
 };
+
+/**
+ * Mark the 2 MiB-aligned part of [data, data + bytes) for transparent huge pages; meant for
+ * memory not yet written (a fresh allocation). Does nothing below 2 MiB or where the kernel
+ * has no such advice.
+ */
+DECCORE_EXPORT void AdviseHugePages(void* data, std::size_t bytes);
+
+/// vector.reserve(n), with the new storage advised for huge pages before anything writes it.
+template <typename T, typename Allocator>
+void ReserveLarge(std::vector<T, Allocator>& vector, std::size_t n)
+{
+  if (n > vector.capacity())
+  {
+    std::vector<T, Allocator> fresh;
+    fresh.reserve(n);
+    AdviseHugePages(fresh.data(), n * sizeof(T));
+    fresh.insert(fresh.end(), vector.begin(), vector.end());
+    vector.swap(fresh);
+  }
+}
+
+/**
+ * functor(part, begin, end) for `parts` contiguous ranges of [0, n) in order (part 0 first),
+ * one per thread when n is large; for work whose parts must be known by number (per-part
+ * histograms of a counting sort). Serial, in part order, without OpenMP or for small n.
+ */
+template <typename Functor>
+void ForParts(vtkIdType n, int parts, Functor&& functor)
+{
+  const vtkIdType step = (n + parts - 1) / std::max(parts, 1);
+  auto run = [&](int part) {
+    const vtkIdType b = std::min(n, part * step);
+    functor(part, b, std::min(n, b + step));
+  };
+#ifdef VTKDEC_HAS_OPENMP
+  if (n >= SerialBelow && parts > 1)
+  {
+#pragma omp parallel for schedule(static, 1) num_threads(parts)
+    for (int part = 0; part < parts; ++part)
+    {
+      run(part);
+    }
+    return;
+  }
+#endif
+  for (int part = 0; part < parts; ++part)
+  {
+    run(part);
+  }
+}
+
+/**
+ * A stable counting sort of items 0..n-1 by key(i) in [0, buckets): fills `start` (size
+ * buckets + 1, bucket b is [start[b], start[b + 1])) and calls place(i, slot) once per item,
+ * items of one bucket in ascending i. Per-thread histograms keep it stable and parallel.
+ */
+template <typename Key, typename Place>
+void CountingSort(vtkIdType n, vtkIdType buckets, Key&& key, std::vector<vtkIdType>& start,
+  Place&& place)
+{
+  const int parts = n >= SerialBelow ? NumberOfThreads() : 1;
+  std::vector<std::vector<vtkIdType>> count(parts);
+  ForParts(n, parts, [&](int part, vtkIdType begin, vtkIdType end) {
+    std::vector<vtkIdType>& mine = count[part];
+    mine.assign(buckets, 0);
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      ++mine[key(i)];
+    }
+  });
+  // Part p's items of bucket b follow parts 0..p-1's: count[p][b] becomes p's first slot.
+  start.assign(buckets + 1, 0);
+  vtkIdType total = 0;
+  for (vtkIdType b = 0; b < buckets; ++b)
+  {
+    start[b] = total;
+    for (int part = 0; part < parts; ++part)
+    {
+      const vtkIdType c = count[part][b];
+      count[part][b] = total;
+      total += c;
+    }
+  }
+  start[buckets] = total;
+  ForParts(n, parts, [&](int part, vtkIdType begin, vtkIdType end) {
+    std::vector<vtkIdType>& cursor = count[part];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      place(i, cursor[key(i)]++);
+    }
+  });
+}
 
 template <typename Functor>
 void For(vtkIdType begin, vtkIdType end, Functor&& functor)

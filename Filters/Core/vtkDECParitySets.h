@@ -3,8 +3,8 @@
  * @class   vtkDECParitySets
  * @brief   union-find with a parity bit per element (private to DEC::Filters)
  *
- * Used for connected components (parity unused), fans around vertices and
- * orientability (parity = "flipped relative to the root").
+ * Used for connected components (parity unused) and orientability (parity =
+ * "flipped relative to the root").
  */
 
 #ifndef vtkDECParitySets_h

@@ -17,7 +17,7 @@ import numpy as np
 import scipy.sparse
 
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkTypeInt32Array
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 from .DECCore import vtkDECComplex
@@ -137,7 +137,8 @@ def operators(polydata, dual_type="circumcentric"):
                                      complex_.GetNumberOfDegenerateTriangles()))
     matrices = {}
     for name, code in _OPERATOR_CODES:
-        offsets, cols, vals = vtkIdTypeArray(), vtkIdTypeArray(), vtkDoubleArray()
+        # 32-bit indices, scipy's own for these sizes: csr_matrix keeps the views as they are.
+        offsets, cols, vals = vtkTypeInt32Array(), vtkTypeInt32Array(), vtkDoubleArray()
         if not complex_.GetOperatorCSR(code, dual, offsets, cols, vals):
             raise ValueError("vtkDECComplex.GetOperatorCSR failed for %s" % name)
         shape = (complex_.GetOperatorRows(code), complex_.GetOperatorColumns(code))

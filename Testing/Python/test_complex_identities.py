@@ -195,11 +195,15 @@ def coo_operator(complex_, code, dual):
         (vtk_to_numpy(vals), (vtk_to_numpy(rows), vtk_to_numpy(cols))), shape=shape)
 
 
-def test_csr_form_of_every_operator_is_canonical_and_equals_its_triplets(mesh):
-    """GetOperatorCSR (what vtkdec.operators hands to scipy without a copy) gives sorted,
-    duplicate-free rows and the same matrix as GetOperator's triplets."""
-    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray
+@pytest.mark.parametrize("index_array", ["vtkIdTypeArray", "vtkTypeInt32Array"])
+def test_csr_form_of_every_operator_is_canonical_and_equals_its_triplets(mesh, index_array):
+    """GetOperatorCSR, with 64- or 32-bit indices (the latter is what vtkdec.operators hands to
+    scipy without a copy), gives sorted, duplicate-free rows and the same matrix as
+    GetOperator's triplets."""
+    from vtkmodules import vtkCommonCore
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
     from vtkmodules.util.numpy_support import vtk_to_numpy
+    vtkIdTypeArray = getattr(vtkCommonCore, index_array)
     _, pd, _, _ = mesh
     complex_ = vtkdec.vtkDECComplex()
     assert complex_.Build(pd)

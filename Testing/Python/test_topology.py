@@ -6,8 +6,8 @@ arccos, orientation by a breadth-first flip, fans by a per-vertex search, Betti
 numbers from numpy.linalg.matrix_rank of the dense d0 and d1), never from the
 filter's own code. The shared third-party meshes are compared with SOURCES.md.
 
-Components, fans and orientability use the private union-find
-vtkDECParitySets through the core's MeshDefects().
+Components and orientability use the private union-find vtkDECParitySets, fans a
+join of each vertex's corners, all through the core's MeshDefects().
 """
 import os
 import sys
@@ -884,3 +884,78 @@ def test_the_summary_table_on_port_1_holds_chi_genus_and_betti_numbers():
     assert rows["NumberOfComponents"] == 1 and rows["BoundaryLoops"] == 0
     fd = topology.GetOutput(0).GetFieldData()
     assert rows["NumberOfEdges"] == fd.GetArray("NumberOfEdges").GetValue(0)
+
+
+# ---------------------------------------------------------------------------
+# bow ties on manifold edges: fans that only a search around the vertex finds
+# ---------------------------------------------------------------------------
+
+TETRA = [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)]
+
+
+def _glued(pieces):
+    """Closed or open pieces (lists of triangles on local ids 0..) whose vertex 0 is one
+    shared point: every edge keeps at most two triangles, so only the fans differ."""
+    triangles, next_id = [], 1
+    for piece in pieces:
+        local = {0: 0}
+        for tri in piece:
+            row = []
+            for v in tri:
+                if v not in local:
+                    local[v] = next_id
+                    next_id += 1
+                row.append(local[v])
+            triangles.append(row)
+    rng = np.random.default_rng(len(pieces))
+    return meshes.from_arrays(rng.normal(size=(next_id, 3)), np.array(triangles))
+
+
+@pytest.mark.parametrize("pieces, bow_tie", [
+    ([TETRA, TETRA], True),                   # two closed fans (two cones tip to tip)
+    ([TETRA, [(0, 1, 2)]], True),             # a closed fan and an open one
+    ([[(0, 1, 2)], [(0, 1, 2)]], True),       # two open fans
+    ([TETRA, TETRA, TETRA], True),            # three closed fans
+    ([TETRA], False),                         # one closed fan
+    ([[(0, 1, 2), (0, 2, 3), (0, 3, 4)]], False),  # one open fan of three triangles
+])
+def test_bow_tie_on_manifold_edges_is_found(pieces, bow_tie):
+    pd = _glued(pieces)
+    ref = reference(pd)
+    assert ref.degree.max() <= 2  # no edge with three triangles: the fans alone decide
+    out, errors, _ = topology(pd)
+    assert not errors
+    expected = ref.fans() > 1
+    assert bool(expected[0]) == bow_tie and not expected[1:].any()
+    np.testing.assert_array_equal(point_array(out, "IsNonManifold"), expected)
+    assert field(out, "IsManifold") == int(not bow_tie)
+
+
+def test_fans_of_random_glued_spheres_match_a_search_around_each_vertex():
+    # Octahedra glued at random vertices (some twice, some with an extra triangle), and
+    # edges with three triangles: every vertex's fan count against the search above.
+    rng = np.random.default_rng(7)
+    octa = [(0, 1, 2), (0, 2, 3), (0, 3, 4), (0, 4, 1), (5, 2, 1), (5, 3, 2), (5, 4, 3), (5, 1, 4)]
+    triangles, n = [], 0
+    for _ in range(40):
+        triangles += [[n + a, n + b, n + c] for a, b, c in octa]
+        n += 6
+    T = np.array(triangles)
+    for _ in range(25):  # merge two random vertices of different octahedra
+        a, b = rng.choice(n, 2, replace=False)
+        if a // 6 != b // 6:
+            T[T == b] = a
+    extra = [[int(T[t, 0]), int(T[t, 1]), n] for t in rng.choice(len(T), 6, replace=False)]
+    T = np.vstack([T, extra])  # a third triangle on six edges, all meeting at point n
+    T = T[np.array([len(set(t)) == 3 for t in T])]
+    pd = meshes.from_arrays(rng.normal(size=(n + 1, 3)), T)
+    ref = reference(pd)
+    assert ref.degree.max() > 2 and (ref.fans() > 1).sum() > 3
+    out, errors, _ = topology(pd)
+    assert not errors
+    on_nm_edge = np.zeros(len(ref.P), bool)
+    on_nm_edge[ref.edges[ref.degree > 2].ravel()] = True
+    np.testing.assert_array_equal(point_array(out, "IsNonManifold"), (ref.fans() > 1) | on_nm_edge)
+    bow_ties = np.flatnonzero(ref.fans() > 1)
+    assert "%d vertices with more than one fan, first %d" % (len(bow_ties), bow_ties[0]) \
+        in summary(out)
