@@ -58,9 +58,13 @@
  * IntrinsicDelaunay on), A is an M-matrix, its Cholesky factor has
  * non-positive off-diagonal entries and the triangular solves of a
  * non-negative right-hand side add only non-negative terms: the heat is
- * accurate componentwise, however small, and the threshold is 1e-30 (each
- * piece reaches about 69 sqrt(t) further; 10 solves on the 1.3 M-triangle
- * icosphere). Otherwise (negative weights: cancellation) it is 1e-8, 8 orders
+ * accurate componentwise, however small, and the threshold is 1e-150 (each
+ * piece reaches about 345 sqrt(t) further: one solve on the 327k-triangle
+ * icosphere, two on the 1.3 M-triangle one, where 1e-30 took 5 and 10; the
+ * distances agree to 2e-14 relative, with TimeFactor 1, 1e-4 and 1e-10). The
+ * 158 orders of magnitude left above the bottom of the double range are for
+ * the ring just past the cut, whose heat c needs: it is about TimeFactor times
+ * smaller. Otherwise (negative weights: cancellation) it is 1e-8, 8 orders
  * of magnitude above the solve's rounding relative to its maximum (each piece
  * reaches about 18 sqrt(t)). The triangle gradient uses its three vertices
  * on a common scale, so it is computed from numbers near 1.

@@ -28,7 +28,7 @@ namespace
 constexpr double ReliableHeat = 1e-8;
 /// The same when every cotan weight is non-negative (M + t K an M-matrix: the solves
 /// are accurate componentwise, see the class documentation).
-constexpr double ReliableHeatMMatrix = 1e-30;
+constexpr double ReliableHeatMMatrix = 1e-150;
 /// At most this many rescaled solves per heat computation.
 constexpr int MaxSolves = 10000;
 

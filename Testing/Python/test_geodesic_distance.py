@@ -367,9 +367,11 @@ def test_component_without_source_gets_nan():
 
 
 def test_rescaled_heat_is_exact_where_nothing_underflows():
+    # TimeFactor 0.01: the heat at the antipode is below the M-matrix threshold (1e-150 of
+    # the peak), so the rescaled heat takes two pieces, yet still above 1e-308.
     pd = meshes.icosphere(5)
-    on, f, _ = distance(pd, [0])
-    off, g, _ = distance(pd, [0], AvoidUnderflow=False)
+    on, f, _ = distance(pd, [0], TimeFactor=0.01)
+    off, g, _ = distance(pd, [0], TimeFactor=0.01, AvoidUnderflow=False)
     assert f.GetNumberOfHeatSolves() > 1 and g.GetNumberOfHeatSolves() == 1
     np.testing.assert_allclose(on, off, atol=1e-9)
 
