@@ -28,6 +28,8 @@
 #include <cstring>
 #include <mutex>
 #include <numeric>
+#include <tuple>
+#include <utility>
 #include <sstream>
 
 vtkStandardNewMacro(vtkDECComplex);
@@ -1272,52 +1274,70 @@ const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D1()
   return *this->D1Cache;
 }
 
-vtkDECComplexPrivate::SparseMatrix vtkDECComplexPrivate::Stiffness(const Vector& w) const
+namespace
 {
-  // Column c: its neighbours below c, the diagonal, its neighbours above c, each run ascending
-  // (edges come in (i, j) order). Written in place in O(E); the diagonal sums w over the edges
-  // at c in edge order.
-  const vtkIdType nv = this->NumberOfVertices;
-  std::vector<int> below(nv, 0), degree(nv, 0);
-  for (const auto& edge : this->Edges)
+/**
+ * sign * K(w), K the stiffness matrix of edge weights w, in compressed columns (its CSR form
+ * too: it is symmetric). Column c: its neighbours below c, the diagonal, its neighbours above
+ * c, each run ascending (edges come in (i, j) order). Written in place in O(E); the diagonal
+ * sums w over the edges at c in edge order. `outer` has V + 1 slots; allocate(nnz) returns
+ * the (indices, values) storage, not yet written. sign = -1 gives the Laplacian, the same
+ * numbers as -K bit for bit (negation is exact).
+ */
+template <typename Index, typename Allocate>
+void AssembleStiffness(
+  const vtkDECComplexPrivate& core, const double* w, double sign, Index* outer, Allocate&& allocate)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  std::vector<Index> below(nv, 0), degree(nv, 0);
+  for (const auto& edge : core.Edges)
   {
     ++below[edge[1]];
     ++degree[edge[0]];
     ++degree[edge[1]];
   }
-  SparseMatrix k(nv, nv);
-  int* outer = k.outerIndexPtr();
   outer[0] = 0;
   for (vtkIdType v = 0; v < nv; ++v)
   {
     outer[v + 1] = outer[v] + degree[v] + (degree[v] > 0 ? 1 : 0); // no entry at isolated points
   }
-  k.resizeNonZeros(outer[nv]);
-  AdviseStorage(k);
-  int* inner = k.innerIndexPtr();
-  double* value = k.valuePtr();
-  std::vector<int> lowCursor(outer, outer + nv), highCursor(nv);
+  Index* inner;
+  double* value;
+  std::tie(inner, value) = allocate(static_cast<vtkIdType>(outer[nv]));
+  std::vector<Index> lowCursor(outer, outer + nv), highCursor(nv);
   for (vtkIdType v = 0; v < nv; ++v)
   {
     if (degree[v] > 0)
     {
-      const int diagonal = outer[v] + below[v];
-      inner[diagonal] = static_cast<int>(v);
+      const Index diagonal = outer[v] + below[v];
+      inner[diagonal] = static_cast<Index>(v);
       value[diagonal] = 0.0;
       highCursor[v] = diagonal + 1;
     }
   }
-  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
   {
-    const vtkIdType i = this->Edges[e][0], j = this->Edges[e][1];
-    const int lower = lowCursor[j]++;  // row i < j of column j
-    const int upper = highCursor[i]++; // row j > i of column i
-    inner[lower] = static_cast<int>(i);
-    inner[upper] = static_cast<int>(j);
-    value[lower] = value[upper] = -w[e];
-    value[outer[i] + below[i]] += w[e];
-    value[outer[j] + below[j]] += w[e];
+    const vtkIdType i = core.Edges[e][0], j = core.Edges[e][1];
+    const Index lower = lowCursor[j]++;  // row i < j of column j
+    const Index upper = highCursor[i]++; // row j > i of column i
+    const double weight = sign * w[e];
+    inner[lower] = static_cast<Index>(i);
+    inner[upper] = static_cast<Index>(j);
+    value[lower] = value[upper] = -weight;
+    value[outer[i] + below[i]] += weight;
+    value[outer[j] + below[j]] += weight;
   }
+}
+}
+
+vtkDECComplexPrivate::SparseMatrix vtkDECComplexPrivate::Stiffness(const Vector& w) const
+{
+  SparseMatrix k(this->NumberOfVertices, this->NumberOfVertices);
+  AssembleStiffness(*this, w.data(), 1.0, k.outerIndexPtr(), [&k](vtkIdType nnz) {
+    k.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+    AdviseStorage(k);
+    return std::make_pair(k.innerIndexPtr(), k.valuePtr());
+  });
   return k;
 }
 
@@ -1886,19 +1906,19 @@ bool WriteOperatorCSR(vtkDECComplexPrivate& p, int op, int dualType, IndexArray*
     std::copy(diagonal, diagonal + n, values->GetPointer(0));
     return true;
   }
-  // The Laplacian is symmetric: its stored column-major form is its CSR form.
-  const vtkDECComplexPrivate::SparseMatrix matrix = OperatorMatrix(p, op, dualType);
-  const vtkIdType nnz = matrix.nonZeros();
-  const vtkIdType n = matrix.outerSize();
-  rowOffsets->SetNumberOfValues(n + 1);
-  columns->SetNumberOfValues(nnz);
-  values->SetNumberOfValues(nnz);
+  // The Laplacian -K(*1), symmetric: its compressed columns are its rows, written straight
+  // into the arrays (no matrix in between).
+  const vtkDECComplexPrivate::Vector star = p.Star1(dualType);
+  const vtkIdType nv = p.NumberOfVertices;
+  rowOffsets->SetNumberOfValues(nv + 1);
   AdviseArray(rowOffsets);
-  AdviseArray(columns);
-  AdviseArray(values);
-  std::copy(matrix.outerIndexPtr(), matrix.outerIndexPtr() + n + 1, rowOffsets->GetPointer(0));
-  std::copy(matrix.innerIndexPtr(), matrix.innerIndexPtr() + nnz, columns->GetPointer(0));
-  std::copy(matrix.valuePtr(), matrix.valuePtr() + nnz, values->GetPointer(0));
+  AssembleStiffness(p, star.data(), -1.0, rowOffsets->GetPointer(0), [&](vtkIdType nnz) {
+    columns->SetNumberOfValues(nnz);
+    values->SetNumberOfValues(nnz);
+    AdviseArray(columns);
+    AdviseArray(values);
+    return std::make_pair(columns->GetPointer(0), values->GetPointer(0));
+  });
   return true;
 }
 }
