@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <numeric>
 #include <tuple>
@@ -39,12 +40,16 @@ vtkInformationKeyMacro(vtkDECComplex, BOOKKEEPING, Integer);
 
 namespace
 {
-/// The half-edge opposite corner `Corner` (= 3t + k) of triangle t, in the bucket of the
-/// smaller end of its edge; `Other` is the larger end.
+/// The half-edge opposite corner c = 3t + k of triangle t, in the bucket of the smaller end
+/// of its edge; `Other` is the larger end. `Code` = 2c + 1 where the edge runs from its
+/// smaller to its larger end along t (sign +1), 2c where it runs back (-1): the fill then
+/// needs nothing more of the triangle.
+/// Index is 32-bit when 6F and V fit (half the memory traffic of the sort), else vtkIdType.
+template <typename Index>
 struct HalfEdge
 {
-  vtkIdType Other;
-  vtkIdType Corner;
+  Index Other;
+  Index Code;
 };
 
 /// After resizeNonZeros: the values and indices not yet written go on huge pages.
@@ -55,11 +60,18 @@ void AdviseStorage(vtkDECComplexPrivate::SparseMatrix& matrix)
   vtkDECParallel::AdviseHugePages(matrix.innerIndexPtr(), nnz * sizeof(int));
 }
 
-/// A VTK array just sized by SetNumberOfValues (allocated, not yet written): on huge pages.
+/// A VTK array just sized (allocated, not yet written): its storage on huge pages.
 void AdviseArray(vtkDataArray* array)
 {
   vtkDECParallel::AdviseHugePages(array->GetVoidPointer(0),
     static_cast<std::size_t>(array->GetDataSize()) * array->GetDataTypeSize());
+}
+
+/// array->SetNumberOfValues(n), its storage on huge pages.
+void SizeForWriting(vtkDataArray* array, vtkIdType n)
+{
+  array->SetNumberOfValues(n);
+  AdviseArray(array);
 }
 
 /// 3V doubles from the points' array, read through its own type when it is float or double.
@@ -227,35 +239,43 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
   return true;
 }
 
-void vtkDECComplexPrivate::BuildEdges()
+namespace
 {
-  const vtkIdType nv = this->NumberOfVertices;
-  const vtkIdType nf = this->NumberOfTriangles();
+template <typename Index>
+void BuildEdgeTables(vtkDECComplexPrivate& core)
+{
+  const vtkIdType nv = core.NumberOfVertices;
+  const vtkIdType nf = core.NumberOfTriangles();
+  core.NumberOfBoundaryEdges = 0;
+  core.NumberOfNonManifoldEdges = 0;
+  core.FirstNonManifoldEdge = -1;
   // Edges are the runs of half-edges with the same (smaller end, larger end). A counting sort
   // on the smaller end, stable in corner order, then a sort of each bucket on the larger end
   // gives them in lexicographic order in O(F) (buckets hold a vertex's valence, ~6).
   // Half-edge 3t + k is the edge opposite corner k of triangle t.
-  auto smallerEnd = [this](vtkIdType h) {
-    const auto& tri = this->Triangles[h / 3];
+  auto smallerEnd = [&core](vtkIdType h) {
+    const auto& tri = core.Triangles[h / 3];
     const int k = static_cast<int>(h % 3);
     return std::min(tri[(k + 1) % 3], tri[(k + 2) % 3]);
   };
   // Every slot is written by the sort: no zero fill first.
-  std::unique_ptr<HalfEdge[]> halfEdges(new HalfEdge[3 * nf]);
-  vtkDECParallel::AdviseHugePages(halfEdges.get(), sizeof(HalfEdge) * 3 * nf);
+  std::unique_ptr<HalfEdge<Index>[]> halfEdges(new HalfEdge<Index>[3 * nf]);
+  vtkDECParallel::AdviseHugePages(halfEdges.get(), sizeof(HalfEdge<Index>) * 3 * nf);
   std::vector<vtkIdType> bucket;
   vtkDECParallel::CountingSort(3 * nf, nv, smallerEnd, bucket, [&](vtkIdType h, vtkIdType slot) {
-    const auto& tri = this->Triangles[h / 3];
+    const auto& tri = core.Triangles[h / 3];
     const int k = static_cast<int>(h % 3);
-    halfEdges[slot] = { std::max(tri[(k + 1) % 3], tri[(k + 2) % 3]), h };
+    const vtkIdType a = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
+    halfEdges[slot] = { static_cast<Index>(std::max(a, b)),
+      static_cast<Index>(2 * h + (a < b ? 1 : 0)) };
   });
   vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
       // Stable: half-edges of one edge stay in corner (hence triangle) order. Insertion sort
       // for the usual few entries, a merge sort for a high-valence vertex (no O(n^2)).
-      HalfEdge* first = halfEdges.get() + bucket[v];
-      HalfEdge* last = halfEdges.get() + bucket[v + 1];
+      HalfEdge<Index>* first = halfEdges.get() + bucket[v];
+      HalfEdge<Index>* last = halfEdges.get() + bucket[v + 1];
       if (last - first < 2)
       {
         continue; // also keeps pointer arithmetic off an empty (null) table
@@ -263,13 +283,13 @@ void vtkDECComplexPrivate::BuildEdges()
       if (last - first > 32)
       {
         std::stable_sort(first, last,
-          [](const HalfEdge& x, const HalfEdge& y) { return x.Other < y.Other; });
+          [](const HalfEdge<Index>& x, const HalfEdge<Index>& y) { return x.Other < y.Other; });
         continue;
       }
-      for (HalfEdge* i = first + 1; i < last; ++i)
+      for (HalfEdge<Index>* i = first + 1; i < last; ++i)
       {
-        const HalfEdge moving = *i;
-        HalfEdge* j = i;
+        const HalfEdge<Index> moving = *i;
+        HalfEdge<Index>* j = i;
         for (; j > first && (j - 1)->Other > moving.Other; --j)
         {
           *j = *(j - 1);
@@ -295,65 +315,91 @@ void vtkDECComplexPrivate::BuildEdges()
   });
   std::partial_sum(firstEdge.begin(), firstEdge.end(), firstEdge.begin());
   const vtkIdType ne = firstEdge[nv];
-  vtkDECParallel::ReserveLarge(this->TriangleEdges, nf);
-  this->TriangleEdges.resize(nf);
-  this->TriangleEdgeSigns.resize(nf);
-  vtkDECParallel::ReserveLarge(this->EdgeTriangles, 3 * nf);
-  this->EdgeTriangles.resize(3 * nf);
-  this->EdgeTriangleOffsets.clear();
-  vtkDECParallel::ReserveLarge(this->EdgeTriangleOffsets, ne + 1);
-  this->EdgeTriangleOffsets.resize(ne + 1);
-  this->Edges.clear();
-  vtkDECParallel::ReserveLarge(this->Edges, ne);
-  this->Edges.resize(ne);
+  vtkDECParallel::ReserveLarge(core.TriangleEdges, nf);
+  core.TriangleEdges.resize(nf);
+  core.TriangleEdgeSigns.resize(nf);
+  vtkDECParallel::ReserveLarge(core.EdgeTriangles, 3 * nf);
+  core.EdgeTriangles.resize(3 * nf);
+  core.EdgeTriangleOffsets.clear();
+  vtkDECParallel::ReserveLarge(core.EdgeTriangleOffsets, ne + 1);
+  core.EdgeTriangleOffsets.resize(ne + 1);
+  core.Edges.clear();
+  vtkDECParallel::ReserveLarge(core.Edges, ne);
+  core.Edges.resize(ne);
+  core.EdgeHasOrientationConflict.assign(ne, 0);
   vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
       vtkIdType e = firstEdge[v] - 1;
+      int forward = 0, backward = 0; // half-edges of edge e along and against (i, j)
       for (vtkIdType h = bucket[v]; h < bucket[v + 1]; ++h)
       {
         if (h == bucket[v] || halfEdges[h].Other != halfEdges[h - 1].Other)
         {
+          if (e >= firstEdge[v])
+          {
+            core.EdgeHasOrientationConflict[e] = forward > 1 || backward > 1 ? 1 : 0;
+          }
           ++e;
-          this->EdgeTriangleOffsets[e] = h;
-          this->Edges[e] = { v, halfEdges[h].Other };
+          forward = backward = 0;
+          core.EdgeTriangleOffsets[e] = h;
+          core.Edges[e] = { v, halfEdges[h].Other };
         }
-        const vtkIdType corner = halfEdges[h].Corner;
+        const vtkIdType corner = halfEdges[h].Code / 2;
+        const bool along = halfEdges[h].Code % 2 == 1;
         const vtkIdType t = corner / 3;
         const int k = static_cast<int>(corner % 3);
-        this->TriangleEdges[t][k] = e;
-        const auto& tri = this->Triangles[t];
-        this->TriangleEdgeSigns[t][k] = tri[(k + 1) % 3] < tri[(k + 2) % 3] ? 1 : -1;
-        this->EdgeTriangles[h] = t;
+        core.TriangleEdges[t][k] = e;
+        core.TriangleEdgeSigns[t][k] = along ? 1 : -1;
+        core.EdgeTriangles[h] = t;
+        (along ? forward : backward)++;
+      }
+      if (e >= firstEdge[v])
+      {
+        core.EdgeHasOrientationConflict[e] = forward > 1 || backward > 1 ? 1 : 0;
       }
     }
   });
-  this->EdgeTriangleOffsets[ne] = 3 * nf;
+  core.EdgeTriangleOffsets[ne] = 3 * nf;
 
-  this->VertexIsReferenced.assign(nv, 0);
-  this->VertexIsBoundary.assign(nv, 0);
-  for (const auto& tri : this->Triangles)
+  core.VertexIsReferenced.assign(nv, 0);
+  core.VertexIsBoundary.assign(nv, 0);
+  for (const auto& tri : core.Triangles)
   {
-    this->VertexIsReferenced[tri[0]] = this->VertexIsReferenced[tri[1]] =
-      this->VertexIsReferenced[tri[2]] = 1;
+    core.VertexIsReferenced[tri[0]] = core.VertexIsReferenced[tri[1]] =
+      core.VertexIsReferenced[tri[2]] = 1;
   }
-  this->NumberOfReferencedVertices =
-    std::count(this->VertexIsReferenced.begin(), this->VertexIsReferenced.end(), 1);
-  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  core.NumberOfReferencedVertices =
+    std::count(core.VertexIsReferenced.begin(), core.VertexIsReferenced.end(), 1);
+  for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
   {
-    const vtkIdType degree = this->EdgeDegree(e);
+    const vtkIdType degree = core.EdgeDegree(e);
     if (degree == 1)
     {
-      ++this->NumberOfBoundaryEdges;
-      this->VertexIsBoundary[this->Edges[e][0]] = this->VertexIsBoundary[this->Edges[e][1]] = 1;
+      ++core.NumberOfBoundaryEdges;
+      core.VertexIsBoundary[core.Edges[e][0]] = core.VertexIsBoundary[core.Edges[e][1]] = 1;
     }
     else if (degree > 2)
     {
-      if (this->NumberOfNonManifoldEdges++ == 0)
+      if (core.NumberOfNonManifoldEdges++ == 0)
       {
-        this->FirstNonManifoldEdge = e;
+        core.FirstNonManifoldEdge = e;
       }
     }
+  }
+}
+}
+
+void vtkDECComplexPrivate::BuildEdges(bool wideIndices)
+{
+  constexpr vtkIdType narrow = std::numeric_limits<std::int32_t>::max();
+  if (!wideIndices && 6 * this->NumberOfTriangles() + 1 < narrow && this->NumberOfVertices < narrow)
+  {
+    BuildEdgeTables<std::int32_t>(*this);
+  }
+  else
+  {
+    BuildEdgeTables<vtkIdType>(*this);
   }
 }
 
@@ -369,6 +415,7 @@ void vtkDECComplexPrivate::Reset()
   this->TriangleEdgeSigns.clear();
   this->EdgeTriangleOffsets.assign(1, 0);
   this->EdgeTriangles.clear();
+  this->EdgeHasOrientationConflict.clear();
   this->Points.clear();
   this->VertexIsReferenced.clear();
   this->VertexIsBoundary.clear();
@@ -477,22 +524,12 @@ namespace
 {
 using Defects = vtkDECComplexPrivate::Defects;
 
-/// Edges whose triangles cross them the same way (two forward or two backward).
+/// Edges whose triangles cross them the same way (two forward or two backward): the
+/// complex's table, made with its edges.
 void FindOrientationConflicts(const vtkDECComplexPrivate& core, Defects& defects)
 {
   auto& conflict = defects.EdgeHasOrientationConflict;
-  conflict.assign(core.NumberOfEdges(), 0);
-  vtkDECParallel::For(0, core.NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType e = begin; e < end; ++e)
-    {
-      int forward = 0, backward = 0;
-      for (vtkIdType h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)
-      {
-        (core.EdgeSign(core.EdgeTriangles[h], e) > 0 ? forward : backward)++;
-      }
-      conflict[e] = forward > 1 || backward > 1 ? 1 : 0;
-    }
-  });
+  conflict = core.EdgeHasOrientationConflict;
   const auto first = std::find(conflict.begin(), conflict.end(), 1);
   if (first != conflict.end())
   {
@@ -507,16 +544,18 @@ void FindOrientationConflicts(const vtkDECComplexPrivate& core, Defects& defects
  * are grouped by vertex with a counting sort, then each vertex joins its own few corners
  * locally (by shared w), so the work is O(F) with one random read per corner.
  */
+template <typename Index> // 32-bit when 3F fits: half the memory traffic
 void FindBowTies(const vtkDECComplexPrivate& core, std::vector<unsigned char>& bowTie)
 {
   const vtkIdType nv = core.NumberOfVertices;
   const vtkIdType nf = core.NumberOfTriangles();
-  std::unique_ptr<vtkIdType[]> corners(new vtkIdType[3 * nf]); // every slot is written
-  vtkDECParallel::AdviseHugePages(corners.get(), sizeof(vtkIdType) * 3 * nf);
+  std::unique_ptr<Index[]> corners(new Index[3 * nf]); // every slot is written
+  vtkDECParallel::AdviseHugePages(corners.get(), sizeof(Index) * 3 * nf);
   std::vector<vtkIdType> start;
   vtkDECParallel::CountingSort(
     3 * nf, nv, [&core](vtkIdType corner) { return core.Triangles[corner / 3][corner % 3]; },
-    start, [&corners](vtkIdType corner, vtkIdType slot) { corners[slot] = corner; });
+    start,
+    [&corners](vtkIdType corner, vtkIdType slot) { corners[slot] = static_cast<Index>(corner); });
   vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
     std::vector<std::array<vtkIdType, 2>> ends; // (other end w, corner index), large fans
     std::vector<int> parent;
@@ -639,7 +678,14 @@ const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
   FindOrientationConflicts(*this, *defects);
 
   defects->VertexIsNonManifold.assign(nv, 0);
-  FindBowTies(*this, defects->VertexIsNonManifold);
+  if (3 * nf < std::numeric_limits<std::int32_t>::max())
+  {
+    FindBowTies<std::int32_t>(*this, defects->VertexIsNonManifold);
+  }
+  else
+  {
+    FindBowTies<vtkIdType>(*this, defects->VertexIsNonManifold);
+  }
   const auto firstBowTie =
     std::find(defects->VertexIsNonManifold.begin(), defects->VertexIsNonManifold.end(), 1);
   if (firstBowTie != defects->VertexIsNonManifold.end())
@@ -808,30 +854,37 @@ const std::vector<double>& vtkDECComplexPrivate::CornerAngles()
     // Coincident corners (distinct ids, one point) have no angle: give the
     // triangle the limit of a needle, pi/2 at each of the two coincident
     // corners and 0 at the third (pi/3 each when all three coincide), so every
-    // triangle's angles sum to pi and Gauss-Bonnet stays exact.
+    // triangle's angles sum to pi and Gauss-Bonnet stays exact. Such a corner's
+    // sine and cosine are both 0, which atan2 turns into 0: only those are checked.
     const double pi = 3.14159265358979323846;
     auto& angles = this->CornerAnglesCache;
-    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
-    {
-      const auto& tri = this->Triangles[t];
-      bool coincident[3]; // edge k, opposite corner k, has zero length
-      int count = 0;
-      for (int k = 0; k < 3; ++k)
+    vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
       {
-        const double* p = this->Point(tri[(k + 1) % 3]);
-        const double* q = this->Point(tri[(k + 2) % 3]);
-        coincident[k] = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
-        count += coincident[k] ? 1 : 0;
+        if (angles[3 * t] != 0.0 && angles[3 * t + 1] != 0.0 && angles[3 * t + 2] != 0.0)
+        {
+          continue;
+        }
+        const auto& tri = this->Triangles[t];
+        bool coincident[3]; // edge k, opposite corner k, has zero length
+        int count = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double* p = this->Point(tri[(k + 1) % 3]);
+          const double* q = this->Point(tri[(k + 2) % 3]);
+          coincident[k] = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+          count += coincident[k] ? 1 : 0;
+        }
+        if (count == 0)
+        {
+          continue;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          angles[3 * t + k] = count == 3 ? pi / 3.0 : (coincident[k] ? 0.0 : 0.5 * pi);
+        }
       }
-      if (count == 0)
-      {
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        angles[3 * t + k] = count == 3 ? pi / 3.0 : (coincident[k] ? 0.0 : 0.5 * pi);
-      }
-    }
+    });
   }
   return this->CornerAnglesCache;
 }
@@ -1800,12 +1853,9 @@ bool vtkDECComplex::GetOperator(
   }
   const vtkDECComplexPrivate::SparseMatrix matrix = OperatorMatrix(*this->Private, op, dualType);
   const vtkIdType nnz = matrix.nonZeros();
-  rows->SetNumberOfValues(nnz);
-  cols->SetNumberOfValues(nnz);
-  values->SetNumberOfValues(nnz);
-  AdviseArray(rows);
-  AdviseArray(cols);
-  AdviseArray(values);
+  SizeForWriting(rows, nnz);
+  SizeForWriting(cols, nnz);
+  SizeForWriting(values, nnz);
   vtkIdType* r = rows->GetPointer(0);
   vtkIdType* c = cols->GetPointer(0);
   double* v = values->GetPointer(0);
@@ -1840,12 +1890,9 @@ bool WriteOperatorCSR(vtkDECComplexPrivate& p, int op, int dualType, IndexArray*
     // their signs: written straight from the tables.
     const vtkIdType n = op == vtkDECComplex::D0 ? p.NumberOfEdges() : p.NumberOfTriangles();
     const int width = op == vtkDECComplex::D0 ? 2 : 3;
-    rowOffsets->SetNumberOfValues(n + 1);
-    columns->SetNumberOfValues(width * n);
-    values->SetNumberOfValues(width * n);
-    AdviseArray(rowOffsets);
-    AdviseArray(columns);
-    AdviseArray(values);
+    SizeForWriting(rowOffsets, n + 1);
+    SizeForWriting(columns, width * n);
+    SizeForWriting(values, width * n);
     Index* offset = rowOffsets->GetPointer(0);
     Index* column = columns->GetPointer(0);
     double* value = values->GetPointer(0);
@@ -1893,12 +1940,9 @@ bool WriteOperatorCSR(vtkDECComplexPrivate& p, int op, int dualType, IndexArray*
       diagonal = owned.data();
       n = owned.size();
     }
-    rowOffsets->SetNumberOfValues(n + 1);
-    columns->SetNumberOfValues(n);
-    values->SetNumberOfValues(n);
-    AdviseArray(rowOffsets);
-    AdviseArray(columns);
-    AdviseArray(values);
+    SizeForWriting(rowOffsets, n + 1);
+    SizeForWriting(columns, n);
+    SizeForWriting(values, n);
     Index* offset = rowOffsets->GetPointer(0);
     Index* column = columns->GetPointer(0);
     std::iota(offset, offset + n + 1, Index(0));
@@ -1910,13 +1954,10 @@ bool WriteOperatorCSR(vtkDECComplexPrivate& p, int op, int dualType, IndexArray*
   // into the arrays (no matrix in between).
   const vtkDECComplexPrivate::Vector star = p.Star1(dualType);
   const vtkIdType nv = p.NumberOfVertices;
-  rowOffsets->SetNumberOfValues(nv + 1);
-  AdviseArray(rowOffsets);
+  SizeForWriting(rowOffsets, nv + 1);
   AssembleStiffness(p, star.data(), -1.0, rowOffsets->GetPointer(0), [&](vtkIdType nnz) {
-    columns->SetNumberOfValues(nnz);
-    values->SetNumberOfValues(nnz);
-    AdviseArray(columns);
-    AdviseArray(values);
+    SizeForWriting(columns, nnz);
+    SizeForWriting(values, nnz);
     return std::make_pair(columns->GetPointer(0), values->GetPointer(0));
   });
   return true;

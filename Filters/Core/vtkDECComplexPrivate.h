@@ -39,7 +39,9 @@ public:
   /// Forget everything (an empty complex).
   void Reset();
   /// Edges, incidences and the vertex flags from Triangles (called by Build).
-  void BuildEdges();
+  /// The sort runs on 32-bit entries when 6F and V fit in them, else on 64-bit ones;
+  /// `wideIndices` forces the latter (the tables are the same: the tests compare them).
+  void BuildEdges(bool wideIndices = false);
 
   // ---- topology (filled by Build) -------------------------------------
   vtkIdType NumberOfVertices = 0;
@@ -50,6 +52,8 @@ public:
   std::vector<std::array<signed char, 3>> TriangleEdgeSigns;
   std::vector<vtkIdType> EdgeTriangleOffsets{ 0 }; ///< CSR: triangles of edge e
   std::vector<vtkIdType> EdgeTriangles;       ///< triangle ids
+  /// 1 where two of the edge's triangles cross it the same way (see MeshDefects()).
+  std::vector<unsigned char> EdgeHasOrientationConflict;
   std::vector<double> Points;                 ///< 3V coordinates
   std::vector<unsigned char> VertexIsReferenced;
   std::vector<unsigned char> VertexIsBoundary;
