@@ -1145,12 +1145,29 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
     }
     return areas;
   }
-  const std::vector<double>* cots =
-    dualType == vtkDECComplex::Circumcentric ? &this->CornerCotangents() : nullptr;
-  const std::vector<double>* centers =
-    dualType == vtkDECComplex::Incentric ? &this->TriangleDualPoints(dualType) : nullptr;
-  const std::vector<double>* lengths = cots ? &this->EdgeLengths() : nullptr;
-  // Per-corner areas in parallel, then a serial scatter (no atomics needed).
+  if (dualType == vtkDECComplex::Circumcentric)
+  {
+    // Voronoi areas, a few products per corner: computed in the scatter itself, in triangle
+    // order (a per-corner table first would cost more memory traffic than it saves).
+    const std::vector<double>& cots = this->CornerCotangents();
+    const std::vector<double>& lengths = this->EdgeLengths();
+    areas.assign(this->NumberOfVertices, 0.0);
+    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
+    {
+      const auto& tri = this->Triangles[t];
+      const auto& te = this->TriangleEdges[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        // Edges (k,k1) and (k,k2) are opposite corners k2 and k1.
+        const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        const double l2 = lengths[te[k2]], l1 = lengths[te[k1]];
+        areas[tri[k]] += (l2 * l2 * cots[3 * t + k2] + l1 * l1 * cots[3 * t + k1]) / 8.0;
+      }
+    }
+    return areas;
+  }
+  // Incentric: two triangles per corner, in parallel, then a serial scatter (no atomics).
+  const std::vector<double>& centers = this->TriangleDualPoints(dualType);
   std::vector<double> corner;
   vtkDECParallel::ReserveLarge(corner, 3 * this->Triangles.size());
   corner.resize(3 * this->Triangles.size());
@@ -1158,34 +1175,18 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
     for (vtkIdType t = begin; t < end; ++t)
     {
       const auto& tri = this->Triangles[t];
-      const auto& te = this->TriangleEdges[t];
       for (int k = 0; k < 3; ++k)
       {
         const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-        double value;
-        if (cots)
+        const double* v = this->Point(tri[k]);
+        const double* c = centers.data() + 3 * t;
+        double m1[3], m2[3];
+        for (int i = 0; i < 3; ++i)
         {
-          // Voronoi area: edges (k,k1) and (k,k2) are opposite corners k2 and k1.
-          const double l2 = (*lengths)[te[k2]], l1 = (*lengths)[te[k1]];
-          value = (l2 * l2 * (*cots)[3 * t + k2] + l1 * l1 * (*cots)[3 * t + k1]) / 8.0;
+          m1[i] = 0.5 * (v[i] + this->Point(tri[k1])[i]);
+          m2[i] = 0.5 * (v[i] + this->Point(tri[k2])[i]);
         }
-        else if (centers)
-        {
-          const double* v = this->Point(tri[k]);
-          const double* c = centers->data() + 3 * t;
-          double m1[3], m2[3];
-          for (int i = 0; i < 3; ++i)
-          {
-            m1[i] = 0.5 * (v[i] + this->Point(tri[k1])[i]);
-            m2[i] = 0.5 * (v[i] + this->Point(tri[k2])[i]);
-          }
-          value = this->TriangleArea(v, m1, c) + this->TriangleArea(v, c, m2);
-        }
-        else
-        {
-          value = triangleAreas[t] / 3.0;
-        }
-        corner[3 * t + k] = value;
+        corner[3 * t + k] = this->TriangleArea(v, m1, c) + this->TriangleArea(v, c, m2);
       }
     }
   });
