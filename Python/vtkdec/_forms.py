@@ -117,6 +117,8 @@ def operators(polydata, dual_type="circumcentric"):
         namedtuple ``(d0, d1, star0, star1, star2, laplacian, mass,
         mixed_mass)`` with shapes (E, V), (F, E), (V, V), (E, E), (F, F),
         (V, V), (V, V), (V, V). See the module docstring for the conventions.
+        Each matrix holds numpy views of the VTK arrays the complex wrote (int32
+        indices, scipy's own width for them): nothing is copied on the way.
 
     Raises
     ------

@@ -264,3 +264,13 @@ def test_get_form_missing_array(meshes):
         vtkdec.get_form(pd, "nothing")
     with pytest.raises(ValueError):
         vtkdec.get_form(pd, "nothing", association="edges")
+
+
+def test_operators_reach_scipy_without_a_copy(meshes):
+    # The matrices' arrays are the VTK arrays' memory (int32 indices: scipy keeps them as
+    # they are); a copy would double the operators' memory.
+    ops = vtkdec.operators(meshes.icosphere(2))
+    for name in ops._fields:
+        m = getattr(ops, name)
+        assert m.indices.dtype == np.int32 and m.indptr.dtype == np.int32, name
+        assert m.indices.base is not None and m.data.base is not None, name  # views
