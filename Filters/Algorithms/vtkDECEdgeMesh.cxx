@@ -74,7 +74,7 @@ struct MeanWorker
     vtkSMPTools::For(0, nf + ne, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
-        const vtkIdType* ids = i < nf ? core.Triangles[i].data() : core.Edges[i - nf].data();
+        const auto* ids = i < nf ? core.Triangles[i].data() : core.Edges[i - nf].data();
         const int n = i < nf ? 3 : 2;
         for (int c = 0; c < nc; ++c)
         {
@@ -129,7 +129,7 @@ void MapPointData(vtkPointData* inPD, vtkPointData* outPD, const Core& core)
     {
       for (vtkIdType i = 0; i < nf + ne; ++i)
       {
-        const vtkIdType* ids = i < nf ? core.Triangles[i].data() : core.Edges[i - nf].data();
+        const auto* ids = i < nf ? core.Triangles[i].data() : core.Edges[i - nf].data();
         const int n = i < nf ? 3 : 2;
         if (!data)
         {

@@ -122,7 +122,8 @@ vtkIdType CopyPoints(vtkPoints* points, vtkIdType nv, std::vector<double>& out)
 /// error that names the first cell that is not a valid triangle.
 template <typename Offsets, typename Connectivity>
 std::string ReadTriangles(const Offsets* offsets, const Connectivity* connectivity, vtkIdType nf,
-  vtkIdType nv, vtkIdType cellOffset, std::vector<std::array<vtkIdType, 3>>& triangles)
+  vtkIdType nv, vtkIdType cellOffset,
+  std::vector<std::array<vtkDECComplexPrivate::Index, 3>>& triangles)
 {
   vtkDECParallel::ReserveLarge(triangles, nf);
   triangles.resize(nf);
@@ -150,8 +151,9 @@ std::string ReadTriangles(const Offsets* offsets, const Connectivity* connectivi
         ") repeats a point id (" + std::to_string(ids[0]) + ", " + std::to_string(ids[1]) + ", " +
         std::to_string(ids[2]) + "); remove collapsed triangles with DECPrepareMesh first";
     }
-    triangles[t] = { static_cast<vtkIdType>(ids[0]), static_cast<vtkIdType>(ids[1]),
-      static_cast<vtkIdType>(ids[2]) };
+    using Index = vtkDECComplexPrivate::Index; // ids < nv, which Build checked fits
+    triangles[t] = { static_cast<Index>(ids[0]), static_cast<Index>(ids[1]),
+      static_cast<Index>(ids[2]) };
   }
   return std::string();
 }
@@ -177,6 +179,16 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
   }
   vtkPoints* points = mesh->GetPoints();
   const vtkIdType nv = points ? points->GetNumberOfPoints() : 0;
+  const vtkIdType polyCount = mesh->GetPolys() ? mesh->GetPolys()->GetNumberOfCells() : 0;
+  constexpr vtkIdType limit = std::numeric_limits<Index>::max();
+  if (nv > limit || 3 * polyCount > limit)
+  {
+    // The tables and the operators (Eigen's int indices) count in 32 bits.
+    error = "the mesh has " + std::to_string(nv) + " points and " + std::to_string(polyCount) +
+      " triangles: the complex holds at most " + std::to_string(limit) + " points and " +
+      std::to_string(limit / 3) + " triangles; split it (e.g. Clip) first";
+    return false;
+  }
   this->NumberOfVertices = nv;
   this->CellOffset = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
 
@@ -343,7 +355,8 @@ void BuildEdgeTables(vtkDECComplexPrivate& core)
           ++e;
           forward = backward = 0;
           core.EdgeTriangleOffsets[e] = h;
-          core.Edges[e] = { v, halfEdges[h].Other };
+          core.Edges[e] = { static_cast<vtkDECComplexPrivate::Index>(v),
+            static_cast<vtkDECComplexPrivate::Index>(halfEdges[h].Other) };
         }
         const vtkIdType corner = halfEdges[h].Code / 2;
         const bool along = halfEdges[h].Code % 2 == 1;

@@ -19,6 +19,7 @@
 #include <Eigen/Sparse>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -46,12 +47,17 @@ public:
   // ---- topology (filled by Build) -------------------------------------
   vtkIdType NumberOfVertices = 0;
   vtkIdType CellOffset = 0; ///< cell id of triangle 0 (verts + lines)
-  std::vector<std::array<vtkIdType, 3>> Triangles;
-  std::vector<std::array<vtkIdType, 2>> Edges;         ///< (i < j), sorted
-  std::vector<std::array<vtkIdType, 3>> TriangleEdges; ///< edge k is opposite corner k
+  /**
+   * The tables' index: 32 bits, as the operators' (Eigen's int), so the tables take half the
+   * memory of vtkIdType ones; Build refuses a mesh whose ids or 3F do not fit.
+   */
+  using Index = std::int32_t;
+  std::vector<std::array<Index, 3>> Triangles;
+  std::vector<std::array<Index, 2>> Edges;         ///< (i < j), sorted
+  std::vector<std::array<Index, 3>> TriangleEdges; ///< edge k is opposite corner k
   std::vector<std::array<signed char, 3>> TriangleEdgeSigns;
-  std::vector<vtkIdType> EdgeTriangleOffsets{ 0 }; ///< CSR: triangles of edge e
-  std::vector<vtkIdType> EdgeTriangles;       ///< triangle ids
+  std::vector<Index> EdgeTriangleOffsets{ 0 }; ///< CSR: triangles of edge e
+  std::vector<Index> EdgeTriangles;            ///< triangle ids
   /// 1 where two of the edge's triangles cross it the same way (see MeshDefects()).
   std::vector<unsigned char> EdgeHasOrientationConflict;
   std::vector<double> Points;                 ///< 3V coordinates

@@ -223,11 +223,12 @@ void vtkDECIntrinsicTriangulation::Connect(vtkDECComplexPrivate& core, bool flip
       continue;
     }
 
-    tris[t0] = { k, i, l };
-    tedges[t0] = { eil, e, eki };
-    tris[t1] = { l, j, k };
-    tedges[t1] = { ejk, e, elj };
-    this->Edges[e] = { k, l };
+    auto id = [](vtkIdType x) { return static_cast<Index>(x); };
+    tris[t0] = { id(k), id(i), id(l) };
+    tedges[t0] = { id(eil), id(e), id(eki) };
+    tris[t1] = { id(l), id(j), id(k) };
+    tedges[t1] = { id(ejk), id(e), id(elj) };
+    this->Edges[e] = { id(k), id(l) };
     lengths[e] = newLength;
     replace(ejk, Side{ t0, (c0 + 1) % 3 }, Side{ t1, 0 });
     replace(eki, Side{ t0, (c0 + 2) % 3 }, Side{ t0, 2 });

@@ -49,9 +49,10 @@ public:
   using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
 
   vtkIdType NumberOfVertices = 0;
-  std::vector<std::array<vtkIdType, 3>> Triangles;     ///< vertex ids, oriented as the input
-  std::vector<std::array<vtkIdType, 3>> TriangleEdges; ///< edge k is opposite corner k
-  std::vector<std::array<vtkIdType, 2>> Edges;         ///< endpoints (not sorted after flips)
+  using Index = vtkDECComplexPrivate::Index;
+  std::vector<std::array<Index, 3>> Triangles;     ///< vertex ids, oriented as the input
+  std::vector<std::array<Index, 3>> TriangleEdges; ///< edge k is opposite corner k
+  std::vector<std::array<Index, 2>> Edges;         ///< endpoints (not sorted after flips)
   std::vector<double> EdgeLengths;
   vtkIdType Flips = 0;        ///< edge flips done
   vtkIdType SkippedFlips = 0; ///< non-Delaunay edges left because the flip is undefined here
