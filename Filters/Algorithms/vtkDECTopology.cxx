@@ -188,7 +188,7 @@ void AddEdgeArrays(Core& core, vtkPolyData* output, TopologyFacts& facts)
   const std::vector<double>& angles = core.CornerAngles();
   const std::vector<double>& cots = core.CornerCotangents();
   const std::vector<unsigned char>& degenerate = core.TriangleIsDegenerate();
-  const std::vector<unsigned char>& edgeConflict = core.MeshDefects().EdgeHasOrientationConflict;
+  const std::vector<unsigned char>& edgeConflict = core.EdgeHasOrientationConflict;
   auto* weightArray = NewArray<vtkDoubleArray>("CotanWeight", ne);
   auto* signArray = NewArray<vtkSignedCharArray>("CotanWeightSign", ne);
   auto* delaunayArray = NewArray<vtkUnsignedCharArray>("EdgeIsLocallyDelaunay", ne);
@@ -493,7 +493,7 @@ int vtkDECTopology::Execute(vtkDECExecution& execution)
   for (vtkIdType e = 0; e < ne; ++e)
   {
     // Counted per extra same-direction crossing, as SOURCES.md counts directed duplicates.
-    if (defects.EdgeHasOrientationConflict[e])
+    if (core.EdgeHasOrientationConflict[e])
     {
       int forward = 0, backward = 0;
       for (vtkIdType h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)

@@ -537,12 +537,11 @@ namespace
 {
 using Defects = vtkDECComplexPrivate::Defects;
 
-/// Edges whose triangles cross them the same way (two forward or two backward): the
-/// complex's table, made with its edges.
+/// Count the edges whose triangles cross them the same way (two forward or two backward),
+/// which the complex flagged when it made its edges.
 void FindOrientationConflicts(const vtkDECComplexPrivate& core, Defects& defects)
 {
-  auto& conflict = defects.EdgeHasOrientationConflict;
-  conflict = core.EdgeHasOrientationConflict;
+  const auto& conflict = core.EdgeHasOrientationConflict;
   const auto first = std::find(conflict.begin(), conflict.end(), 1);
   if (first != conflict.end())
   {

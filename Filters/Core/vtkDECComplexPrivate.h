@@ -153,7 +153,7 @@ public:
       return this->ReferencedPoints > 0 && 2 * this->CoincidentPoints >= this->ReferencedPoints;
     }
     std::vector<unsigned char> VertexIsNonManifold;
-    std::vector<unsigned char> EdgeHasOrientationConflict;
+    // (per edge: the complex's own EdgeHasOrientationConflict, made with its edges)
     std::vector<unsigned char> ComponentIsOrientable; ///< by VertexComponents() id
   };
   const Defects& MeshDefects();
