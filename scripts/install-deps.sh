@@ -8,7 +8,7 @@ packages=(
   paraview paraview-dev python3-paraview libeigen3-dev xvfb xauth ninja-build cmake
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5x11extras5-dev libqt5opengl5-dev
   libqt5xmlpatterns5-dev qtxmlpatterns5-dev-tools qtmultimedia5-dev libutfcpp-dev
-  libhdf5-openmpi-dev libopenmpi-dev libexpat1-dev libavformat-dev libavcodec-dev libavutil-dev
+  libhdf5-openmpi-dev libopenmpi-dev openmpi-bin libexpat1-dev libavformat-dev libavcodec-dev libavutil-dev
   libswscale-dev libfreetype-dev libgdal-dev libgl2ps-dev libglew-dev libjpeg-dev liblz4-dev
   liblzma-dev libxml2-dev libnetcdf-dev libgl-dev libpng-dev libtheora-dev libtiff-dev libx11-dev
   zlib1g-dev libdouble-conversion-dev python3-mpi4py libboost-dev python3-dev

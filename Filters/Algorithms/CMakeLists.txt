@@ -27,11 +27,13 @@ set(classes
 # Eigen stays in these private headers: wrapped headers never see templates.
 set(private_headers
   vtkDECFilterUtilities.h
+  vtkDECPartition.h
   vtkDECPropertyRange.h
   vtkDECSelectedPoints.h
   vtkDECVectorFieldsPrivate.h)
 set(private_sources
   vtkDECFilterUtilities.cxx
+  vtkDECPartition.cxx
   vtkDECSelectedPoints.cxx
   vtkDECVectorFieldsPrivate.cxx)
 

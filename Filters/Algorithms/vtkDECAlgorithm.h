@@ -20,6 +20,14 @@
  * as its primal edges with every 1-form as cell data, so that it can be
  * coloured (vtkDECFilterUtilities::OneFormsOnEdges).
  *
+ * Under ParaView's MPI engine (pvbatch, pvserver) each rank's input is a piece
+ * of the mesh: the common start gives it global point ids and GhostLevels()
+ * layers of ghost cells (vtkDECPartition), the filter computes on it, ghost
+ * copies get their owners' values and global values are reduced over the
+ * ranks, so that owned elements carry the serial result (docs/parallel.md). A
+ * filter that cannot run on pieces says why in DistributedRefusal() and errors
+ * on every rank.
+ *
  * @sa vtkDECComplex
  */
 
@@ -33,6 +41,7 @@
 
 struct vtkDECExecution;
 struct vtkDECSurfaceCache;
+class vtkMultiProcessController;
 
 class DECFILTERS_EXPORT vtkDECAlgorithm : public vtkPolyDataAlgorithm
 {
@@ -40,12 +49,27 @@ public:
   vtkTypeMacro(vtkDECAlgorithm, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /**
+   * The processes a partitioned mesh is spread over (default: the global
+   * controller, ParaView's MPI engine under pvbatch or pvserver). A filter runs
+   * distributed when this controller has more than one process and the
+   * pipeline asks for one piece of several; every rank must then execute it.
+   * Set to null to run serially on whatever this rank holds.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkDECAlgorithm();
   ~vtkDECAlgorithm() override;
 
   /// The common start, then Execute(); returns 1 for empty input (warned), 0 on error.
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Asks for the ghost layers GhostLevels() says when the input comes in pieces.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /// Port 0 takes any vtkDataSet: a vtkPolyData as it is, any other its surface.
   int FillInputPortInformation(int port, vtkInformation* info) override;
@@ -60,8 +84,44 @@ protected:
   /// True (default) when the output starts as a shallow copy of the input.
   virtual bool CopiesInput() { return true; }
 
+  /**
+   * Layers of ghost cells the filter needs on a piece of a partitioned mesh so
+   * that its result on owned elements is the serial one (default 1: every owned
+   * vertex and edge sees all its triangles).
+   */
+  virtual int GhostLevels() { return 1; }
+
+  /**
+   * True for a filter whose result is a global solve (heat, Poisson, geodesic
+   * distance, Hodge decomposition). On a mesh split over several ranks, with no
+   * distributed solver in this build, ExecuteGathered runs it on the whole mesh
+   * on one rank, with a warning that says so, and sends the result back.
+   */
+  virtual bool SolvesGlobally() { return false; }
+  /// Why such a filter gathers, for its warning (default: no distributed solver in this build).
+  virtual const char* GatherReason()
+  {
+    return "this build has no distributed solver (PETSc) for the global solve";
+  }
+
+  /**
+   * Collective: gather the pieces to one rank (vtkDECPartition::GatherMesh),
+   * Execute() there on the whole mesh, and scatter the arrays it wrote back
+   * onto every rank's piece. Returns the same on every rank.
+   */
+  int ExecuteGathered(vtkDECExecution& execution, bool hasPiece);
+
+  /**
+   * Why the filter cannot run on the pieces of a distributed run (and what to do
+   * instead), or null (default) when it can: such a filter then errors on every
+   * rank rather than answer per piece.
+   */
+  virtual const char* DistributedRefusal() { return nullptr; }
+
   /// Called after every Execute(), done or not: where a solver filter drops what it keeps.
   virtual void ExecutionFinished() {}
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   std::unique_ptr<vtkDECSurfaceCache> SurfaceCache; // the surface of a non-polydata input

@@ -3,6 +3,7 @@
 #include "vtkDECPropertyRange.h"
 
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECPartition.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -83,9 +84,17 @@ int vtkDECAngleDefect::Execute(vtkDECExecution& execution)
   }
   output->GetPointData()->AddArray(boundary);
 
-  utils::SetFieldValue<vtkIdTypeArray>(output, "EulerCharacteristic", complex->GetEulerCharacteristic());
-  utils::SetFieldValue<vtkIdTypeArray>(output, "BoundaryLoops", complex->GetNumberOfBoundaryLoops());
-  utils::SetFieldValue<vtkDoubleArray>(output, "TotalAngleDefect", defect.sum());
+  // Over the elements this rank owns, reduced over the ranks (serial: everything).
+  const vtkDECPartition& partition = *execution.Partition;
+  partition.AddEulerCharacteristic(*execution.Globals, "EulerCharacteristic");
+  partition.AddBoundaryLoops(*execution.Globals, "BoundaryLoops");
+  double total = 0.0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    total += partition.OwnsVertex(v) ? defect[v] : 0.0;
+  }
+  execution.Globals->Add(
+    "TotalAngleDefect", total, vtkDECGlobalValues::Reduction::Sum, false);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

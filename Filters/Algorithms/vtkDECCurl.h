@@ -81,6 +81,8 @@ public:
   ///@}
 
 protected:
+  /// J X at a vertex uses its normal, which needs that vertex's whole star: two rings of ghosts.
+  int GhostLevels() override { return 2; }
   vtkDECCurl();
   ~vtkDECCurl() override = default;
 

@@ -4,6 +4,7 @@
 
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
+#include "vtkDECPartition.h"
 #include "vtkDECVectorFieldsPrivate.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -43,7 +44,7 @@ struct VertexCurvatures
 /// on the boundary too.
 VertexCurvatures ComputeCurvatures(vtkDECComplexPrivate& core, const Eigen::VectorXd& mass,
   Eigen::MatrixXd meanNormal, const vtkDECVectorFields::Field& normals,
-  const std::vector<double>& defect, bool computeBoundary)
+  const std::vector<double>& defect, bool computeBoundary, vtkDECPartition& partition)
 {
   const vtkIdType nv = core.NumberOfVertices;
   VertexCurvatures c;
@@ -54,17 +55,9 @@ VertexCurvatures ComputeCurvatures(vtkDECComplexPrivate& core, const Eigen::Vect
   // Where H^2 and |K| are both below flat = 1e-10 / (mean edge length)^2 the
   // vertex is flat up to rounding: H^2 - K is taken as 0 (its square root would
   // magnify rounding noise to ~1e-8 / length) and no clamp is counted.
-  double flat = 0.0;
-  {
-    const auto& lengths = core.EdgeLengths();
-    double sum = 0.0;
-    for (double l : lengths)
-    {
-      sum += l;
-    }
-    const double mean = lengths.empty() ? 0.0 : sum / static_cast<double>(lengths.size());
-    flat = mean > 0.0 ? 1e-10 / (mean * mean) : 0.0;
-  }
+  // The mean over the whole mesh (every piece of a distributed run uses the same).
+  const double mean = partition.MeanEdgeLength();
+  const double flat = mean > 0.0 ? 1e-10 / (mean * mean) : 0.0;
   double &maxClamp = c.MaxClamp, &maxInteriorClamp = c.MaxInteriorClamp;
   for (vtkIdType v = 0; v < nv; ++v)
   {
@@ -88,7 +81,9 @@ VertexCurvatures ComputeCurvatures(vtkDECComplexPrivate& core, const Eigen::Vect
     K[v] = defect[v] / mass[v];
     const double discriminant = H[v] * H[v] - K[v];
     const double scale = std::max(H[v] * H[v], std::abs(K[v]));
-    if (discriminant < 0.0 && scale > flat && (computeBoundary || !core.VertexIsBoundary[v]))
+    // Counted where owned (a distributed run sums the counts over the ranks).
+    if (discriminant < 0.0 && scale > flat && (computeBoundary || !core.VertexIsBoundary[v]) &&
+      partition.OwnsVertex(v))
     {
       ++clamped;
       const double relative = -discriminant / scale;
@@ -215,7 +210,7 @@ int vtkDECCurvature::Execute(vtkDECExecution& execution)
   }
 
   VertexCurvatures curvatures = ComputeCurvatures(core, system.Mass, std::move(meanNormalSum),
-    normals, defect, this->BoundaryHandling == BOUNDARY_COMPUTE);
+    normals, defect, this->BoundaryHandling == BOUNDARY_COMPUTE, *execution.Partition);
   const vtkIdType nonPositive = curvatures.NonPositive, firstNonPositive = curvatures.FirstNonPositive;
   const vtkIdType clamped = curvatures.Clamped, worstClamped = curvatures.WorstClamped;
   const double maxClamp = curvatures.MaxClamp, maxInteriorClamp = curvatures.MaxInteriorClamp;
@@ -270,8 +265,9 @@ int vtkDECCurvature::Execute(vtkDECExecution& execution)
   output->GetPointData()->RemoveArray("IsBoundary");
   output->GetPointData()->AddArray(boundary);
 
-  utils::SetFieldValue<vtkIdTypeArray>(output, "NumberOfClampedVertices", clamped);
-  utils::SetFieldValue<vtkDoubleArray>(output, "MaximumClampedAmount", maxClamp);
+  execution.Globals->Add("NumberOfClampedVertices", static_cast<double>(clamped),
+    vtkDECGlobalValues::Reduction::Sum, true);
+  execution.Globals->Add("MaximumClampedAmount", maxClamp, vtkDECGlobalValues::Reduction::Max, false);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

@@ -163,6 +163,8 @@ protected:
 
   int Execute(vtkDECExecution& execution) override;
   bool ReadsInputForm() override { return false; }
+  /// The shape operator at a vertex uses its neighbours' normals: two rings of ghosts.
+  int GhostLevels() override { return 2; }
 
   int Mass = MASS_MIXED;
   int BoundaryHandling = BOUNDARY_INTERIOR_AVERAGE;

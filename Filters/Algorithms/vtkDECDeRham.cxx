@@ -756,13 +756,12 @@ Outcome IntegrateExpression(
 }
 
 int vtkDECDeRham::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const int degree = this->Degree;
   std::string error;
-  // Parse before touching the mesh: a bad expression is reported as such.
-  Evaluator mainEvaluator;
-  if (!this->UseInputArray && !mainEvaluator.Initialize(this->Expression, error))
+  // Parse before touching the mesh: a bad expression is reported as such (on every rank alike).
+  Evaluator evaluator;
+  if (!this->UseInputArray && !evaluator.Initialize(this->Expression, error))
   {
     vtkErrorMacro(<< "cannot parse the Expression \"" << this->Expression << "\": " << error);
     if (vtkPolyData* output = vtkPolyData::GetData(outputVector, 0))
@@ -771,13 +770,18 @@ int vtkDECDeRham::RequestData(
     }
     return 0;
   }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
 
-  utils::Execution execution;
-  const utils::Start start = utils::BeginExecution(this, inputVector, outputVector,
-    /*needMetric=*/false, /*readForm=*/this->UseInputArray, execution);
-  if (start != utils::Start::Proceed)
+int vtkDECDeRham::Execute(vtkDECExecution& execution)
+{
+  const int degree = this->Degree;
+  std::string error;
+  Evaluator mainEvaluator;
+  if (!this->UseInputArray && !mainEvaluator.Initialize(this->Expression, error))
   {
-    return start == utils::Start::Finished ? 1 : 0;
+    vtkErrorMacro(<< "cannot parse the Expression \"" << this->Expression << "\": " << error);
+    return 0;
   }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
@@ -793,7 +797,6 @@ int vtkDECDeRham::RequestData(
   }
   if (outcome == Outcome::Failed)
   {
-    output->Initialize();
     return 0;
   }
   const utils::Element element = degree == 0
@@ -801,20 +804,8 @@ int vtkDECDeRham::RequestData(
     : (degree == 1 ? utils::Element::Edge : utils::Element::Triangle);
   utils::StoreForm(output, complex, element, values, this->OutputArrayName, degree, false);
   utils::AddEdgesArray(output, complex);
-  utils::NoteExtractedSurface(output, execution.SurfaceNote);
-  utils::OneFormsOnEdges(output, complex, vtkPolyData::GetData(outputVector, 1));
   this->UpdateProgress(1.0);
   return 1;
-}
-
-int vtkDECDeRham::FillInputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 0)
-  {
-    vtkDECFilterUtilities::AcceptAnyDataSet(info);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 void vtkDECDeRham::PrintSelf(ostream& os, vtkIndent indent)

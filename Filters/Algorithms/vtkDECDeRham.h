@@ -60,15 +60,15 @@
 #define vtkDECDeRham_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDECAlgorithm.h"
 
 #include <string> // For Expression
 
-class DECFILTERS_EXPORT vtkDECDeRham : public vtkPolyDataAlgorithm
+class DECFILTERS_EXPORT vtkDECDeRham : public vtkDECAlgorithm
 {
 public:
   static vtkDECDeRham* New();
-  vtkTypeMacro(vtkDECDeRham, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDECDeRham, vtkDECAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -110,9 +110,11 @@ protected:
   vtkDECDeRham();
   ~vtkDECDeRham() override = default;
 
-  /// Port 0 takes any vtkDataSet: a vtkPolyData as it is, any other its surface.
-  int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// Parses the Expression first: a bad one is reported as such, before the mesh is read.
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkDECExecution& execution) override;
+  bool NeedsMetric() override { return false; }
+  bool ReadsInputForm() override { return this->UseInputArray; }
 
   int Degree = 1;
   std::string Expression = "-y*iHat + x*jHat";

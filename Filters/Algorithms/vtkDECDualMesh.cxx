@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECDualMesh.h"
+#include "vtkDECPartition.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkDECPropertyRange.h"
 
 #include "vtkCellArray.h"
@@ -518,6 +520,58 @@ void MapDualCellData(vtkAlgorithm* self, vtkPolyData* input, vtkPolyData* output
 }
 }
 
+namespace
+{
+/**
+ * A distributed run: cell i (the dual of vertex i, or of edge i with dual edges) is a ghost
+ * where its primal element is not owned; point t (a dual vertex) where triangle t is not,
+ * point F + e (an edge midpoint) where edge e is not, a vertex copy where its vertex is not.
+ */
+void MarkGhosts(
+  vtkDECExecution& execution, bool cellsAreEdges, const std::vector<vtkIdType>& copies)
+{
+  const vtkDECPartition& partition = *execution.Partition;
+  vtkPolyData* output = execution.Output;
+  if (!partition.IsDistributed() || !output)
+  {
+    return;
+  }
+  const Core& core = execution.Complex->GetPrivate();
+  const vtkIdType nf = core.NumberOfTriangles(), ne = core.NumberOfEdges();
+  vtkNew<vtkUnsignedCharArray> cells;
+  cells->SetName(vtkDataSetAttributes::GhostArrayName());
+  cells->SetNumberOfTuples(output->GetNumberOfCells());
+  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+  {
+    const bool owned = cellsAreEdges ? (c < ne && partition.OwnsEdge(c))
+                                     : (c < core.NumberOfVertices && partition.OwnsVertex(c));
+    cells->SetValue(c, owned ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+  }
+  output->GetCellData()->AddArray(cells);
+  vtkNew<vtkUnsignedCharArray> points;
+  points->SetName(vtkDataSetAttributes::GhostArrayName());
+  points->SetNumberOfTuples(output->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < output->GetNumberOfPoints(); ++p)
+  {
+    bool owned = true;
+    if (p < nf)
+    {
+      owned = partition.OwnsTriangle(p);
+    }
+    else if (p < nf + ne)
+    {
+      owned = partition.OwnsEdge(p - nf);
+    }
+    else if (p - nf - ne < static_cast<vtkIdType>(copies.size()))
+    {
+      owned = partition.OwnsVertex(copies[p - nf - ne]);
+    }
+    points->SetValue(p, owned ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  output->GetPointData()->AddArray(points);
+}
+}
+
 int vtkDECDualMesh::Execute(vtkDECExecution& execution)
 {
   const int dualType = this->DualType;
@@ -534,7 +588,9 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
   if (this->OutputDualEdges)
   {
-    return WriteDualEdges(this, execution, dualType, centers);
+    const int written = WriteDualEdges(this, execution, dualType, centers);
+    MarkGhosts(execution, /*cellsAreEdges=*/true, {});
+    return written;
   }
 
   // One polygon per vertex.
@@ -556,6 +612,7 @@ int vtkDECDualMesh::Execute(vtkDECExecution& execution)
   }
 
   MapDualCellData(this, input, output, core, layout, dualType);
+  MarkGhosts(execution, /*cellsAreEdges=*/false, layout.Copies);
   this->UpdateProgress(1.0);
   return 1;
 }

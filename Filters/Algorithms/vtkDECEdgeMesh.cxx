@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECEdgeMesh.h"
+#include "vtkDECPartition.h"
 #include "vtkDECPropertyRange.h"
 
 #include "vtkArrayDispatch.h"
@@ -238,6 +239,9 @@ int vtkDECEdgeMesh::Execute(vtkDECExecution& execution)
 
   output->GetFieldData()->ShallowCopy(fd);
   utils::AddEdgesArray(output, complex);
+  // A distributed run: the cells of the edges this rank does not own are ghosts.
+  execution.Partition->MarkEdgeCells(
+    output, [&edgeId](vtkIdType c) { return edgeId->GetValue(c); }, input);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECParallel.h"
+#include "vtkDECPartition.h"
 #include "vtkDECIntrinsicTriangulation.h"
 #include "vtkDECLinearSolver.h"
 
@@ -12,6 +13,7 @@
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGhostCellsGenerator.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerKey.h"
@@ -160,7 +162,7 @@ bool ReadSelectedForm(vtkInformation* arrayInfo, vtkPolyData* input, vtkDECCompl
   return true;
 }
 
-InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input)
+InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input, bool warnIfEmpty)
 {
   if (input->GetNumberOfStrips() > 0)
   {
@@ -172,8 +174,11 @@ InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input)
   }
   if (input->GetNumberOfPolys() == 0)
   {
-    vtkWarningWithObjectMacro(self, "input has no triangles (verts and lines are ignored); "
-                                    "nothing to compute");
+    if (warnIfEmpty)
+    {
+      vtkWarningWithObjectMacro(self, "input has no triangles (verts and lines are ignored); "
+                                      "nothing to compute");
+    }
     return InputStatus::Empty;
   }
   return InputStatus::Proceed;
@@ -248,19 +253,55 @@ vtkSmartPointer<vtkDECComplex> AcquireComplex(
 
 Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, bool needMetric, bool readForm, Execution& execution,
-  bool copyInput, vtkDECSurfaceCache* surfaceCache)
+  bool copyInput, vtkDECSurfaceCache* surfaceCache, int ghostLevels)
 {
   execution.InputVector = inputVector;
   execution.OutputVector = outputVector;
   execution.Output = vtkPolyData::GetData(outputVector, 0);
+  vtkDECPartition* partition = execution.Partition;
+  const bool distributed = partition && partition->IsDistributed();
   if (!execution.Output)
   {
     vtkErrorWithObjectMacro(self, "the output must be vtkPolyData");
     return Start::Failed;
   }
   std::string error;
-  execution.Input = SurfaceOf(vtkDataObject::GetData(inputVector[0], 0),
-    execution.ExtractedSurface, execution.SurfaceNote, error, surfaceCache);
+  vtkDataObject* given = vtkDataObject::GetData(inputVector[0], 0);
+  execution.Original = given;
+  execution.SelectionVector = self->GetNumberOfInputPorts() > 1 ? inputVector[1] : nullptr;
+  vtkSmartPointer<vtkDataObject> source = given;
+  if (distributed && given && !vtkPolyData::SafeDownCast(given) && vtkDataSet::SafeDownCast(given))
+  {
+    // A volume's piece has faces on the cut: ghost cells make them interior to the surface.
+    vtkNew<vtkGhostCellsGenerator> ghosts;
+    ghosts->SetController(partition->GetController());
+    ghosts->BuildIfRequiredOff();
+    ghosts->SetNumberOfGhostLayers(1);
+    ghosts->SetInputData(given);
+    ghosts->Update();
+    source = ghosts->GetOutputDataObject(0);
+  }
+  // The caches decide per rank: a distributed run, whose steps are collective, does not use them.
+  execution.Input = SurfaceOf(source, execution.ExtractedSurface, execution.SurfaceNote, error,
+    distributed ? nullptr : surfaceCache);
+  if (distributed)
+  {
+    const bool surfaced = partition->AllAgree(execution.Input != nullptr);
+    if (surfaced && !partition->PreparePiece(execution.Input, ghostLevels, execution.Piece, error))
+    {
+      vtkErrorWithObjectMacro(self, << error);
+      execution.Output->Initialize();
+      return Start::Failed;
+    }
+    if (!surfaced)
+    {
+      vtkErrorWithObjectMacro(self, << (execution.Input ? "another rank's input has no surface"
+                                                        : error.c_str()));
+      execution.Output->Initialize();
+      return Start::Failed;
+    }
+    execution.Input = execution.Piece;
+  }
   if (!execution.Input)
   {
     vtkErrorWithObjectMacro(self, << error);
@@ -271,7 +312,7 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
   {
     execution.Output->ShallowCopy(execution.Input);
   }
-  const InputStatus status = CheckInput(self, execution.Input);
+  const InputStatus status = CheckInput(self, execution.Input, !distributed);
   if (status != InputStatus::Proceed)
   {
     if (status != InputStatus::Empty)
@@ -303,6 +344,10 @@ Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
                                       << "' holds ids or labels, not values, so the result "
                                          "means nothing; pick another Input Array");
     }
+  }
+  if (partition)
+  {
+    partition->Attach(execution.Input, &execution.Complex->GetPrivate());
   }
   return Start::Proceed;
 }

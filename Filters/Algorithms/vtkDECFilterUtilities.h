@@ -30,6 +30,8 @@ class vtkInformationVector;
 class vtkPolyData;
 class vtkDECComplex;
 class vtkDECLinearSolver;
+class vtkDECPartition;
+class vtkDECGlobalValues;
 
 namespace vtkDECFilterUtilities
 {
@@ -70,7 +72,7 @@ enum class InputStatus
 };
 
 /// Common first check of every DEC filter, reporting through `self`.
-InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input);
+InputStatus CheckInput(vtkAlgorithm* self, vtkPolyData* input, bool warnIfEmpty = true);
 
 /**
  * Acquire the shared complex for `input`; check that a DECEdges array in the
@@ -104,6 +106,15 @@ struct vtkDECExecution
   vtkDECFilterUtilities::InputForm Form; // the selected input array, when one was read
   vtkInformationVector** InputVector = nullptr;
   vtkInformationVector* OutputVector = nullptr;
+  /// The filter's input as given, which point ids refer to (a gathered run: the whole mesh).
+  vtkDataObject* Original = nullptr;
+  /// The Selection port's information vector, when the filter has one (a gathered run: none).
+  vtkInformationVector* SelectionVector = nullptr;
+  /// This rank's share of the mesh (serial: all of it, everything owned).
+  vtkDECPartition* Partition = nullptr;
+  vtkSmartPointer<vtkPolyData> Piece; // holds the prepared piece of a distributed run
+  /// Global values, reduced over the ranks after Execute and written to field data.
+  vtkDECGlobalValues* Globals = nullptr;
 };
 
 namespace vtkDECFilterUtilities
@@ -126,7 +137,7 @@ enum class Start
  */
 Start BeginExecution(vtkAlgorithm* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, bool needMetric, bool readForm, Execution& execution,
-  bool copyInput = true, vtkDECSurfaceCache* surfaceCache = nullptr);
+  bool copyInput = true, vtkDECSurfaceCache* surfaceCache = nullptr, int ghostLevels = 1);
 
 /// Error (through `self`) unless the form lives on `where`; `operation` names the filter's job.
 bool RequireElement(vtkAlgorithm* self, const InputForm& form, Element where, const char* operation);

@@ -180,11 +180,13 @@ bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionIn
     }
   }
   if (!vtkDECSelectedPoints::Mark(
-        vtkSelection::GetData(selectionInput, 0), original, input, isSource, error))
+        selectionInput ? vtkSelection::GetData(selectionInput, 0) : nullptr, original, input,
+        isSource, error))
   {
     error = "Selection: " + error;
     return false;
   }
+  vtkSelection* selection = selectionInput ? vtkSelection::GetData(selectionInput, 0) : nullptr;
   vtkIdType numberOfSources = 0;
   for (vtkIdType v = 0; v < nv; ++v)
   {
@@ -194,7 +196,7 @@ bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionIn
   if (numberOfSources == 0)
   {
     error = std::string("no source point") +
-      (vtkSelection::GetData(selectionInput, 0) ? " (the selection selects none)" : "") +
+      (selection ? " (the selection selects none)" : "") +
       ": select points on the mesh (in ParaView: Select Points On, then create the filter "
       "or press Copy Active Selection, and Apply), or give Source Point Ids "
       "(SourcePointIds), or a point array that is non-zero at the sources";
@@ -215,8 +217,8 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
 
   // ---- sources ---------------------------------------------------------
   std::vector<unsigned char> isSource;
-  if (!ReadSources(this, execution.InputVector[1], vtkDataObject::GetData(execution.InputVector[0], 0),
-        input, complex, isSource, error))
+  if (!ReadSources(this, execution.SelectionVector, execution.Original, input, complex, isSource,
+        error))
   {
     if (!error.empty())
     {

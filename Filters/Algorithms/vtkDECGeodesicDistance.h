@@ -246,6 +246,8 @@ public:
   vtkGetMacro(NumberOfClampedPoints, vtkIdType);
 
 protected:
+  /// A global solve: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  bool SolvesGlobally() override { return true; }
   vtkDECGeodesicDistance();
   ~vtkDECGeodesicDistance() override;
 

@@ -226,6 +226,8 @@ public:
   static const char* GetSolverName();
 
 protected:
+  /// A global solve: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  bool SolvesGlobally() override { return true; }
   vtkDECHeatSolve();
   ~vtkDECHeatSolve() override;
 

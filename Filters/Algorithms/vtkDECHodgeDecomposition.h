@@ -108,6 +108,8 @@ public:
   vtkGetMacro(NumberOfFactorizations, int);
 
 protected:
+  /// A global solve: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  bool SolvesGlobally() override { return true; }
   vtkDECHodgeDecomposition();
   ~vtkDECHodgeDecomposition() override;
 

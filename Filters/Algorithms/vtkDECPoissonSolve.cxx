@@ -245,8 +245,9 @@ int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
   this->UpdateProgress(0.1);
   std::vector<unsigned char> held;
   Eigen::MatrixXd heldValues;
-  if (!ReadHeldVertices(this, vtkDataObject::GetData(execution.InputVector[0], 0),
-        execution.Input, vtkSelection::GetData(execution.InputVector[1], 0), core, ncomp, held,
+  if (!ReadHeldVertices(this, execution.Original, execution.Input,
+        execution.SelectionVector ? vtkSelection::GetData(execution.SelectionVector, 0) : nullptr,
+        core, ncomp, held,
         heldValues, error))
   {
     vtkErrorMacro(<< error);

@@ -161,6 +161,8 @@ public:
   vtkMTimeType GetMTime() override;
 
 protected:
+  /// A global solve: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  bool SolvesGlobally() override { return true; }
   vtkDECPoissonSolve();
   ~vtkDECPoissonSolve() override;
 

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECPrepareMesh.h"
+#include "vtkDECPartition.h"
+#include "vtkMultiProcessController.h"
 #include "vtkMath.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECPropertyRange.h"
@@ -1462,6 +1464,18 @@ int vtkDECPrepareMesh::RequestData(
     return 0;
   }
   output->Initialize();
+  int ranksWithData = 1;
+  const bool distributed = vtkDECPartition::ForRequest(
+    vtkMultiProcessController::GetGlobalController(), outputVector->GetInformationObject(0),
+    vtkDataObject::GetData(inputVector[0], 0), ranksWithData) != nullptr;
+  const bool othersEmpty = distributed && ranksWithData <= 1;
+  if (distributed && ranksWithData > 1)
+  {
+    vtkErrorMacro("the input is split over several processes and welding, splitting and "
+                  "orienting need the whole mesh: gather it to one process first (Aggregate "
+                  "Dataset, Number Of Target Processes 1)");
+    return 0;
+  }
   vtkSmartPointer<vtkPolyData> surface;
   std::string surfaceNote, surfaceError;
   vtkPolyData* input = vtkDECFilterUtilities::SurfaceOf(
@@ -1477,9 +1491,12 @@ int vtkDECPrepareMesh::RequestData(
   counts.VertsAndLines = input->GetNumberOfVerts() + input->GetNumberOfLines();
   if (numFacesIn == 0)
   {
-    vtkWarningMacro("input has no polygons or triangle strips ("
-      << numInPoints << " points, " << counts.VertsAndLines
-      << " verts and lines); the output is empty");
+    if (!othersEmpty) // another rank holds the mesh: an empty piece is expected
+    {
+      vtkWarningMacro("input has no polygons or triangle strips ("
+        << numInPoints << " points, " << counts.VertsAndLines
+        << " verts and lines); the output is empty");
+    }
     counts.Write(output->GetFieldData());
     return 1;
   }

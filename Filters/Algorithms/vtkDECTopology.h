@@ -160,6 +160,13 @@ public:
   ///@}
 
 protected:
+  /// The Betti numbers are global: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  bool SolvesGlobally() override { return true; }
+  const char* GatherReason() override
+  {
+    return "the Betti numbers and the summary are computed on the whole mesh (not yet reduced "
+           "over the pieces)";
+  }
   vtkDECTopology();
   /// Port 1: the summary table (vtkTable).
   int FillOutputPortInformation(int port, vtkInformation* info) override;

@@ -31,11 +31,12 @@ LAPLACE_FILTERS = {"vtkDECCurl", "vtkDECDivergence", "vtkDECHeatSolve", "vtkDECL
 
 # The README's table: filters that compute on zero-area triangles (no metric needed).
 NO_METRIC = {"vtkDECAngleDefect", "vtkDECTopology", "vtkDECExteriorDerivative",
-             "vtkDECDualMesh", "vtkDECEdgeMesh"}
+             "vtkDECDualMesh", "vtkDECEdgeMesh", "vtkDECDeRham"}
 
 
-def test_every_filter_except_prepare_mesh_and_de_rham_derives_from_the_base():
-    expected = {"vtkDECAngleDefect", "vtkDECCurl", "vtkDECCurvature", "vtkDECDivergence",
+def test_every_filter_except_prepare_mesh_derives_from_the_base():
+    expected = {"vtkDECAngleDefect", "vtkDECCurl", "vtkDECCurvature", "vtkDECDeRham",
+                "vtkDECDivergence",
                 "vtkDECDualMesh", "vtkDECEdgeMesh", "vtkDECExteriorDerivative", "vtkDECFlat",
                 "vtkDECGeodesicDistance", "vtkDECGradient", "vtkDECHeatSolve",
                 "vtkDECHodgeDecomposition", "vtkDECHodgeStar", "vtkDECLaplacian",
