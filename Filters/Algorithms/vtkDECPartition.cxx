@@ -455,13 +455,16 @@ bool vtkDECPartition::PreparePiece(
     return true;
   }
   const bool empty = piece->GetNumberOfCells() == 0;
-  // A piece a DEC filter prepared keeps its layout (its 1-forms are in its edge order).
-  auto* levels = vtkIntArray::SafeDownCast(
+  // A piece a DEC filter prepared keeps its layout (its 1-forms are in its edge order), unless
+  // a filter since changed its points or cells (then the mark's counts no longer match).
+  auto* levels = vtkIdTypeArray::SafeDownCast(
     piece->GetFieldData()->GetAbstractArray(GhostLevelsArrayName()));
   const bool prepared = levels && levels->GetNumberOfTuples() == 1 &&
-    levels->GetValue(0) >= ghostLevels && piece->GetPointData()->GetGlobalIds() &&
-    GhostArray(piece->GetPointData());
-  this->GhostLevels = prepared ? levels->GetValue(0) : ghostLevels;
+    levels->GetNumberOfComponents() == 3 && levels->GetTypedComponent(0, 0) >= ghostLevels &&
+    levels->GetTypedComponent(0, 1) == piece->GetNumberOfPoints() &&
+    levels->GetTypedComponent(0, 2) == piece->GetNumberOfCells() &&
+    piece->GetPointData()->GetGlobalIds() && GhostArray(piece->GetPointData());
+  this->GhostLevels = prepared ? static_cast<int>(levels->GetTypedComponent(0, 0)) : ghostLevels;
   if (this->AllAgree(empty || prepared))
   {
     return true;
@@ -529,9 +532,11 @@ bool vtkDECPartition::PreparePiece(
   }
   piece = vtkSmartPointer<vtkPolyData>::New();
   piece->ShallowCopy(OrderByGlobalId(result));
-  vtkNew<vtkIntArray> mark;
+  vtkNew<vtkIdTypeArray> mark; // ghost levels, points, cells of the prepared piece
   mark->SetName(GhostLevelsArrayName());
-  mark->InsertNextValue(ghostLevels);
+  mark->SetNumberOfComponents(3);
+  const vtkIdType marked[3] = { ghostLevels, piece->GetNumberOfPoints(), piece->GetNumberOfCells() };
+  mark->InsertNextTypedTuple(marked);
   piece->GetFieldData()->RemoveArray(GhostLevelsArrayName());
   piece->GetFieldData()->AddArray(mark);
   return true;

@@ -60,7 +60,8 @@ public:
   static vtkMultiProcessController* ForRequest(vtkMultiProcessController* controller,
     vtkInformation* outInfo, vtkDataObject* input, int& ranksWithData);
 
-  /// Name of the field data array (one integer) that says a DEC filter prepared the piece.
+  /// Name of the field data array that says a DEC filter prepared the piece: its ghost levels,
+  /// points and cells (a piece whose counts changed since is prepared again).
   static const char* GhostLevelsArrayName() { return "DECGhostLevels"; }
 
   explicit vtkDECPartition(vtkMultiProcessController* controller = nullptr);

@@ -17,12 +17,13 @@ import numpy as np
 import scipy.sparse
 
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkTypeInt32Array
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkTypeInt32Array
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 from .DECCore import vtkDECComplex
 
-__all__ = ["Operators", "operators", "get_form", "set_form", "form_info"]
+__all__ = ["Operators", "operators", "PieceOperators", "piece_operators", "get_form",
+           "set_form", "form_info"]
 
 #: The operators of a mesh, each a ``scipy.sparse.csr_matrix``.
 Operators = namedtuple(
@@ -148,6 +149,71 @@ def operators(polydata, dual_type="circumcentric"):
         matrices[name] = scipy.sparse.csr_matrix(
             (_view(vals), _view(cols), _view(offsets)), shape=shape, copy=False)
     return Operators(**matrices)
+
+
+#: The operators of one rank's piece of a partitioned mesh, and what identifies its elements.
+PieceOperators = namedtuple(
+    "PieceOperators",
+    ["operators", "vertex_ids", "edge_ids", "triangle_ids", "owned_vertices", "owned_edges",
+     "owned_triangles"])
+
+
+def piece_operators(polydata, dual_type="circumcentric"):
+    """The operators of one rank's piece of a mesh split over ParaView's MPI engine.
+
+    ``polydata`` is a piece as the DEC filters give it under pvbatch or pvserver
+    (docs/parallel.md): global point ids (the point data's global ids, e.g.
+    ``GlobalPointIds``) and the ghost flags ``vtkGhostType`` of points and
+    cells. Its points are in the order of their global ids, so each edge runs
+    from its smaller global id to its larger, as in the serial complex.
+
+    Returns
+    -------
+    PieceOperators
+        ``operators``: ``operators(polydata, dual_type)`` of the piece (owned
+        and ghost elements); ``vertex_ids`` (V,) the global id of each local
+        vertex; ``edge_ids`` (E, 2) and ``triangle_ids`` (F, 3) the global ids
+        of each local edge's and triangle's vertices (in the triangle's order);
+        ``owned_vertices``, ``owned_edges``, ``owned_triangles`` boolean masks
+        of the elements this rank owns (a vertex whose point is not a ghost, a
+        triangle whose cell is not, an edge whose endpoint of the smaller global
+        id is owned). The rows of owned elements are the serial operators' rows:
+        ``ops.laplacian[owned_vertices]`` with columns read through
+        ``vertex_ids`` is this rank's share of the global Laplacian.
+
+    Raises
+    ------
+    ValueError
+        When the piece has no global point ids, or as ``operators`` does.
+    """
+    pd = _polydata(polydata)
+    ids = pd.GetPointData().GetGlobalIds()
+    if ids is None:
+        raise ValueError("the piece has no global point ids (point data GlobalIds): a DEC "
+                         "filter's output under pvbatch or pvserver has them")
+    vertex_ids = numpy_support.vtk_to_numpy(ids).astype(np.int64).ravel()
+    if np.any(np.diff(vertex_ids) <= 0):
+        raise ValueError("the piece's points are not in the order of their global ids (one "
+                         "point per id): a DEC filter's output under pvbatch or pvserver is")
+    ops = operators(pd, dual_type)
+    complex_ = _shared_complex(pd)
+    table = vtkIdTypeArray()
+    complex_.GetEdges(table)
+    edges = _view(table).reshape(-1, 2).astype(np.int64)
+    first, last = _triangle_range(pd)
+    cells = pd.GetPolys()
+    triangles = numpy_support.vtk_to_numpy(cells.GetConnectivityArray()).reshape(-1, 3) \
+        if cells.GetNumberOfCells() else np.zeros((0, 3), np.int64)
+
+    def flags(data, count):
+        ghosts = data.GetArray("vtkGhostType")
+        return np.zeros(count, np.uint8) if ghosts is None else numpy_support.vtk_to_numpy(ghosts)
+
+    owned_vertices = (flags(pd.GetPointData(), pd.GetNumberOfPoints()) & 1) == 0
+    owned_triangles = (flags(pd.GetCellData(), pd.GetNumberOfCells())[first:last] & 1) == 0
+    smaller = np.where(vertex_ids[edges[:, 0]] < vertex_ids[edges[:, 1]], edges[:, 0], edges[:, 1])
+    return PieceOperators(ops, vertex_ids, vertex_ids[edges], vertex_ids[triangles],
+                          owned_vertices, owned_vertices[smaller], owned_triangles)
 
 
 def form_info(array):
