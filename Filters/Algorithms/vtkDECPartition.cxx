@@ -22,12 +22,14 @@
 #include "vtkNew.h"
 #include "vtkCellArray.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <limits>
 #include <map>
@@ -475,43 +477,15 @@ bool vtkDECPartition::PreparePiece(
   vtkSmartPointer<vtkPolyData> withIds = piece;
   if (!idsEverywhere)
   {
-    // Points that coincide across pieces are one vertex: vtkGenerateGlobalIds matches them.
-    vtkNew<vtkGenerateGlobalIds> ids;
-    ids->SetController(this->Controller);
-    ids->SetInputData(piece);
-    ids->Update();
-    withIds = vtkPolyData::SafeDownCast(ids->GetOutputDataObject(0));
-    if (!withIds)
-    {
-      withIds = vtkSmartPointer<vtkPolyData>::New();
-    }
-    // A rank whose triangles all have another rank's points holds a copy, not a piece.
-    vtkIdType copied = 0, triangles = withIds->GetNumberOfPolys();
-    if (auto* ghosts = GhostArray(withIds->GetPointData()))
-    {
-      vtkNew<vtkIdList> ptIds;
-      for (vtkIdType c = 0; c < withIds->GetNumberOfCells(); ++c)
-      {
-        if (withIds->GetCellType(c) != VTK_TRIANGLE)
-        {
-          continue;
-        }
-        withIds->GetCellPoints(c, ptIds);
-        bool all = true;
-        for (vtkIdType i = 0; i < ptIds->GetNumberOfIds() && all; ++i)
-        {
-          all = (ghosts->GetValue(ptIds->GetId(i)) & vtkDataSetAttributes::DUPLICATEPOINT) != 0;
-        }
-        copied += all ? 1 : 0;
-      }
-    }
-    const int copyRank = this->FirstRankWith(triangles > 0 && 2 * copied > triangles);
+    withIds = this->GenerateGlobalIds(piece);
+    // A rank that holds the same points as another holds a copy, not a piece.
+    const int copyRank = this->FirstCopy(withIds);
     if (copyRank >= 0)
     {
       std::ostringstream msg;
       msg << "the input is not partitioned: rank " << copyRank
-          << " holds triangles whose points another rank holds too (the same mesh on several "
-             "ranks); partition it first (Redistribute DataSet) or run on one process";
+          << " holds the same points as another rank (the same mesh on several ranks); "
+             "partition it first (Redistribute DataSet) or run on one process";
       error = msg.str();
       return false;
     }
@@ -1665,4 +1639,171 @@ void vtkDECPartition::ScatterResults(
     target->RemoveArray(column.Name.c_str());
     target->AddArray(array);
   }
+}
+
+vtkSmartPointer<vtkPolyData> vtkDECPartition::GenerateGlobalIds(vtkPolyData* piece) const
+{
+  // Only a point on a piece's boundary (or used by no triangle) can coincide with a point of
+  // another piece, or with another copy in the piece: those alone are matched by position,
+  // with vtkGenerateGlobalIds; the others are numbered after them, rank by rank.
+  vtkDECComplexPrivate raw;
+  std::string ignored;
+  const vtkIdType np = piece->GetNumberOfPoints();
+  const bool built = np == 0 || raw.Build(piece, ignored);
+  const bool everywhere = this->AllAgree(built);
+  std::vector<vtkIdType> boundary, interior;
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    const bool matched = !everywhere || !built || !raw.VertexIsReferenced[p] ||
+      raw.VertexIsBoundary[p];
+    (matched ? boundary : interior).push_back(p);
+  }
+  // vtkGenerateGlobalIds fails when the points it matches span no volume (the boundary of a
+  // piece cut by a plane, a flat mesh): each rank adds two points of its own outside the
+  // mesh's box, which match nothing and whose ids are then taken out of the numbering.
+  double bounds[6] = { 0, 0, 0, 0, 0, 0 };
+  if (np > 0)
+  {
+    piece->GetBounds(bounds);
+  }
+  double low[3] = { bounds[0], bounds[2], bounds[4] }, high[3] = { bounds[1], bounds[3], bounds[5] };
+  if (np == 0)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      low[i] = std::numeric_limits<double>::infinity();
+      high[i] = -std::numeric_limits<double>::infinity();
+    }
+  }
+  double globalLow[3], globalHigh[3];
+  this->Controller->AllReduce(low, globalLow, 3, vtkCommunicator::MIN_OP);
+  this->Controller->AllReduce(high, globalHigh, 3, vtkCommunicator::MAX_OP);
+  double size = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    size = std::max(size, std::isfinite(globalHigh[i] - globalLow[i]) ? globalHigh[i] - globalLow[i] : 0.0);
+  }
+  size = size > 0.0 ? size : 1.0;
+  const vtkIdType nb = static_cast<vtkIdType>(boundary.size());
+  vtkNew<vtkPolyData> candidates;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nb + 2);
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(nb + 2, nb + 2);
+  for (vtkIdType i = 0; i < nb + 2; ++i)
+  {
+    if (i < nb)
+    {
+      points->SetPoint(i, piece->GetPoint(boundary[i]));
+    }
+    else
+    {
+      const double away = (i == nb ? -1.0 : 1.0) * size * (1.0 + this->Rank());
+      double x[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = (i == nb ? (std::isfinite(globalLow[k]) ? globalLow[k] : 0.0)
+                        : (std::isfinite(globalHigh[k]) ? globalHigh[k] : 0.0)) + away;
+      }
+      points->SetPoint(i, x);
+    }
+    verts->InsertNextCell(1, &i);
+  }
+  candidates->SetPoints(points);
+  candidates->SetVerts(verts);
+  vtkNew<vtkGenerateGlobalIds> generator;
+  generator->SetController(this->Controller);
+  generator->SetInputData(candidates);
+  generator->Update();
+  auto* matched = vtkPointSet::SafeDownCast(generator->GetOutputDataObject(0));
+  vtkDataArray* matchedIds = matched && matched->GetNumberOfPoints() == nb + 2
+    ? matched->GetPointData()->GetGlobalIds()
+    : nullptr;
+  auto* matchedGhosts = matchedIds ? GhostArray(matched->GetPointData()) : nullptr;
+  long long localMax = -1;
+  std::vector<long long> extra;
+  for (vtkIdType i = 0; matchedIds && i < nb + 2; ++i)
+  {
+    const long long id = static_cast<long long>(matchedIds->GetComponent(i, 0));
+    localMax = std::max(localMax, id);
+    if (i >= nb)
+    {
+      extra.push_back(id);
+    }
+  }
+  long long globalMax = localMax;
+  this->Controller->AllReduce(&localMax, &globalMax, 1, vtkCommunicator::MAX_OP);
+  std::vector<vtkIdType> extraOffsets;
+  std::vector<long long> taken = GatherAll(this->Controller, extra, extraOffsets);
+  std::sort(taken.begin(), taken.end());
+  // An id without the added points' ids below it: real points are numbered 0, 1, 2...
+  auto compact = [&taken](long long id) {
+    return id - static_cast<long long>(std::lower_bound(taken.begin(), taken.end(), id) -
+                                        taken.begin());
+  };
+  std::vector<vtkIdType> offsets;
+  const std::vector<long long> counts =
+    GatherAll(this->Controller, std::vector<long long>{ static_cast<long long>(interior.size()) },
+      offsets);
+  long long next = globalMax + 1;
+  for (int r = 0; r < this->Rank(); ++r)
+  {
+    next += counts[r];
+  }
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("GlobalPointIds");
+  ids->SetNumberOfTuples(np);
+  vtkNew<vtkUnsignedCharArray> ghosts;
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghosts->SetNumberOfTuples(np);
+  ghosts->Fill(0);
+  for (std::size_t i = 0; i < boundary.size(); ++i)
+  {
+    ids->SetValue(boundary[i],
+      matchedIds ? static_cast<vtkIdType>(compact(static_cast<long long>(matchedIds->GetComponent(i, 0)))) : -1);
+    ghosts->SetValue(boundary[i], matchedGhosts ? matchedGhosts->GetValue(i) : 0);
+  }
+  for (vtkIdType p : interior)
+  {
+    ids->SetValue(p, static_cast<vtkIdType>(compact(next++)));
+  }
+  auto withIds = vtkSmartPointer<vtkPolyData>::New();
+  withIds->ShallowCopy(piece);
+  withIds->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  withIds->GetPointData()->AddArray(ghosts);
+  withIds->GetPointData()->SetGlobalIds(ids);
+  return withIds;
+}
+
+int vtkDECPartition::FirstCopy(vtkPolyData* piece) const
+{
+  // Each rank's counts and coordinate sums: two ranks with the same hold the same mesh.
+  double signature[5] = { 0.0, 0.0, 0.0, 0.0, 0.0 };
+  if (piece && piece->GetNumberOfCells() > 0)
+  {
+    signature[0] = static_cast<double>(piece->GetNumberOfPoints());
+    signature[1] = static_cast<double>(piece->GetNumberOfCells());
+    for (vtkIdType p = 0; p < piece->GetNumberOfPoints(); ++p)
+    {
+      const double* x = piece->GetPoint(p);
+      signature[2] += x[0];
+      signature[3] += x[1];
+      signature[4] += x[2];
+    }
+  }
+  const int n = this->NumberOfRanks();
+  std::vector<double> all(5 * n);
+  this->Controller->AllGather(signature, all.data(), 5);
+  for (int r = 1; r < n; ++r)
+  {
+    for (int q = 0; q < r; ++q)
+    {
+      if (all[5 * r + 1] > 0 && std::equal(all.begin() + 5 * r, all.begin() + 5 * r + 5, all.begin() + 5 * q))
+      {
+        return r;
+      }
+    }
+  }
+  return -1;
 }

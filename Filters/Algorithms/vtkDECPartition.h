@@ -179,6 +179,11 @@ public:
     std::function<void(const std::vector<vtkIdType>&)> apply = {}) const;
 
 private:
+  /// Collective: the piece with global point ids and the ghost flags of its shared points.
+  vtkSmartPointer<vtkPolyData> GenerateGlobalIds(vtkPolyData* piece) const;
+  /// Collective: the first rank whose non-empty piece equals another's (a replicated mesh), or -1.
+  int FirstCopy(vtkPolyData* piece) const;
+
   vtkMultiProcessController* Controller = nullptr;
   vtkDECComplexPrivate* Core = nullptr;
   std::vector<unsigned char> VertexOwned, EdgeOwned, TriangleOwned, Shared;

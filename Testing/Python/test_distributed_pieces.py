@@ -13,8 +13,9 @@ the global value on every rank. Tolerance: 1e-12 of the array's largest value
 (of 1 at least for a one-value field array: a sum of terms of order 1 that
 cancel, as a torus's TotalAngleDefect, keeps the round-off of its terms).
 
-The meshes: a closed sphere, an open surface with a boundary, two spheres (two
-components) and a real shared mesh (torus.obj, genus 1). The sphere carries
+The meshes: a closed sphere, an open surface with a boundary, a flat one (its
+pieces' points span no volume), two spheres (two components) and a real shared
+mesh (torus.obj, genus 1). The sphere carries
 global point ids equal to its point indices (so every run orients each edge as
 the serial run does); the others have none, so the ranks generate them.
 """
@@ -126,6 +127,15 @@ def _open_surface():
     return mesh
 
 
+def _flat():
+    """A flat jittered grid: every point in z = 0 (a piece's points span no volume)."""
+    mesh = _open_surface()
+    points = vtk_to_numpy(mesh.GetPoints().GetData())
+    points[:, 2] = 0.0
+    mesh.GetPoints().Modified()
+    return mesh
+
+
 def _two_spheres():
     append = vtkAppendPolyData()
     for center in ((0.0, 0.0, 0.0), (2.0, 0.5, 0.0)):
@@ -201,7 +211,12 @@ def _match(reference_keys, keys):
     return index
 
 
-def _compare(reference, result, skip=()):
+# On a flat mesh the curvatures are 0 up to round-off: compared on the scale of 1 (1/length
+# with lengths of 1/30), not of their round-off.
+FLAT_FLOORS = {"curvature/0/pd/": 1.0}
+
+
+def _compare(reference, result, skip=(), floors=None):
     """Mismatches of `result` (a distributed run) against `reference` (the serial run)."""
     problems = []
     outputs = sorted({"/".join(k.split("/")[:2]) for k in reference})
@@ -246,6 +261,8 @@ def _compare(reference, result, skip=()):
                 expected = expected[cell_index]
             # A global sum (TotalAngleDefect of a torus: 0) is compared on the scale of its terms.
             floor = 1.0 if "/fd/" in key else 1e-300
+            for prefix, value in (floors or {}).items():
+                floor = max(floor, value) if key.startswith(prefix) else floor
             if key.rsplit("/", 1)[-1] in ("Exact", "Coexact", "Harmonic"):
                 # The parts of w: on w's scale (a disk's harmonic part is round-off).
                 floor = np.abs(reference[key.rsplit("/", 1)[0] + "/w"]).max()
@@ -284,6 +301,7 @@ MESHES = {
     "sphere": (lambda: _with_fields(_sphere(), global_ids=True), UMBILIC),
     "open_surface": (lambda: _with_fields(_open_surface()), ()),
     "two_spheres": (lambda: _with_fields(_two_spheres()), UMBILIC),
+    "flat": (lambda: _with_fields(_flat()), ()),
     "torus": (lambda: _with_fields(_clean(dectest.read_mesh(dectest.shared_mesh_path("torus.obj")))),
               ()),
 }
@@ -316,7 +334,8 @@ def test_pieces_give_the_serial_result(serial_runs, mesh, ranks):
     folder, runs = serial_runs
     _, source, reference = runs[mesh]
     result = _run(ranks, source, str(folder / ("%s_%d.npz" % (mesh, ranks))))
-    problems = _compare(_only(reference, GLOBAL_LABELS, keep=False), result, MESHES[mesh][1])
+    problems = _compare(_only(reference, GLOBAL_LABELS, keep=False), result, MESHES[mesh][1],
+                        FLAT_FLOORS if mesh == "flat" else None)
     assert not problems, "mpirun -np %d, %s:\n  %s" % (ranks, mesh, "\n  ".join(problems))
 
 
