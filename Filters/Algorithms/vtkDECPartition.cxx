@@ -309,6 +309,19 @@ struct LayoutColumn
   std::string Name;
 };
 
+/// This rank's array of a layout column, or null.
+vtkDataArray* FindArray(const std::vector<vtkDataArray*> (&kinds)[3], const LayoutColumn& column)
+{
+  for (vtkDataArray* a : kinds[column.Kind])
+  {
+    if (column.Name == a->GetName() && a->GetNumberOfComponents() == column.Components)
+    {
+      return a;
+    }
+  }
+  return nullptr;
+}
+
 void MarkColumn(vtkDataArray* array, const LayoutColumn& column)
 {
   if (column.Degree >= 0)
@@ -685,26 +698,15 @@ void vtkDECPartition::SynchronizeGhosts(vtkPolyData* output, vtkPolyData* input)
     kinds[2] = NewArrays(
       output->GetCellData(), input ? input->GetCellData() : nullptr, output->GetNumberOfCells());
   }
-  // The names and component counts as one string, led by the first rank that has any.
-  std::string layout;
-  for (int k = 0; k < 3; ++k)
-  {
-    for (vtkDataArray* a : kinds[k])
-    {
-      layout += std::to_string(k) + ":" + std::to_string(a->GetNumberOfComponents()) + ":" +
-        a->GetName() + "\n";
-    }
-  }
+  // The leader's layout (the first rank with arrays), resolved here: an array this rank does
+  // not have is sent as zeros.
+  std::string layout = Layout(kinds);
   const int leader = this->FirstRankWith(!layout.empty());
   if (leader < 0)
   {
     return;
   }
-  long long length = static_cast<long long>(layout.size());
-  this->Controller->Broadcast(&length, 1, leader);
-  layout.resize(length);
-  this->Controller->Broadcast(&layout[0], length, leader);
-  // Resolve the leader's layout locally: an array this rank does not have is sent as zeros.
+  BroadcastString(this->Controller, leader, layout);
   struct Column
   {
     int Kind;
@@ -712,22 +714,9 @@ void vtkDECPartition::SynchronizeGhosts(vtkPolyData* output, vtkPolyData* input)
     vtkDataArray* Array;
   };
   std::vector<Column> columns;
-  std::istringstream lines(layout);
-  std::string line;
-  while (std::getline(lines, line))
+  for (const LayoutColumn& c : ParseLayout(layout))
   {
-    const auto c1 = line.find(':'), c2 = line.find(':', c1 + 1);
-    Column column{ std::stoi(line.substr(0, c1)), std::stoi(line.substr(c1 + 1, c2 - c1 - 1)),
-      nullptr };
-    const std::string name = line.substr(c2 + 1);
-    for (vtkDataArray* a : kinds[column.Kind])
-    {
-      if (name == a->GetName() && a->GetNumberOfComponents() == column.Components)
-      {
-        column.Array = a;
-      }
-    }
-    columns.push_back(column);
+    columns.push_back(Column{ c.Kind, c.Components, FindArray(kinds, c) });
   }
   // What this rank owns and others may hold as ghosts: the halo of the cut.
   auto haloVertex = [&](vtkIdType v) { return !this->HaloVertex.empty() && this->HaloVertex[v]; };
@@ -932,10 +921,7 @@ void vtkDECGlobalValues::Resolve(const vtkDECPartition& partition, vtkPolyData* 
     {
       return;
     }
-    long long length = static_cast<long long>(layout.size());
-    controller->Broadcast(&length, 1, leader);
-    layout.resize(length);
-    controller->Broadcast(&layout[0], length, leader);
+    BroadcastString(controller, leader, layout);
   }
   std::istringstream lines(layout);
   std::string line;
@@ -1291,16 +1277,6 @@ vtkSmartPointer<vtkPolyData> vtkDECPartition::GatherMesh(vtkPolyData* piece, int
   std::string layout = Layout(kinds);
   BroadcastString(this->Controller, leader, layout);
   const std::vector<LayoutColumn> columns = ParseLayout(layout);
-  auto find = [&](const LayoutColumn& c) -> vtkDataArray* {
-    for (vtkDataArray* a : kinds[c.Kind])
-    {
-      if (c.Name == a->GetName() && a->GetNumberOfComponents() == c.Components)
-      {
-        return a;
-      }
-    }
-    return nullptr;
-  };
   // This rank's owned elements: keys (global ids) and values, column by column.
   std::vector<long long> keys[3];
   std::vector<double> values[3];
@@ -1341,7 +1317,7 @@ vtkSmartPointer<vtkPolyData> vtkDECPartition::GatherMesh(vtkPolyData* piece, int
         {
           continue;
         }
-        vtkDataArray* a = find(c);
+        vtkDataArray* a = FindArray(kinds, c);
         for (int j = 0; j < c.Components; ++j)
         {
           values[kind].push_back(a ? a->GetComponent(tuple, j) : 0.0);
@@ -1540,11 +1516,7 @@ void vtkDECPartition::ScatterResults(
   {
     if (isLeader)
     {
-      vtkDataArray* a = nullptr;
-      for (vtkDataArray* candidate : kinds[columns[c].Kind])
-      {
-        a = columns[c].Name == candidate->GetName() ? candidate : a;
-      }
+      vtkDataArray* a = FindArray(kinds, columns[c]);
       const vtkIdType n = a->GetNumberOfTuples();
       const vtkIdType first = columns[c].Kind == 2 ? complex->GetPrivate().CellOffset : 0;
       for (vtkIdType i = first; i < n; ++i)

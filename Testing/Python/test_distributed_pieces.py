@@ -1,5 +1,10 @@
 """The DEC filters in ParaView's distributed engine give the serial result.
 
+What this exercises is vtkDECPartition (Filters/Algorithms), the piece, ghost,
+ownership, reduction, gather and scatter layer every DEC filter goes through on
+a split mesh; its collective steps need several ranks, so it is tested here,
+through the filters, rather than alone.
+
 Every mesh runs through Testing/MPI/distributed_pipeline.py under
 ``mpirun -np N pvbatch`` for N = 1 (the serial run: one piece, no ghosts), 2, 3
 and 4; on each rank the input is a piece of the mesh (Redistribute DataSet, or a
