@@ -11,6 +11,8 @@ endif ()
 option(VTKDEC_BUILD_PLUGIN "Build the ParaView plugin" ON)
 option(VTKDEC_WRAP_PYTHON "Wrap the module for Python (package vtkdec)" ON)
 option(VTKDEC_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
+option(VTKDEC_USE_PETSC
+  "Solve the global systems of distributed (MPI) runs with PETSc when found" ON)
 option(VTKDEC_USE_OPENMP "Run the hot loops of the complex on OpenMP threads when found" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(BUILD_TESTING "Register the test suite with CTest" ON)

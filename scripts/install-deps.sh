@@ -16,6 +16,8 @@ packages=(
   # An optimised BLAS: CHOLMOD's supernodal factorization runs on BLAS, and Debian's default
   # reference BLAS makes a heat step at 327k triangles ~1.7x slower.
   libopenblas0-pthread
+  # PETSc (on Debian's OpenMPI, as ParaView) for the global solves of distributed runs.
+  petsc-dev
   # The fuzz test (libFuzzer) and the sanitizer run.
   clang libclang-rt-14-dev
 )

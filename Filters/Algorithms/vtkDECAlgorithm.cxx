@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECAlgorithm.h"
 
+#include "vtkDECDistributedSolver.h"
+
 #include "vtkDECComplex.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECPartition.h"
@@ -91,12 +93,40 @@ int vtkDECAlgorithm::RequestData(
   {
     partition.ReduceMeshStatistics(); // collective; a serial run computes them when asked
   }
-  // A global solve on split input, without a distributed solver: the mesh on one rank.
-  const bool gathered = partition.IsDistributed() && this->SolvesGlobally();
+  // A global solve on split input: on the pieces with PETSc where the filter can, else the
+  // mesh on one rank.
+  const bool solvesGlobally = partition.IsDistributed() && this->SolvesGlobally();
+  const bool distributedSolve =
+    solvesGlobally && vtkDECDistributedSolver::Available() && this->SolvesDistributed();
+  const bool gathered = solvesGlobally && !distributedSolve;
   int executed = 1;
+  std::unique_ptr<vtkDECDistributedSolver> solver;
   if (gathered)
   {
     executed = this->ExecuteGathered(execution, start == utils::Start::Proceed);
+  }
+  else if (distributedSolve)
+  {
+    // Collective over every rank (empty ones too); then Execute on the ranks with triangles.
+    solver.reset(new vtkDECDistributedSolver);
+    std::string error;
+    const bool proceed = start == utils::Start::Proceed;
+    if (!this->AcceptsSplitSelection(execution))
+    {
+      executed = 0;
+    }
+    else if (!solver->Begin(partition, proceed ? &execution.Complex->GetPrivate() : nullptr, error))
+    {
+      vtkErrorMacro(<< error);
+      executed = 0;
+    }
+    else if (proceed)
+    {
+      execution.Solver = solver.get();
+      executed = this->Execute(execution);
+      this->ExecutionFinished();
+      execution.Solver = nullptr;
+    }
   }
   else if (start == utils::Start::Proceed)
   {
@@ -146,18 +176,34 @@ int vtkDECAlgorithm::RequestData(
   return 1;
 }
 
-int vtkDECAlgorithm::ExecuteGathered(vtkDECExecution& execution, bool hasPiece)
+const char* vtkDECAlgorithm::GatherReason()
 {
-  vtkDECPartition& partition = *execution.Partition;
-  // A selection names points of each rank's own input: not gathered (yet).
+  return vtkDECDistributedSolver::Available()
+    ? "this filter's global solve is not distributed yet"
+    : "this build has no distributed solver (PETSc) for the global solve";
+}
+
+bool vtkDECAlgorithm::AcceptsSplitSelection(vtkDECExecution& execution)
+{
+  // A selection names points of each rank's own input: not supported on pieces (yet).
   vtkSelection* selection = execution.SelectionVector
     ? vtkSelection::GetData(execution.SelectionVector, 0)
     : nullptr;
-  if (!partition.AllAgree(!selection || selection->GetNumberOfNodes() == 0))
+  if (!execution.Partition->AllAgree(!selection || selection->GetNumberOfNodes() == 0))
   {
     vtkErrorMacro("a Selection on a mesh split over processes is not supported yet: give the "
                   "points as a point array (non-zero where selected, e.g. from a Calculator) or "
                   "as point ids (global point ids)");
+    return false;
+  }
+  return true;
+}
+
+int vtkDECAlgorithm::ExecuteGathered(vtkDECExecution& execution, bool hasPiece)
+{
+  vtkDECPartition& partition = *execution.Partition;
+  if (!this->AcceptsSplitSelection(execution))
+  {
     return 0;
   }
   int leader = -1;

@@ -93,16 +93,20 @@ protected:
 
   /**
    * True for a filter whose result is a global solve (heat, Poisson, geodesic
-   * distance, Hodge decomposition). On a mesh split over several ranks, with no
-   * distributed solver in this build, ExecuteGathered runs it on the whole mesh
-   * on one rank, with a warning that says so, and sends the result back.
+   * distance, Hodge decomposition). On a mesh split over several ranks, unless
+   * the filter SolvesDistributed() in this build, ExecuteGathered runs it on the
+   * whole mesh on one rank, with a warning that says so, and sends the result
+   * back.
    */
   virtual bool SolvesGlobally() { return false; }
-  /// Why such a filter gathers, for its warning (default: no distributed solver in this build).
-  virtual const char* GatherReason()
-  {
-    return "this build has no distributed solver (PETSc) for the global solve";
-  }
+  /**
+   * True for a global-solve filter that solves on the pieces itself when this
+   * build has PETSc (vtkDECDistributedSolver, handed to Execute() in
+   * vtkDECExecution::Solver); default false: the solve is gathered.
+   */
+  virtual bool SolvesDistributed() { return false; }
+  /// Why such a filter gathers, for its warning.
+  virtual const char* GatherReason();
 
   /**
    * Collective: gather the pieces to one rank (vtkDECPartition::GatherMesh),
@@ -110,6 +114,8 @@ protected:
    * onto every rank's piece. Returns the same on every rank.
    */
   int ExecuteGathered(vtkDECExecution& execution, bool hasPiece);
+  /// Collective: false (with an error) when a split run has a Selection input, not supported.
+  bool AcceptsSplitSelection(vtkDECExecution& execution);
 
   /**
    * Why the filter cannot run on the pieces of a distributed run (and what to do

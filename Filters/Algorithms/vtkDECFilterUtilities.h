@@ -32,6 +32,7 @@ class vtkDECComplex;
 class vtkDECLinearSolver;
 class vtkDECPartition;
 class vtkDECGlobalValues;
+class vtkDECDistributedSolver;
 
 namespace vtkDECFilterUtilities
 {
@@ -115,6 +116,8 @@ struct vtkDECExecution
   vtkSmartPointer<vtkPolyData> Piece; // holds the prepared piece of a distributed run
   /// Global values, reduced over the ranks after Execute and written to field data.
   vtkDECGlobalValues* Globals = nullptr;
+  /// The distributed solver of a filter whose global solve runs on the pieces (else null).
+  vtkDECDistributedSolver* Solver = nullptr;
 };
 
 namespace vtkDECFilterUtilities

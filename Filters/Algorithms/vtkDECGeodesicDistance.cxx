@@ -4,6 +4,9 @@
 
 #include "vtkCellArray.h"
 #include "vtkDECComplex.h"
+#include "vtkDECDistributedGeodesic.h"
+#include "vtkDECDistributedSolver.h"
+#include "vtkDECPartition.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECGeodesicSolver.h"
 #include "vtkDECLinearSolver.h"
@@ -26,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 vtkStandardNewMacro(vtkDECGeodesicDistance);
 
@@ -102,12 +106,54 @@ namespace
  */
 bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionInput,
   vtkDataObject* original, vtkPolyData* input, vtkDECComplex* complex,
+  const vtkDECDistributedSolver* solver, const vtkDECPartition& partition,
   std::vector<unsigned char>& isSource, std::string& error)
 {
   auto& core = complex->GetPrivate();
   const vtkIdType nv = core.NumberOfVertices;
   isSource.assign(nv, 0);
-  if (self->GetNumberOfSourcePointIds() > 0)
+  if (solver && self->GetNumberOfSourcePointIds() > 0)
+  {
+    // A piece of a split mesh: the ids are global point ids, reached on some rank.
+    long long owned = 0;
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      owned += partition.OwnsVertex(v) ? 1 : 0;
+    }
+    const long long ni = solver->Sum(owned);
+    std::unordered_map<vtkIdType, std::size_t> wanted;
+    for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
+    {
+      const vtkIdType id = self->GetSourcePointId(k);
+      if (id < 0 || id >= ni)
+      {
+        error = "source point id " + std::to_string(id) + " is not a global point id of the "
+          "mesh (it has " + std::to_string(ni) + " points)";
+        return false;
+      }
+      wanted.emplace(id, wanted.size());
+    }
+    std::vector<double> reached(wanted.size(), 0.0);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      const auto found = wanted.find(partition.GlobalId(v));
+      if (found != wanted.end() && core.VertexIsReferenced[v])
+      {
+        isSource[v] = 1;
+        reached[found->second] += partition.OwnsVertex(v) ? 1.0 : 0.0;
+      }
+    }
+    solver->SumInPlace(reached);
+    for (const auto& id : wanted)
+    {
+      if (reached[id.second] == 0.0)
+      {
+        error = "source point id " + std::to_string(id.first) + " is not a point of a triangle";
+        return false;
+      }
+    }
+  }
+  else if (self->GetNumberOfSourcePointIds() > 0)
   {
     std::vector<vtkIdType> inputIds;
     if (!vtkDECSelectedPoints::InputPointIds(original, input, inputIds, error))
@@ -187,12 +233,13 @@ bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionIn
     return false;
   }
   vtkSelection* selection = selectionInput ? vtkSelection::GetData(selectionInput, 0) : nullptr;
-  vtkIdType numberOfSources = 0;
+  long long numberOfSources = 0;
   for (vtkIdType v = 0; v < nv; ++v)
   {
     isSource[v] = isSource[v] && core.VertexIsReferenced[v];
-    numberOfSources += isSource[v];
+    numberOfSources += isSource[v] && partition.OwnsVertex(v);
   }
+  numberOfSources = solver ? solver->Sum(numberOfSources) : numberOfSources;
   if (numberOfSources == 0)
   {
     error = std::string("no source point") +
@@ -217,13 +264,15 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
 
   // ---- sources ---------------------------------------------------------
   std::vector<unsigned char> isSource;
-  if (!ReadSources(this, execution.SelectionVector, execution.Original, input, complex, isSource,
-        error))
+  vtkDECDistributedSolver* solver = execution.Solver;
+  const bool read = ReadSources(this, execution.SelectionVector, execution.Original, input,
+    complex, solver, *execution.Partition, isSource, error);
+  if (!read && !error.empty())
   {
-    if (!error.empty())
-    {
-      vtkErrorMacro(<< error);
-    }
+    vtkErrorMacro(<< error);
+  }
+  if (solver ? !solver->AllAgree(read) : !read)
+  {
     return 0;
   }
   if (!(this->TimeFactor > 0.0) || !std::isfinite(this->TimeFactor))
@@ -249,17 +298,25 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
   options.IntrinsicDelaunay = this->IntrinsicDelaunay;
   options.AvoidUnderflow = this->AvoidUnderflow;
   vtkDECGeodesicSolver::Result result;
-  const bool ok = this->Internals->Solver.Compute(complex, options, isSource,
-    [this](double fraction) {
-      this->UpdateProgress(fraction);
-      return !this->CheckAbort();
-    },
-    result, error);
+  std::string method = vtkDECLinearSolver::BackendName();
+  const bool first = execution.Partition->Rank() == 0 || !solver; // warns for every rank
+  const bool ok = solver
+    ? vtkDECDistributedGeodesic::Compute(*solver, *execution.Partition, core,
+        execution.Partition->MeanEdgeLength(), options, isSource, result, method, error)
+    : this->Internals->Solver.Compute(complex, options, isSource,
+        [this](double fraction) {
+          this->UpdateProgress(fraction);
+          return !this->CheckAbort();
+        },
+        result, error);
   this->NumberOfFactorizations += result.Factorizations;
   this->IntrinsicDelaunayFlips = result.Flips;
-  utils::WarnNegativeWeights(this, result.NegativeWeights, core.NumberOfEdges(),
-    "the heat can go negative and the distance is wrong near such edges; turn on "
-    "IntrinsicDelaunay (the default)");
+  if (first)
+  {
+    utils::WarnNegativeWeights(this, result.NegativeWeights, core.NumberOfEdges(),
+      "the heat can go negative and the distance is wrong near such edges; turn on "
+      "IntrinsicDelaunay (the default)");
+  }
   if (!ok)
   {
     vtkErrorMacro(<< error);
@@ -272,13 +329,13 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
   }
   this->NumberOfHeatSolves = result.HeatSolves;
   this->NumberOfClampedPoints = result.Clamped;
-  if (result.Orphans > 0)
+  if (result.Orphans > 0 && first)
   {
     vtkWarningMacro(<< result.Orphans
                     << " points are in connected components without a source; their distance is "
                        "NaN");
   }
-  if (result.Unresolved > 0)
+  if (result.Unresolved > 0 && first)
   {
     vtkWarningMacro(<< result.Unresolved
                     << " triangles of components with a source got no heat; their distance is "
@@ -298,9 +355,14 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
       }
     }
   }
-  utils::SetFieldValue<vtkStringArray>(output, "DECSolver", vtkDECLinearSolver::BackendName());
+  if (solver)
+  {
+    solver->WriteReport(output); // iterations, residual and tolerance of every solve
+  }
+  utils::SetFieldValue<vtkStringArray>(output, "DECSolver", method.c_str());
   utils::SetFieldValue<vtkIdTypeArray>(output, "GeodesicClampedPoints", result.Clamped);
-  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, result.Flips);
+  // Each piece flips its own edges, ghost layers included: no count equals the serial one.
+  utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay && !solver, result.Flips);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

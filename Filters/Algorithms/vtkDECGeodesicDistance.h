@@ -137,6 +137,12 @@
  * points of a connected component without a source (with a warning), get NaN. GetNumberOfHeatSolves() says how
  * many rescaled pieces the last execution needed.
  *
+ * On a mesh split over ranks (pvbatch, pvserver) in a build with PETSc, every step runs on
+ * the pieces (vtkDECDistributedGeodesic): conjugate gradients to a relative residual of
+ * 1e-14, reported in "DECSolverIterations", "DECSolverResidual" and "DECSolverTolerance";
+ * SourcePointIds are global point ids there, and "IntrinsicDelaunayFlips" is not written
+ * (docs/parallel.md).
+ *
  * @sa vtkDECHeatSolve vtkDECLaplacian
  */
 
@@ -246,8 +252,13 @@ public:
   vtkGetMacro(NumberOfClampedPoints, vtkIdType);
 
 protected:
-  /// A global solve: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  /// A global solve: on a split mesh, solved on the pieces with PETSc (or gathered to one
+  /// rank in a build without it; see vtkDECAlgorithm and docs/parallel.md).
   bool SolvesGlobally() override { return true; }
+  bool SolvesDistributed() override { return true; }
+  /// The flips of the intrinsic Delaunay triangulation reach further than one ring: three
+  /// ghost layers keep the piece's triangulation the whole mesh's around its owned vertices.
+  int GhostLevels() override { return this->IntrinsicDelaunay ? 3 : 1; }
   vtkDECGeodesicDistance();
   ~vtkDECGeodesicDistance() override;
 

@@ -3,6 +3,8 @@
 #include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
+#include "vtkDECDistributedSolver.h"
+#include "vtkDECPartition.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECHeatSolver.h"
 #include "vtkDECLinearSolver.h"
@@ -176,6 +178,10 @@ int vtkDECHeatSolve::RequestInformation(
 
 int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
 {
+  if (execution.Solver)
+  {
+    return this->ExecuteDistributed(execution);
+  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   const utils::InputForm& form = execution.Form;
@@ -270,6 +276,299 @@ int vtkDECHeatSolve::Execute(vtkDECExecution& execution)
     output, "DECSolverIterations", static_cast<vtkIdType>(report.Iterations));
   utils::AddEdgesArray(output, complex);
   utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, solver.GetSystem().Flips);
+  return 1;
+}
+
+namespace
+{
+/// Largest eigenvalue of M^-1 K over the free vertices of a split mesh: the serial power
+/// iteration (vtkDECHeatSolver), its products on the owned rows and its dot products summed.
+double EstimateLargestEigenvalue(const vtkDECDistributedSolver& solver,
+  const vtkDECPartition& partition, const SparseMatrix& k, const Eigen::VectorXd& mass,
+  const std::vector<unsigned char>& free)
+{
+  const Eigen::Index n = mass.size();
+  Eigen::MatrixXd x(n, 1);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    // A deterministic start rich in high frequencies, by global id: the same on every rank.
+    const auto id = static_cast<unsigned long long>(partition.GlobalId(i));
+    x(i, 0) = free[i] ? ((id * 2654435761ull) % 1000) / 1000.0 - 0.5 : 0.0;
+  }
+  auto dot = [&](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, bool weighted) {
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      sum += partition.OwnsVertex(i) ? a(i, 0) * b(i, 0) * (weighted ? mass[i] : 1.0) : 0.0;
+    }
+    return solver.Sum(sum);
+  };
+  double lambda = 0.0;
+  for (int iteration = 0; iteration < 100; ++iteration)
+  {
+    Eigen::MatrixXd y = k * x;
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      y(i, 0) = free[i] ? y(i, 0) / mass[i] : 0.0;
+    }
+    solver.UpdateGhosts(y);
+    const double norm = std::sqrt(dot(y, y, true));
+    if (!(norm > 0.0))
+    {
+      break;
+    }
+    x = y / norm;
+    const Eigen::MatrixXd kx = k * x;
+    lambda = dot(x, kx, false) / dot(x, x, true);
+  }
+  return lambda;
+}
+}
+
+int vtkDECHeatSolve::ExecuteDistributed(vtkDECExecution& execution)
+{
+  // vtkDECHeatSolver's steps on the owned rows: the piece's K and M are the whole mesh's
+  // there, products K u are taken on the piece and the ghosts updated after each step, the
+  // implicit steps are PETSc solves, and the conserved heat is summed over the ranks.
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  vtkDECDistributedSolver& solver = *execution.Solver;
+  const vtkDECPartition& partition = *execution.Partition;
+  const utils::InputForm& form = execution.Form;
+  const bool first = partition.Rank() == 0; // warnings once, not once per rank
+  bool ok = true;
+  if (!(this->DiffusionCoefficient > 0.0) || !std::isfinite(this->Time))
+  {
+    vtkErrorMacro("DiffusionCoefficient must be positive and Time finite (got "
+      << this->DiffusionCoefficient << ", " << this->Time << ")");
+    ok = false;
+  }
+  ok = ok && utils::RequireElement(this, form, utils::Element::Vertex, "heat flow acts on 0-forms");
+  std::string error;
+  vtkDECHeatSolver::Options options;
+  vtkDECLaplaceSystem system;
+  auto& core = complex->GetPrivate();
+  if (ok &&
+    !(SolverOptions(this, complex, options, error) &&
+      system.Build(core, options.Laplace, error)))
+  {
+    vtkErrorMacro(<< error);
+    ok = false;
+  }
+  if (!solver.AllAgree(ok))
+  {
+    return 0;
+  }
+  if (this->TimeScale == TIME_SURFACE_AREA)
+  {
+    // Time in units of the whole mesh's area, not the piece's.
+    const auto& areas = core.TriangleAreas();
+    double pieceArea = 0.0;
+    for (std::size_t t = 0; t < areas.size(); ++t)
+    {
+      pieceArea += partition.OwnsTriangle(static_cast<vtkIdType>(t)) ? areas[t] : 0.0;
+    }
+    options.TimeStep = this->Time * solver.Sum(pieceArea) / this->NumberOfSteps;
+  }
+  const vtkIdType nv = core.NumberOfVertices;
+  const Eigen::VectorXd& mass = system.Mass;
+  bool dirichlet = options.Boundary == vtkDECHeatSolver::BoundaryType::Dirichlet;
+  long long boundary = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    boundary += partition.OwnsVertex(v) && core.VertexIsBoundary[v] ? 1 : 0;
+  }
+  if (dirichlet && solver.Sum(boundary) == 0)
+  {
+    if (first)
+    {
+      vtkWarningMacro("Dirichlet boundary condition on a closed mesh: there is no boundary to "
+                      "hold, the solve is the Neumann one");
+    }
+    dirichlet = false;
+  }
+  // Free vertices as their owners see them (a ghost on the piece's edge looks like boundary).
+  Eigen::MatrixXd flags(nv, 1);
+  vtkIdType badMass = -1;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const bool free = core.VertexIsReferenced[v] && !(dirichlet && core.VertexIsBoundary[v]);
+    flags(v, 0) = free ? 1.0 : 0.0;
+    if (free && partition.OwnsVertex(v) && !(mass[v] > 0.0) && badMass < 0)
+    {
+      badMass = v;
+    }
+  }
+  if (badMass >= 0)
+  {
+    vtkErrorMacro("vertex " << partition.GlobalId(badMass) << " (global id) has a non-positive "
+                  "mass (" << mass[badMass] << "); heat flow needs a positive mass: use Mass "
+                  "Mixed or Barycentric");
+  }
+  if (!solver.AllAgree(badMass < 0))
+  {
+    return 0;
+  }
+  solver.UpdateGhosts(flags);
+  std::vector<unsigned char> free(nv, 0), fixed(nv, 1);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    free[v] = flags(v, 0) != 0.0 && core.VertexIsReferenced[v];
+    fixed[v] = !free[v];
+  }
+  // Conserved components: those that hold no vertex; their heat M u is put back each step.
+  const std::vector<vtkIdType>& component = solver.Components();
+  const vtkIdType ncomponents = solver.NumberOfComponents();
+  std::vector<double> componentHeld(ncomponents, 0.0);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (component[v] >= 0 && !free[v] && partition.OwnsVertex(v))
+    {
+      componentHeld[component[v]] = 1.0;
+    }
+  }
+  solver.SumInPlace(componentHeld);
+  Eigen::VectorXd conservedWeight = Eigen::VectorXd::Zero(nv);
+  bool allConserved = true;
+  for (vtkIdType c = 0; c < ncomponents; ++c)
+  {
+    allConserved = allConserved && componentHeld[c] == 0.0;
+  }
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (component[v] >= 0 && componentHeld[component[v]] == 0.0)
+    {
+      conservedWeight[v] = mass[v];
+    }
+  }
+  const Eigen::MatrixXd componentMass =
+    solver.ComponentSums(Eigen::MatrixXd::Ones(nv, 1), conservedWeight);
+  Eigen::MatrixXd u = form.Values;
+  const Eigen::MatrixXd total = solver.ComponentSums(u, conservedWeight);
+  auto restore = [&](Eigen::MatrixXd& x) {
+    const Eigen::MatrixXd current = solver.ComponentSums(x, conservedWeight);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      const vtkIdType c = component[v];
+      if (c >= 0 && conservedWeight[v] > 0.0 && componentMass(c, 0) > 0.0)
+      {
+        x.row(v) += (total.row(c) - current.row(c)) / componentMass(c, 0);
+      }
+    }
+  };
+
+  const double dt = options.TimeStep;
+  const double alphaDt = this->DiffusionCoefficient * dt;
+  const int steps = this->Time > 0.0 ? this->NumberOfSteps : 0;
+  const SparseMatrix& k = system.Stiffness;
+  long long anyFree = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    anyFree += free[v] && partition.OwnsVertex(v) ? 1 : 0;
+  }
+  const bool solve = steps > 0 && solver.Sum(anyFree) > 0;
+  std::string method = "none (explicit)";
+  auto progress = [this, &solver](double fraction) {
+    this->UpdateProgress(fraction);
+    return solver.AllAgree(!this->CheckAbort()); // every rank stops, or none
+  };
+  bool aborted = false;
+  if (solve && this->Scheme == FORWARD_EULER)
+  {
+    const double lambda = EstimateLargestEigenvalue(solver, partition, k, mass, free);
+    vtkDECHeatSolver::Diagnostics report;
+    report.LargestEigenvalue = lambda;
+    report.Unstable = alphaDt * lambda > 2.0;
+    if (first)
+    {
+      WarnAboutTheRun(this, report, dt);
+    }
+    for (int step = 0; step < steps && !aborted; ++step)
+    {
+      const Eigen::MatrixXd flux = k * u;
+      for (vtkIdType v = 0; v < nv; ++v)
+      {
+        if (free[v])
+        {
+          u.row(v) -= (alphaDt / mass[v]) * flux.row(v);
+        }
+      }
+      solver.UpdateGhosts(u);
+      restore(u);
+      aborted = !progress(static_cast<double>(step + 1) / steps);
+    }
+  }
+  else if (solve)
+  {
+    const double shift = this->Scheme == CRANK_NICOLSON ? 0.5 * alphaDt : alphaDt;
+    double ratio = 0.0;
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (free[v] && partition.OwnsVertex(v))
+      {
+        ratio = std::max(ratio,
+          shift * std::abs(k.coeff(static_cast<int>(v), static_cast<int>(v))) / mass[v]);
+      }
+    }
+    ratio = solver.Max(ratio);
+    vtkDECHeatSolver::Diagnostics report;
+    report.Shift = shift;
+    report.Ratio = ratio;
+    report.ImpreciseDirichlet = ratio > vtkDECHeatSolver::LongTimeRatio && !allConserved &&
+      std::any_of(componentHeld.begin(), componentHeld.end(), [](double h) { return h == 0.0; });
+    if (first)
+    {
+      WarnAboutTheRun(this, report, dt);
+    }
+    // Jacobi where the mass dominates (a short step: a few iterations), multigrid beyond.
+    const auto preconditioner = ratio < JacobiRatio
+      ? vtkDECDistributedSolver::Preconditioner::Jacobi
+      : vtkDECDistributedSolver::Preconditioner::AMG;
+    ok = solver.SetOperator(k, shift, mass, fixed, preconditioner, error);
+    for (int step = 0; ok && step < steps && !aborted; ++step)
+    {
+      Eigen::MatrixXd rhs = mass.asDiagonal() * u;
+      if (this->Scheme == CRANK_NICOLSON)
+      {
+        rhs -= shift * (k * u);
+      }
+      ok = solver.Solve(rhs, u, u, error); // held vertices keep their values
+      if (ok)
+      {
+        restore(u);
+        aborted = !progress(static_cast<double>(step + 1) / steps);
+      }
+    }
+    if (!solver.AllAgree(ok))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+  }
+  if (aborted)
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+  if (!solver.AllAgree(u.allFinite()))
+  {
+    vtkErrorMacro("the solution is not finite (ForwardEuler beyond its stability bound?)");
+    return 0;
+  }
+  utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
+  utils::SetFieldValue<vtkDoubleArray>(output, "HeatTime", steps * dt);
+  if (solve && this->Scheme != FORWARD_EULER)
+  {
+    solver.WriteReport(output);
+  }
+  else
+  {
+    utils::SetFieldValue<vtkStringArray>(output, "DECSolver", method.c_str());
+    utils::SetFieldValue<vtkIdTypeArray>(output, "DECSolverIterations", 0);
+  }
+  utils::AddEdgesArray(output, complex);
+  // Each piece flips its own edges, ghost layers included: no count equals the serial one.
+  utils::ReportIntrinsicFlips(output, false, 0);
   return 1;
 }
 

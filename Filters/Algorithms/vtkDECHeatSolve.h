@@ -74,6 +74,12 @@
  * Output: point array (default "Heat"), a primal 0-form; points used by no
  * triangle keep their u0 value.
  *
+ * On a mesh split over ranks (pvbatch, pvserver) in a build with PETSc, the steps run on
+ * the pieces: the implicit ones with conjugate gradients (Jacobi below JacobiRatio, GAMG
+ * above), relative residual 1e-12; "DECSolver" names the method and ranks, and
+ * "DECSolverResidual", "DECSolverTolerance" join "DECSolverIterations". Animation restarts
+ * from u0 there, and "IntrinsicDelaunayFlips" is not written (docs/parallel.md).
+ *
  * @sa vtkDECLaplacian vtkDECComplex
  */
 
@@ -226,8 +232,18 @@ public:
   static const char* GetSolverName();
 
 protected:
-  /// A global solve: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  /// A global solve: on a split mesh, solved on the pieces with PETSc (or gathered to one
+  /// rank in a build without it; see vtkDECAlgorithm and docs/parallel.md).
   bool SolvesGlobally() override { return true; }
+  bool SolvesDistributed() override { return true; }
+  /// The flips of the intrinsic Delaunay triangulation reach further than one ring: three
+  /// ghost layers keep the owned rows of K the whole mesh's (docs/parallel.md).
+  int GhostLevels() override { return this->IntrinsicDelaunay ? 3 : 1; }
+  /// The steps on the pieces of a split mesh (vtkDECDistributedSolver).
+  int ExecuteDistributed(vtkDECExecution& execution);
+  /// A distributed implicit step whose alpha dt max(K_vv / M_v) is below this runs CG with
+  /// Jacobi, above it CG with algebraic multigrid (bench/README.md: the measurement).
+  static constexpr double JacobiRatio = 100.0;
   vtkDECHeatSolve();
   ~vtkDECHeatSolve() override;
 

@@ -108,7 +108,8 @@ public:
   vtkGetMacro(NumberOfFactorizations, int);
 
 protected:
-  /// A global solve: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  /// A global solve: gathered to one rank on a split mesh (not distributed yet; see
+  /// vtkDECAlgorithm and docs/parallel.md).
   bool SolvesGlobally() override { return true; }
   vtkDECHodgeDecomposition();
   ~vtkDECHodgeDecomposition() override;

@@ -3,6 +3,8 @@
 #include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
+#include "vtkDECDistributedSolver.h"
+#include "vtkDECPartition.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECPoissonSolver.h"
 #include "vtkDECLinearSolver.h"
@@ -21,9 +23,11 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <unordered_set>
 
 vtkStandardNewMacro(vtkDECPoissonSolve);
 
@@ -122,8 +126,9 @@ namespace
  * surface: vtkDECSelectedPoints::Mark). Warnings go out through `self`; false with `error`.
  */
 bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkDataObject* original, vtkPolyData* input,
-  vtkSelection* dirichletSelection, vtkDECComplexPrivate& core, Eigen::Index ncomp,
-  std::vector<unsigned char>& held, Eigen::MatrixXd& heldValues, std::string& error)
+  vtkSelection* dirichletSelection, vtkDECComplexPrivate& core, const vtkDECPartition& partition,
+  vtkIdType numberOfIds, Eigen::Index ncomp, std::vector<unsigned char>& held,
+  Eigen::MatrixXd& heldValues, std::string& error)
 {
   const vtkIdType nv = core.NumberOfVertices;
   held.assign(nv, 0);
@@ -155,16 +160,29 @@ bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkDataObject* original, vtkPoly
         held[v] = held[v] || mask->GetComponent(v, c) != 0.0;
       }
     }
+    // On a piece of a split mesh the ids are global point ids.
+    std::unordered_set<vtkIdType> wanted;
     for (vtkIdType k = 0; ids && k < ids->GetNumberOfIds(); ++k)
     {
       const vtkIdType v = ids->GetId(k);
-      if (v < 0 || v >= nv)
+      if (v < 0 || v >= numberOfIds)
       {
         error = "DirichletPointIds: point id " + std::to_string(v) + " is out of range [0, " +
-          std::to_string(nv) + ")";
+          std::to_string(numberOfIds) + ")";
         return false;
       }
-      held[v] = 1;
+      if (partition.IsDistributed())
+      {
+        wanted.insert(v);
+      }
+      else
+      {
+        held[v] = 1;
+      }
+    }
+    for (vtkIdType v = 0; !wanted.empty() && v < nv; ++v)
+    {
+      held[v] = held[v] || wanted.count(partition.GlobalId(v)) > 0;
     }
     if (!vtkDECSelectedPoints::Mark(dirichletSelection, original, input, held, error))
     {
@@ -215,6 +233,10 @@ bool ReadHeldVertices(vtkDECPoissonSolve* self, vtkDataObject* original, vtkPoly
 
 int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
 {
+  if (execution.Solver)
+  {
+    return this->ExecuteDistributed(execution);
+  }
   vtkPolyData* output = execution.Output;
   vtkDECComplex* complex = execution.Complex;
   const utils::InputForm& form = execution.Form;
@@ -247,8 +269,7 @@ int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
   Eigen::MatrixXd heldValues;
   if (!ReadHeldVertices(this, execution.Original, execution.Input,
         execution.SelectionVector ? vtkSelection::GetData(execution.SelectionVector, 0) : nullptr,
-        core, ncomp, held,
-        heldValues, error))
+        core, *execution.Partition, core.NumberOfVertices, ncomp, held, heldValues, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -313,6 +334,232 @@ int vtkDECPoissonSolve::Execute(vtkDECExecution& execution)
   output->GetFieldData()->AddArray(corrections);
   utils::SetFieldValue<vtkIdTypeArray>(output, "NumberOfFixedPoints", result.NumberOfHeld);
   utils::ReportIntrinsicFlips(output, this->IntrinsicDelaunay, solver.GetSystem().Flips);
+  utils::AddEdgesArray(output, complex);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkDECPoissonSolve::ExecuteDistributed(vtkDECExecution& execution)
+{
+  // The serial algorithm (vtkDECPoissonSolver) on the owned rows: the piece's K and M are
+  // the whole mesh's there; components, held flags and means are global.
+  vtkPolyData* output = execution.Output;
+  vtkDECComplex* complex = execution.Complex;
+  vtkDECDistributedSolver& solver = *execution.Solver;
+  const vtkDECPartition& partition = *execution.Partition;
+  const utils::InputForm& form = execution.Form;
+  // Every check that can fail on one rank is agreed on before the next collective step.
+  bool ok = utils::RequireElement(
+    this, form, utils::Element::Vertex, "the Poisson source f is a 0-form (a point array)");
+  if (!solver.AllAgree(ok))
+  {
+    return 0;
+  }
+  auto& core = complex->GetPrivate();
+  const vtkIdType nv = core.NumberOfVertices;
+  const Eigen::Index ncomp = form.Values.cols();
+  std::string error;
+  utils::LaplaceOptions options;
+  options.Formulation = this->Formulation;
+  options.Mass = this->Mass;
+  options.IntrinsicDelaunay = this->IntrinsicDelaunay;
+  vtkDECLaplaceOptions coreOptions;
+  vtkDECLaplaceSystem system;
+  long long owned = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    owned += partition.OwnsVertex(v) ? 1 : 0;
+  }
+  const vtkIdType numberOfVertices = solver.Sum(owned);
+  std::vector<unsigned char> held;
+  Eigen::MatrixXd heldValues;
+  ok = utils::ToCoreOptions(options, coreOptions, error) && system.Build(core, coreOptions, error) &&
+    ReadHeldVertices(this, execution.Original, execution.Input, nullptr, core, partition,
+      numberOfVertices, ncomp, held, heldValues, error);
+  if (!ok)
+  {
+    vtkErrorMacro(<< error);
+  }
+  if (!solver.AllAgree(ok))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.1);
+  const Eigen::VectorXd& mass = system.Mass;
+
+  // Held flags as the owners have them: a ghost vertex on the piece's own edge looks like a
+  // boundary vertex here.
+  Eigen::MatrixXd flags(nv, 1);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    flags(v, 0) = held[v] ? 1.0 : 0.0;
+  }
+  solver.UpdateGhosts(flags);
+  const std::vector<vtkIdType>& component = solver.Components();
+  const vtkIdType ncomponents = solver.NumberOfComponents();
+  std::vector<double> componentHeld(ncomponents, 0.0);
+  long long numberOfHeld = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    held[v] = flags(v, 0) != 0.0 && core.VertexIsReferenced[v];
+    if (held[v] && partition.OwnsVertex(v))
+    {
+      componentHeld[component[v]] += 1.0;
+      ++numberOfHeld;
+    }
+  }
+  solver.SumInPlace(componentHeld);
+  numberOfHeld = solver.Sum(numberOfHeld);
+  if (this->BoundaryCondition == DIRICHLET && numberOfHeld == 0 &&
+    (OptionalArrayName(this, 2) || this->DirichletPointIds) && solver.NumberOfRanks() > 0 &&
+    partition.Rank() == 0)
+  {
+    vtkWarningMacro("the Dirichlet point selection holds no point of the mesh: the problem is "
+                    "solved as a Neumann one (compatibility correction and mean-zero gauge)");
+  }
+
+  // Floating components (no held vertex): f loses its mean there, the vertex of smallest
+  // global id is pinned, u gets mean zero.
+  std::vector<vtkIdType> floatingIndex(ncomponents, -1);
+  vtkIdType nfloating = 0;
+  for (vtkIdType c = 0; c < ncomponents; ++c)
+  {
+    floatingIndex[c] = componentHeld[c] > 0.0 ? -1 : nfloating++;
+  }
+  std::vector<long long> pin(nfloating, std::numeric_limits<long long>::max());
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const vtkIdType k = component[v] >= 0 ? floatingIndex[component[v]] : -1;
+    if (k >= 0 && core.VertexIsReferenced[v])
+    {
+      pin[k] = std::min<long long>(pin[k], partition.GlobalId(v));
+    }
+  }
+  solver.MinInPlace(pin);
+  auto floating = [&](vtkIdType v) {
+    return core.VertexIsReferenced[v] && component[v] >= 0 ? floatingIndex[component[v]] : -1;
+  };
+  Eigen::MatrixXd f = form.Values;
+  std::vector<double> sums(nfloating * (ncomp + 1), 0.0); // M-weighted sums of f, mass
+  std::vector<double> largest(nfloating * ncomp, 0.0);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const vtkIdType k = floating(v);
+    if (k >= 0 && partition.OwnsVertex(v))
+    {
+      for (Eigen::Index c = 0; c < ncomp; ++c)
+      {
+        sums[k * (ncomp + 1) + c] += mass[v] * f(v, c);
+        largest[k * ncomp + c] = std::max(largest[k * ncomp + c], std::abs(f(v, c)));
+      }
+      sums[k * (ncomp + 1) + ncomp] += mass[v];
+    }
+  }
+  solver.SumInPlace(sums);
+  solver.MaxInPlace(largest);
+  Eigen::MatrixXd correction(nfloating, ncomp);
+  Eigen::VectorXd totalMass(nfloating);
+  std::vector<std::pair<double, Eigen::Index>> nonZeroMeans;
+  for (vtkIdType k = 0; k < nfloating; ++k)
+  {
+    totalMass[k] = sums[k * (ncomp + 1) + ncomp];
+    for (Eigen::Index c = 0; c < ncomp; ++c)
+    {
+      correction(k, c) = sums[k * (ncomp + 1) + c] / totalMass[k];
+    }
+    for (Eigen::Index c = 0; c < ncomp; ++c)
+    {
+      if (std::abs(correction(k, c)) > 1e-8 * largest[k * ncomp + c])
+      {
+        nonZeroMeans.emplace_back(correction(k, c), c);
+        break;
+      }
+    }
+  }
+  // Not an unknown: held, pinned or unreferenced; their values are the held ones (0 pinned).
+  std::vector<unsigned char> fixed(nv, 0);
+  Eigen::MatrixXd fixedValues = Eigen::MatrixXd::Zero(nv, ncomp);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nv, ncomp);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const vtkIdType k = floating(v);
+    if (k >= 0)
+    {
+      f.row(v) -= correction.row(k);
+    }
+    fixed[v] = !core.VertexIsReferenced[v] || held[v] ||
+      (k >= 0 && partition.GlobalId(v) == pin[k]);
+    if (held[v] && heldValues.size() > 0)
+    {
+      fixedValues.row(v) = heldValues.row(v);
+    }
+    rhs.row(v) = -mass[v] * f.row(v);
+  }
+  ok = solver.SetOperator(system.Stiffness, 1.0, Eigen::VectorXd(), fixed,
+         vtkDECDistributedSolver::Preconditioner::AMG, error);
+  this->UpdateProgress(0.3);
+  Eigen::MatrixXd u = fixedValues;
+  ok = ok && solver.Solve(rhs, fixedValues, u, error);
+  if (!solver.AllAgree(ok))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (nfloating > 0)
+  {
+    // Gauge: M-weighted mean zero on the floating components.
+    std::vector<double> mean(nfloating * ncomp, 0.0);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      const vtkIdType k = floating(v);
+      if (k >= 0 && partition.OwnsVertex(v))
+      {
+        for (Eigen::Index c = 0; c < ncomp; ++c)
+        {
+          mean[k * ncomp + c] += (mass[v] / totalMass[k]) * u(v, c);
+        }
+      }
+    }
+    solver.SumInPlace(mean);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      const vtkIdType k = floating(v);
+      for (Eigen::Index c = 0; k >= 0 && c < ncomp; ++c)
+      {
+        u(v, c) -= mean[k * ncomp + c];
+      }
+    }
+  }
+  if (partition.Rank() == 0)
+  {
+    for (const auto& m : nonZeroMeans)
+    {
+      vtkWarningMacro("the source has a non-zero mean "
+        << m.first << " (component " << m.second << ") on a connected part with no held "
+        << "point (a closed surface, or Neumann): Delta u = f has no solution unless the "
+           "integral of f is 0; solved with f minus its mean (field array "
+           "CompatibilityCorrection)");
+    }
+  }
+  utils::StoreForm(output, complex, utils::Element::Vertex, u, this->OutputArrayName, 0, false);
+  solver.WriteReport(output);
+  auto corrections = vtkSmartPointer<vtkDoubleArray>::New();
+  corrections->SetName("CompatibilityCorrection");
+  corrections->SetNumberOfComponents(static_cast<int>(ncomp));
+  corrections->SetNumberOfTuples(nfloating);
+  for (vtkIdType k = 0; k < nfloating; ++k)
+  {
+    for (Eigen::Index c = 0; c < ncomp; ++c)
+    {
+      corrections->SetTypedComponent(k, static_cast<int>(c), correction(k, c));
+    }
+  }
+  output->GetFieldData()->RemoveArray("CompatibilityCorrection");
+  output->GetFieldData()->AddArray(corrections);
+  utils::SetFieldValue<vtkIdTypeArray>(
+    output, "NumberOfFixedPoints", static_cast<vtkIdType>(numberOfHeld));
+  // Each piece flips its own edges, ghost layers included: no count equals the serial one.
+  utils::ReportIntrinsicFlips(output, false, 0);
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;

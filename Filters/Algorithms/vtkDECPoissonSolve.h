@@ -74,6 +74,12 @@
  * "CompatibilityCorrection", "NumberOfFixedPoints" and, with IntrinsicDelaunay,
  * "IntrinsicDelaunayFlips".
  *
+ * On a mesh split over ranks (pvbatch, pvserver) in a build with PETSc, the solve runs on
+ * the pieces: conjugate gradients with algebraic multigrid (PETSc GAMG), relative residual
+ * 1e-12, reported in "DECSolverIterations", "DECSolverResidual" and "DECSolverTolerance";
+ * DirichletPointIds are global point ids there, and "IntrinsicDelaunayFlips" is not
+ * written (docs/parallel.md).
+ *
  * Errors: a source that is not a point array, a vertex with a non-positive
  * mass (use Mass Mixed or Barycentric), held values with the wrong number of
  * components, a fixed point id out of range, a selection that mixes points and
@@ -161,8 +167,15 @@ public:
   vtkMTimeType GetMTime() override;
 
 protected:
-  /// A global solve: gathered to one rank on a split mesh (see vtkDECAlgorithm).
+  /// A global solve: on a split mesh, solved on the pieces with PETSc (or gathered to one
+  /// rank in a build without it; see vtkDECAlgorithm and docs/parallel.md).
   bool SolvesGlobally() override { return true; }
+  bool SolvesDistributed() override { return true; }
+  /// The flips of the intrinsic Delaunay triangulation reach further than one ring: three
+  /// ghost layers keep the owned rows of K the whole mesh's (docs/parallel.md).
+  int GhostLevels() override { return this->IntrinsicDelaunay ? 3 : 1; }
+  /// The solve on the pieces of a split mesh (vtkDECDistributedSolver).
+  int ExecuteDistributed(vtkDECExecution& execution);
   vtkDECPoissonSolve();
   ~vtkDECPoissonSolve() override;
 

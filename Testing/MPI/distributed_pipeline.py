@@ -57,13 +57,29 @@ STEPS = [
     ("dual_mesh", "DECDualMesh", {}, None),
     ("dual_edges", "DECDualMesh", {"OutputDualEdges": 1}, None),
 ]
-# Global solves and whole-mesh filters (gathered or refused on split input, for now).
+# Global solves and whole-mesh filters: heat and Poisson solved on the pieces (PETSc), in
+# each scheme and boundary condition; the others gathered or refused on split input.
+HEAT = {"SelectInputArray": ["POINTS", "f"]}
+POISSON = {"SelectInputArray": ["POINTS", "f"], "DirichletValues": ["POINTS", "None"],
+           "FixedPoints": ["POINTS", "None"]}
 GLOBAL_STEPS = [
-    ("heat", "DECHeatSolve", {"SelectInputArray": ["POINTS", "f"]}, None),
-    ("poisson", "DECPoissonSolve", {"SelectInputArray": ["POINTS", "f"],
-                                    "DirichletValues": ["POINTS", "None"],
-                                    "FixedPoints": ["POINTS", "None"]}, None),
+    ("heat", "DECHeatSolve", HEAT, None),
+    ("heat_cn_dirichlet", "DECHeatSolve", dict(HEAT, Scheme=2, BoundaryCondition=1), None),
+    ("heat_explicit", "DECHeatSolve", dict(HEAT, Scheme=1, TimeScale=0, Time=2e-5), None),
+    # alpha dt far beyond the mesh's scale: the serial run takes its long-time path.
+    ("heat_long", "DECHeatSolve", dict(HEAT, Time=1e9, NumberOfSteps=2), None),
+    ("heat_intrinsic", "DECHeatSolve", dict(HEAT, IntrinsicDelaunay=1), None),
+    ("poisson", "DECPoissonSolve", POISSON, None),
+    ("poisson_neumann", "DECPoissonSolve", dict(POISSON, BoundaryCondition=0), None),
+    ("poisson_values", "DECPoissonSolve", dict(POISSON, DirichletValues=["POINTS", "f"]), None),
     ("geodesic", "DECGeodesicDistance", {"SelectInputArray": ["POINTS", "src"]}, None),
+    ("geodesic_plain", "DECGeodesicDistance", {"SelectInputArray": ["POINTS", "src"],
+                                               "IntrinsicDelaunay": 0, "BoundaryCondition": 0},
+     None),
+    ("geodesic_dirichlet", "DECGeodesicDistance", {"SelectInputArray": ["POINTS", "src"],
+                                                   "BoundaryCondition": 1}, None),
+    # Two sources: on one component (held at 0 both) or one on each.
+    ("geodesic_two", "DECGeodesicDistance", {"SelectInputArray": ["POINTS", "src2"]}, None),
     ("flat_h", "DECFlat", {"SelectInputArray": ["POINTS", "V"], "OutputArrayName": "w"}, None),
     ("hodge", "DECHodgeDecomposition", {"SelectInputArray": ["FIELD", "w"]}, "flat_h"),
     ("topology", "DECTopology", {}, None),

@@ -45,9 +45,17 @@ MPIRUN = shutil.which("mpirun")
 PVBATCH = shutil.which("pvbatch")
 TOLERANCE = 1e-12
 # A solve's result on another numbering of the same mesh differs by round-off times the
-# system's condition number: 1e-9 of its largest value (every other output: TOLERANCE).
+# system's condition number, and an iterative (PETSc) solve of the pieces by its relative
+# residual (1e-12) times that number: 1e-9 of its largest value (every other output:
+# TOLERANCE). Steps are named after their filter ("heat_cn_dirichlet" is a heat solve).
 SOLVED = {"heat", "poisson", "geodesic", "hodge"}
 SOLVE_TOLERANCE = 1e-9
+# alpha dt max(K_vv / M_v) ~ 1e11: the serial run's long-time path is exact to round-off, CG
+# on the pieces to 1e-12 times that condition number, on a result that is the heat's mean.
+LOOSER = {"heat_long": 1e-7}
+# What a run says about its solver (iterations, residual; flips made on each piece), not values.
+RUN_REPORTS = ("DECSolverIterations", "DECSolverResidual", "DECSolverTolerance",
+               "IntrinsicDelaunayFlips")
 
 # Results decided by round-off, not by the partition: on an umbilic surface (a sphere)
 # k1 = H + sqrt(H^2 - K) takes the square root of a round-off difference, and whether a
@@ -92,6 +100,10 @@ def _with_fields(polydata, global_ids=False):
     src = numpy_to_vtk(source, deep=True)
     src.SetName("src")
     polydata.GetPointData().AddArray(src)
+    source[np.argmax(points[:, 2] - 1e-3 * points[:, 0])] = 1.0  # and a second one
+    src2 = numpy_to_vtk(source, deep=True)
+    src2.SetName("src2")
+    polydata.GetPointData().AddArray(src2)
     if global_ids:
         ids = vtkIdTypeArray()
         ids.SetName("GlobalIds")
@@ -169,7 +181,7 @@ def _partitioned(mesh, folder, pieces=2):
         cells.SetData(numpy_to_vtk(np.arange(0, 3 * len(chosen) + 1, 3, dtype=np.int64), deep=True),
                       numpy_to_vtk(local.astype(np.int64).ravel(), deep=True))
         piece.SetPolys(cells)
-        for name in ("f", "V", "src"):
+        for name in ("f", "V", "src", "src2"):
             array = numpy_to_vtk(np.ascontiguousarray(
                 vtk_to_numpy(mesh.GetPointData().GetArray(name))[used]), deep=True)
             array.SetName(name)
@@ -183,6 +195,7 @@ def _partitioned(mesh, folder, pieces=2):
                   '      <PDataArray type="Float64" Name="f"/>\n'
                   '      <PDataArray type="Float64" Name="V" NumberOfComponents="3"/>\n'
                   '      <PDataArray type="Float64" Name="src"/>\n'
+                  '      <PDataArray type="Float64" Name="src2"/>\n'
                   '    </PPointData>\n    <PPoints>\n'
                   '      <PDataArray type="%s" NumberOfComponents="3"/>\n    </PPoints>\n'
                   % ("Float64" if mesh.GetPoints().GetDataType() == 11 else "Float32"))
@@ -253,7 +266,7 @@ def _compare(reference, result, skip=(), floors=None):
             if not key.startswith(out + "/") or key.rsplit("/", 1)[-1] in ("points", "cells", "first",
                                                                             "types"):
                 continue
-            if key in skip or any(key.endswith("/" + name) for name in NOT_VALUES):
+            if key in skip or any(key.endswith("/" + name) for name in NOT_VALUES + RUN_REPORTS):
                 continue
             if key not in result:
                 problems.append("%s: missing" % key)
@@ -294,13 +307,23 @@ def _compare(reference, result, skip=(), floors=None):
                 # A 1-form on edge cells changes sign with its edge's orientation, a length or
                 # a weight does not: each array must match one way or the other, everywhere.
                 error = min(error, np.abs(got - flip * expected).max() / scale)
-            if not error <= (SOLVE_TOLERANCE if key.split("/")[0] in SOLVED else TOLERANCE):
+            label = key.split("/")[0]
+            tolerance = LOOSER.get(label, SOLVE_TOLERANCE if label.split("_")[0] in SOLVED
+                                   else TOLERANCE)
+            if not error <= tolerance:
                 problems.append("%s: relative difference %.1e" % (key, error))
     return problems
 
 
 # The steps of the driver's "global" set: the solvers and the whole-mesh filters.
-GLOBAL_LABELS = {"heat", "poisson", "geodesic", "flat_h", "hodge", "topology", "prepare"}
+DISTRIBUTED = {"heat": "DECHeatSolve", "heat_cn_dirichlet": "DECHeatSolve",
+               "heat_explicit": "DECHeatSolve", "heat_long": "DECHeatSolve",
+               "heat_intrinsic": "DECHeatSolve", "poisson": "DECPoissonSolve",
+               "poisson_neumann": "DECPoissonSolve", "poisson_values": "DECPoissonSolve",
+               "geodesic": "DECGeodesicDistance", "geodesic_plain": "DECGeodesicDistance",
+               "geodesic_dirichlet": "DECGeodesicDistance",
+               "geodesic_two": "DECGeodesicDistance"}
+GLOBAL_LABELS = set(DISTRIBUTED) | {"flat_h", "hodge", "topology", "prepare"}
 
 MESHES = {
     "sphere": (lambda: _with_fields(_sphere(), global_ids=True), UMBILIC),
@@ -373,15 +396,14 @@ def _only(reference, labels, keep=True):
 
 # Not distributed yet: they refuse split input on every rank.
 REFUSED = {"prepare": "DECPrepareMesh"}
-# Global solves (with no distributed solver in this build) and the Betti numbers: gathered.
-GATHERED = {"heat": "DECHeatSolve", "poisson": "DECPoissonSolve",
-            "geodesic": "DECGeodesicDistance", "hodge": "DECHodgeDecomposition",
-            "topology": "DECTopology"}
+# Global solves not distributed yet, and the Betti numbers: gathered.
+GATHERED = {"hodge": "DECHodgeDecomposition", "topology": "DECTopology"}
 
 
 @pytest.mark.parametrize("ranks", [2, 3])
 def test_global_filters_on_split_input(serial_runs, ranks):
-    """Never a per-piece answer: a solve is gathered (and says so), the rest refuse."""
+    """Never a per-piece answer: heat and Poisson solve on the pieces (PETSc), the other
+    solves are gathered (and say so), the rest refuse."""
     folder, runs = serial_runs
     mesh_name = "two_spheres" if ranks == 3 else "open_surface"
     _, source, reference = runs[mesh_name]
@@ -402,8 +424,30 @@ def test_global_filters_on_split_input(serial_runs, ranks):
         notes = [line for line in done.stderr.splitlines()
                  if "WARN| vtk" + name + " (" in line and "gathered to rank" in line]
         assert len(notes) == 1, (name, notes)  # said once, by the rank that solves
-    problems = _compare(_only(reference, set(GATHERED) | {"flat_h"}), result, MESHES[mesh_name][1])
+    for label, name in DISTRIBUTED.items():
+        assert not [line for line in done.stderr.splitlines()
+                    if "WARN| vtk" + name + " (" in line and "gathered" in line], name
+        if label != "heat_explicit":  # no linear solve
+            # Only the solve on the pieces reports a residual; it met its tolerance.
+            residual = result[label + "/0/fd/DECSolverResidual"][0]
+            assert 0.0 <= residual <= result[label + "/0/fd/DECSolverTolerance"][0], label
+    problems = _compare(_only(reference, set(GATHERED) | set(DISTRIBUTED) | {"flat_h"}), result,
+                        MESHES[mesh_name][1])
     assert not problems, "mpirun -np %d, %s, split:\n  %s" % (ranks, mesh_name, "\n  ".join(problems))
+
+
+def test_solves_on_a_partitioned_file_with_empty_ranks(serial_runs):
+    """Two pieces on 4 ranks: the two empty ranks take part in the collective steps of heat
+    and Poisson but not in their PETSc solves, and get the global values."""
+    folder, runs = serial_runs
+    mesh, _, reference = runs["open_surface"]
+    source = _partitioned(mesh, str(folder))
+    output = str(folder / "pieces_global_4.npz")
+    done = _launch(4, source, output, "global")
+    assert done.returncode == 0, done.stderr[-4000:]
+    result = dict(np.load(output))
+    problems = _compare(_only(reference, set(DISTRIBUTED)), result)
+    assert not problems, "mpirun -np 4, .pvtp, solves:\n  %s" % "\n  ".join(problems)
 
 
 @pytest.mark.parametrize("ranks", [2, 3])

@@ -1,0 +1,623 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDECDistributedSolver.h"
+
+#include "vtkDECFilterUtilities.h"
+#include "vtkDECPartition.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+#if VTKDEC_HAS_PETSC
+#include "vtkMPI.h"
+#include "vtkMPICommunicator.h"
+#include "vtkMultiProcessController.h"
+
+#include <petscao.h>
+#include <petscksp.h>
+#endif
+
+void vtkDECDistributedSolver::WriteReport(vtkPolyData* output) const
+{
+  namespace utils = vtkDECFilterUtilities;
+  utils::SetFieldValue<vtkStringArray>(output, "DECSolver", this->Last.Method.c_str());
+  utils::SetFieldValue<vtkIdTypeArray>(
+    output, "DECSolverIterations", static_cast<vtkIdType>(this->Last.Iterations));
+  utils::SetFieldValue<vtkDoubleArray>(output, "DECSolverResidual", this->Last.Residual);
+  utils::SetFieldValue<vtkDoubleArray>(output, "DECSolverTolerance", this->Last.Tolerance);
+}
+
+#if VTKDEC_HAS_PETSC
+
+namespace
+{
+/// PETSc's own message for an error code.
+std::string PetscText(PetscErrorCode code)
+{
+  const char* text = nullptr;
+  PetscErrorMessage(static_cast<int>(code), &text, nullptr);
+  return text ? text : "unknown PETSc error";
+}
+
+/**
+ * PETSc once per process, on the MPI ParaView started: errors come back as codes
+ * (no traceback printed, no abort) and PETSc installs no signal handlers of its own.
+ */
+bool InitializePetsc(std::string& error)
+{
+  PetscBool initialized = PETSC_FALSE;
+  PetscInitialized(&initialized);
+  if (!initialized)
+  {
+    PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr);
+    const PetscErrorCode code = PetscInitializeNoArguments();
+    if (code)
+    {
+      error = "PETSc could not be initialised: " + PetscText(code);
+      return false;
+    }
+    PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  }
+  return true;
+}
+}
+
+#define vtkDECPetscCheck(call, what)                                                              \
+  do                                                                                              \
+  {                                                                                               \
+    const PetscErrorCode petscCode = (call);                                                      \
+    if (petscCode)                                                                                \
+    {                                                                                             \
+      error = std::string(what) + ": " + PetscText(petscCode);                                    \
+      return false;                                                                               \
+    }                                                                                             \
+  } while (false)
+
+struct vtkDECDistributedSolver::vtkInternals
+{
+  MPI_Comm Comm = MPI_COMM_NULL; // the ranks with triangles
+  int Size = 0;
+  vtkIdType NumberOfVertices = 0;
+  std::vector<unsigned char> Owned;
+  std::vector<vtkIdType> Slot;      // per piece vertex: owned 0..n-1, then ghosts
+  std::vector<vtkIdType> SlotVertex; // per slot: the piece vertex
+  std::vector<PetscInt> Global;     // per piece vertex: its PETSc row
+  PetscInt OwnedCount = 0;
+  Vec X = nullptr; // ghosted: owned rows, then the ghost rows
+  Vec B = nullptr;
+  Mat A = nullptr;
+  KSP Solver = nullptr;
+  std::string Method;
+  // Per owned free row: the held columns moved to the right-hand side.
+  std::vector<vtkIdType> EliminatedStart;
+  std::vector<vtkIdType> EliminatedVertex;
+  std::vector<double> EliminatedValue;
+  std::vector<unsigned char> Held;
+
+  void DestroyOperator()
+  {
+    if (this->Solver)
+    {
+      KSPDestroy(&this->Solver);
+    }
+    if (this->A)
+    {
+      MatDestroy(&this->A);
+    }
+  }
+  ~vtkInternals()
+  {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (finalized)
+    {
+      return; // too late to free anything; the process is ending
+    }
+    this->DestroyOperator();
+    if (this->X)
+    {
+      VecDestroy(&this->X);
+    }
+    if (this->B)
+    {
+      VecDestroy(&this->B);
+    }
+    if (this->Comm != MPI_COMM_NULL)
+    {
+      MPI_Comm_free(&this->Comm);
+    }
+  }
+
+  /// Copy column `c` of x's owned rows into the local form of v (owned part only).
+  void Load(Vec v, const Eigen::MatrixXd& x, Eigen::Index c) const
+  {
+    PetscScalar* values = nullptr;
+    VecGetArray(v, &values);
+    for (PetscInt s = 0; s < this->OwnedCount; ++s)
+    {
+      values[s] = x(this->SlotVertex[s], c);
+    }
+    VecRestoreArray(v, &values);
+  }
+  /// Ghost update of v, then column `c` of x on every piece vertex.
+  void Store(Vec v, Eigen::MatrixXd& x, Eigen::Index c) const
+  {
+    VecGhostUpdateBegin(v, INSERT_VALUES, SCATTER_FORWARD);
+    VecGhostUpdateEnd(v, INSERT_VALUES, SCATTER_FORWARD);
+    Vec local = nullptr;
+    VecGhostGetLocalForm(v, &local);
+    const PetscScalar* values = nullptr;
+    VecGetArrayRead(local, &values);
+    for (std::size_t s = 0; s < this->SlotVertex.size(); ++s)
+    {
+      x(this->SlotVertex[s], c) = values[s];
+    }
+    VecRestoreArrayRead(local, &values);
+    VecGhostRestoreLocalForm(v, &local);
+  }
+};
+
+bool vtkDECDistributedSolver::Available()
+{
+  return true;
+}
+
+vtkDECDistributedSolver::vtkDECDistributedSolver()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkDECDistributedSolver::~vtkDECDistributedSolver() = default;
+
+int vtkDECDistributedSolver::NumberOfRanks() const
+{
+  return this->Internals->Size;
+}
+
+bool vtkDECDistributedSolver::Begin(
+  vtkDECPartition& partition, vtkDECComplexPrivate* core, std::string& error)
+{
+  vtkInternals& in = *this->Internals;
+  vtkMultiProcessController* controller = partition.GetController();
+  auto* communicator =
+    controller ? vtkMPICommunicator::SafeDownCast(controller->GetCommunicator()) : nullptr;
+  bool ok = communicator != nullptr;
+  if (!ok)
+  {
+    error = "the distributed solve needs an MPI controller";
+  }
+  ok = ok && InitializePetsc(error);
+  if (!partition.AllAgree(ok))
+  {
+    if (ok)
+    {
+      error = "another rank could not start PETSc (see its error)";
+    }
+    return false;
+  }
+  MPI_Comm world = *communicator->GetMPIComm()->GetHandle();
+  MPI_Comm_split(world, core ? 0 : MPI_UNDEFINED, partition.Rank(), &in.Comm);
+
+  // Components across ranks, every rank taking part.
+  std::vector<vtkIdType> label;
+  vtkIdType localCount = 0;
+  if (core)
+  {
+    const std::vector<vtkIdType>& components = core->VertexComponents();
+    label.assign(components.begin(), components.end());
+    localCount = core->NumberOfComponents();
+  }
+  std::vector<vtkIdType> globalLabel;
+  this->ComponentCount = partition.MergeClasses(label, localCount, &globalLabel);
+  this->Component.assign(label.size(), -1);
+  for (std::size_t v = 0; v < label.size(); ++v)
+  {
+    this->Component[v] = label[v] >= 0 ? globalLabel[label[v]] : -1;
+  }
+  if (!core)
+  {
+    return true;
+  }
+  MPI_Comm_size(in.Comm, &in.Size);
+
+  // Rows: the owned vertices, numbered after those of the lower ranks.
+  const vtkIdType nv = core->NumberOfVertices;
+  in.NumberOfVertices = nv;
+  in.Owned.assign(nv, 0);
+  in.Slot.assign(nv, -1);
+  in.SlotVertex.clear();
+  long long owned = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    in.Owned[v] = partition.OwnsVertex(v) ? 1 : 0;
+    owned += in.Owned[v];
+  }
+  long long total = 0;
+  MPI_Allreduce(&owned, &total, 1, MPI_LONG_LONG, MPI_SUM, in.Comm);
+  bool fits = total < static_cast<long long>(std::numeric_limits<PetscInt>::max());
+  if (!this->AllAgree(fits))
+  {
+    error = "the mesh has " + std::to_string(total) +
+      " vertices, more than this PETSc build's 32-bit indices hold";
+    return false;
+  }
+  long long first = 0;
+  MPI_Exscan(&owned, &first, 1, MPI_LONG_LONG, MPI_SUM, in.Comm);
+  int rank = 0;
+  MPI_Comm_rank(in.Comm, &rank);
+  if (rank == 0)
+  {
+    first = 0; // MPI_Exscan leaves rank 0's result undefined
+  }
+  in.OwnedCount = static_cast<PetscInt>(owned);
+  std::vector<PetscInt> application, petsc;
+  application.reserve(owned);
+  petsc.reserve(owned);
+  in.Global.assign(nv, -1);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (in.Owned[v])
+    {
+      in.Slot[v] = static_cast<vtkIdType>(in.SlotVertex.size());
+      in.SlotVertex.push_back(v);
+      in.Global[v] = static_cast<PetscInt>(first + application.size());
+      application.push_back(static_cast<PetscInt>(partition.GlobalId(v)));
+      petsc.push_back(in.Global[v]);
+    }
+  }
+  // Ghost rows: the owners' numbers, found by global point id.
+  std::vector<PetscInt> ghosts;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (!in.Owned[v])
+    {
+      in.Slot[v] = static_cast<vtkIdType>(in.SlotVertex.size());
+      in.SlotVertex.push_back(v);
+      ghosts.push_back(static_cast<PetscInt>(partition.GlobalId(v)));
+    }
+  }
+  AO ordering = nullptr;
+  PetscErrorCode code = AOCreateMemoryScalable(
+    in.Comm, in.OwnedCount, application.data(), petsc.data(), &ordering);
+  if (!code)
+  {
+    code = AOApplicationToPetsc(ordering, static_cast<PetscInt>(ghosts.size()), ghosts.data());
+  }
+  if (ordering)
+  {
+    AODestroy(&ordering);
+  }
+  bool numbered = code == 0;
+  for (std::size_t g = 0; numbered && g < ghosts.size(); ++g)
+  {
+    numbered = ghosts[g] >= 0; // AO gives -1 for an id no rank owns
+    in.Global[in.SlotVertex[in.OwnedCount + g]] = ghosts[g];
+  }
+  if (!this->AllAgree(numbered))
+  {
+    error = code ? "numbering the vertices across ranks: " + PetscText(code)
+                 : "a ghost vertex has no owner on any rank (inconsistent ghost layers)";
+    return false;
+  }
+  vtkDECPetscCheck(VecCreateGhost(in.Comm, in.OwnedCount, PETSC_DETERMINE,
+                     static_cast<PetscInt>(ghosts.size()), ghosts.data(), &in.X),
+    "creating the distributed vectors");
+  vtkDECPetscCheck(VecDuplicate(in.X, &in.B), "creating the distributed vectors");
+  return true;
+}
+
+double vtkDECDistributedSolver::Sum(double value) const
+{
+  double result = 0.0;
+  MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_SUM, this->Internals->Comm);
+  return result;
+}
+
+long long vtkDECDistributedSolver::Sum(long long value) const
+{
+  long long result = 0;
+  MPI_Allreduce(&value, &result, 1, MPI_LONG_LONG, MPI_SUM, this->Internals->Comm);
+  return result;
+}
+
+double vtkDECDistributedSolver::Max(double value) const
+{
+  double result = 0.0;
+  MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_MAX, this->Internals->Comm);
+  return result;
+}
+
+bool vtkDECDistributedSolver::AllAgree(bool ok) const
+{
+  int mine = ok ? 1 : 0, all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, this->Internals->Comm);
+  return all == 1;
+}
+
+void vtkDECDistributedSolver::SumInPlace(std::vector<double>& values) const
+{
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE,
+    MPI_SUM, this->Internals->Comm);
+}
+
+void vtkDECDistributedSolver::MaxInPlace(std::vector<double>& values) const
+{
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE,
+    MPI_MAX, this->Internals->Comm);
+}
+
+void vtkDECDistributedSolver::MinInPlace(std::vector<long long>& values) const
+{
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_LONG_LONG,
+    MPI_MIN, this->Internals->Comm);
+}
+
+Eigen::MatrixXd vtkDECDistributedSolver::ComponentSums(
+  const Eigen::MatrixXd& x, const Eigen::VectorXd& weight) const
+{
+  const vtkInternals& in = *this->Internals;
+  Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(this->ComponentCount, x.cols());
+  for (vtkIdType v = 0; v < in.NumberOfVertices; ++v)
+  {
+    if (in.Owned[v] && this->Component[v] >= 0)
+    {
+      sums.row(this->Component[v]) += weight[v] * x.row(v);
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM,
+    in.Comm);
+  return sums;
+}
+
+bool vtkDECDistributedSolver::SetOperator(const SparseMatrix& k, double shift,
+  const Eigen::VectorXd& mass, const std::vector<unsigned char>& held,
+  Preconditioner preconditioner, std::string& error)
+{
+  vtkInternals& in = *this->Internals;
+  in.DestroyOperator();
+  in.Held = held;
+  // Preallocation: the columns of each owned row on this rank and on others. K is
+  // symmetric, so column v of the column-major K is row v.
+  std::vector<PetscInt> diagonal(in.OwnedCount, 1), offDiagonal(in.OwnedCount, 0);
+  in.EliminatedStart.assign(in.OwnedCount + 1, 0);
+  in.EliminatedVertex.clear();
+  in.EliminatedValue.clear();
+  for (PetscInt s = 0; s < in.OwnedCount; ++s)
+  {
+    const vtkIdType v = in.SlotVertex[s];
+    if (!held[v])
+    {
+      for (SparseMatrix::InnerIterator it(k, static_cast<int>(v)); it; ++it)
+      {
+        const vtkIdType j = it.row();
+        if (j == v)
+        {
+          continue;
+        }
+        if (held[j])
+        {
+          in.EliminatedVertex.push_back(j);
+          in.EliminatedValue.push_back(shift * it.value());
+        }
+        else if (in.Owned[j])
+        {
+          ++diagonal[s];
+        }
+        else
+        {
+          ++offDiagonal[s];
+        }
+      }
+    }
+    in.EliminatedStart[s + 1] = static_cast<vtkIdType>(in.EliminatedVertex.size());
+  }
+  vtkDECPetscCheck(MatCreateAIJ(in.Comm, in.OwnedCount, in.OwnedCount, PETSC_DETERMINE,
+                     PETSC_DETERMINE, 0, diagonal.data(), 0, offDiagonal.data(), &in.A),
+    "creating the distributed matrix");
+  std::vector<PetscInt> columns;
+  std::vector<PetscScalar> values;
+  for (PetscInt s = 0; s < in.OwnedCount; ++s)
+  {
+    const vtkIdType v = in.SlotVertex[s];
+    const PetscInt row = in.Global[v];
+    columns.clear();
+    values.clear();
+    if (held[v])
+    {
+      columns.push_back(row);
+      values.push_back(1.0);
+    }
+    else
+    {
+      double diagonalValue = mass.size() ? mass[v] : 0.0;
+      for (SparseMatrix::InnerIterator it(k, static_cast<int>(v)); it; ++it)
+      {
+        const vtkIdType j = it.row();
+        if (j == v)
+        {
+          diagonalValue += shift * it.value();
+        }
+        else if (!held[j])
+        {
+          columns.push_back(in.Global[j]);
+          values.push_back(shift * it.value());
+        }
+      }
+      columns.push_back(row);
+      values.push_back(diagonalValue);
+    }
+    vtkDECPetscCheck(MatSetValues(in.A, 1, &row, static_cast<PetscInt>(columns.size()),
+                       columns.data(), values.data(), INSERT_VALUES),
+      "assembling the distributed matrix");
+  }
+  vtkDECPetscCheck(MatAssemblyBegin(in.A, MAT_FINAL_ASSEMBLY), "assembling the matrix");
+  vtkDECPetscCheck(MatAssemblyEnd(in.A, MAT_FINAL_ASSEMBLY), "assembling the matrix");
+  vtkDECPetscCheck(MatSetOption(in.A, MAT_SPD, PETSC_TRUE), "marking the matrix SPD");
+
+  vtkDECPetscCheck(KSPCreate(in.Comm, &in.Solver), "creating the Krylov solver");
+  vtkDECPetscCheck(KSPSetOperators(in.Solver, in.A, in.A), "setting the operator");
+  vtkDECPetscCheck(KSPSetType(in.Solver, KSPCG), "choosing conjugate gradients");
+  PC pc = nullptr;
+  vtkDECPetscCheck(KSPGetPC(in.Solver, &pc), "getting the preconditioner");
+  vtkDECPetscCheck(PCSetType(pc, preconditioner == Preconditioner::AMG ? PCGAMG : PCJACOBI),
+    "choosing the preconditioner");
+  vtkDECPetscCheck(KSPSetNormType(in.Solver, KSP_NORM_UNPRECONDITIONED), "setting the norm");
+  vtkDECPetscCheck(
+    // No divergence test: a heat step's initial guess (the last state) can be far from a
+    // right-hand side that is small beside alpha dt K u.
+    KSPSetTolerances(in.Solver, this->Last.Tolerance, 0.0, 1e300, 10000),
+    "setting the tolerance");
+  vtkDECPetscCheck(KSPSetInitialGuessNonzero(in.Solver, PETSC_TRUE), "setting the guess");
+  vtkDECPetscCheck(KSPSetOptionsPrefix(in.Solver, "dec_"), "setting the options prefix");
+  vtkDECPetscCheck(KSPSetFromOptions(in.Solver), "reading the PETSc options");
+  vtkDECPetscCheck(KSPSetUp(in.Solver), "setting up the preconditioner");
+  KSPType kspType = nullptr;
+  PCType pcType = nullptr;
+  KSPGetType(in.Solver, &kspType);
+  PCGetType(pc, &pcType);
+  std::ostringstream method;
+  std::string ksp = kspType ? kspType : "?", pcName = pcType ? pcType : "?";
+  std::transform(ksp.begin(), ksp.end(), ksp.begin(), ::toupper);
+  std::transform(pcName.begin(), pcName.end(), pcName.begin(), ::toupper);
+  method << "PETSc " << ksp << " + " << pcName << " (" << in.Size << " ranks)";
+  this->Last.Method = method.str();
+  return true;
+}
+
+bool vtkDECDistributedSolver::Solve(const Eigen::MatrixXd& rhs,
+  const Eigen::MatrixXd& heldValues, Eigen::MatrixXd& x, std::string& error)
+{
+  vtkInternals& in = *this->Internals;
+  if (!in.Solver)
+  {
+    error = "no operator was set";
+    return false;
+  }
+  const bool hasHeld = heldValues.size() > 0;
+  for (Eigen::Index c = 0; c < rhs.cols(); ++c)
+  {
+    PetscScalar* b = nullptr;
+    vtkDECPetscCheck(VecGetArray(in.B, &b), "writing the right-hand side");
+    for (PetscInt s = 0; s < in.OwnedCount; ++s)
+    {
+      const vtkIdType v = in.SlotVertex[s];
+      if (in.Held[v])
+      {
+        b[s] = hasHeld ? heldValues(v, c) : 0.0;
+        continue;
+      }
+      double value = rhs(v, c);
+      for (vtkIdType e = in.EliminatedStart[s]; hasHeld && e < in.EliminatedStart[s + 1]; ++e)
+      {
+        value -= in.EliminatedValue[e] * heldValues(in.EliminatedVertex[e], c);
+      }
+      b[s] = value;
+    }
+    vtkDECPetscCheck(VecRestoreArray(in.B, &b), "writing the right-hand side");
+    in.Load(in.X, x, c);
+    PetscReal bNorm = 0.0;
+    vtkDECPetscCheck(VecNorm(in.B, NORM_2, &bNorm), "the norm of the right-hand side");
+    if (bNorm == 0.0)
+    {
+      vtkDECPetscCheck(VecSet(in.X, 0.0), "zero solution");
+    }
+    else
+    {
+      vtkDECPetscCheck(KSPSolve(in.Solver, in.B, in.X), "the Krylov solve");
+      KSPConvergedReason reason;
+      PetscInt iterations = 0;
+      PetscReal residual = 0.0;
+      KSPGetConvergedReason(in.Solver, &reason);
+      KSPGetIterationNumber(in.Solver, &iterations);
+      KSPGetResidualNorm(in.Solver, &residual);
+      this->Last.Iterations += iterations;
+      this->Last.Residual = std::max(this->Last.Residual, static_cast<double>(residual / bNorm));
+      if (reason < 0)
+      {
+        std::ostringstream text;
+        text << this->Last.Method << " did not converge (" << KSPConvergedReasons[reason]
+             << " after " << iterations << " iterations, relative residual "
+             << residual / bNorm << ")";
+        error = text.str();
+        return false;
+      }
+    }
+    in.Store(in.X, x, c);
+  }
+  return true;
+}
+
+void vtkDECDistributedSolver::UpdateGhosts(Eigen::MatrixXd& x) const
+{
+  const vtkInternals& in = *this->Internals;
+  for (Eigen::Index c = 0; c < x.cols(); ++c)
+  {
+    in.Load(in.X, x, c);
+    in.Store(in.X, x, c);
+  }
+}
+
+#else // no PETSc: the filters gather instead (Available() is false)
+
+struct vtkDECDistributedSolver::vtkInternals
+{
+};
+
+bool vtkDECDistributedSolver::Available()
+{
+  return false;
+}
+vtkDECDistributedSolver::vtkDECDistributedSolver() = default;
+vtkDECDistributedSolver::~vtkDECDistributedSolver() = default;
+int vtkDECDistributedSolver::NumberOfRanks() const
+{
+  return 1;
+}
+bool vtkDECDistributedSolver::Begin(vtkDECPartition&, vtkDECComplexPrivate*, std::string& error)
+{
+  error = "this build has no PETSc";
+  return false;
+}
+double vtkDECDistributedSolver::Sum(double value) const
+{
+  return value;
+}
+long long vtkDECDistributedSolver::Sum(long long value) const
+{
+  return value;
+}
+double vtkDECDistributedSolver::Max(double value) const
+{
+  return value;
+}
+bool vtkDECDistributedSolver::AllAgree(bool ok) const
+{
+  return ok;
+}
+void vtkDECDistributedSolver::SumInPlace(std::vector<double>&) const {}
+void vtkDECDistributedSolver::MaxInPlace(std::vector<double>&) const {}
+void vtkDECDistributedSolver::MinInPlace(std::vector<long long>&) const {}
+Eigen::MatrixXd vtkDECDistributedSolver::ComponentSums(
+  const Eigen::MatrixXd& x, const Eigen::VectorXd&) const
+{
+  return Eigen::MatrixXd::Zero(0, x.cols());
+}
+bool vtkDECDistributedSolver::SetOperator(const SparseMatrix&, double, const Eigen::VectorXd&,
+  const std::vector<unsigned char>&, Preconditioner, std::string& error)
+{
+  error = "this build has no PETSc";
+  return false;
+}
+bool vtkDECDistributedSolver::Solve(
+  const Eigen::MatrixXd&, const Eigen::MatrixXd&, Eigen::MatrixXd&, std::string& error)
+{
+  error = "this build has no PETSc";
+  return false;
+}
+void vtkDECDistributedSolver::UpdateGhosts(Eigen::MatrixXd&) const {}
+
+#endif

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDECDistributedSolver
+ * @brief   the global 0-form systems of a mesh split over ranks, solved with PETSc
+ *
+ * Private to DEC::Filters. The heat and Poisson filters of a distributed run
+ * (docs/parallel.md) solve systems of the form
+ *
+ *     (shift K + diag(m)) x = b   on the free vertices, x = h on the held ones,
+ *
+ * where K (the stiffness d0^T *1 d0) and m (a multiple of the lumped mass)
+ * are the piece's own: with one ghost layer their rows of owned vertices equal
+ * the whole mesh's. Every rank contributes the rows of the vertices it owns
+ * (vtkDECPartition's rule), numbered rank after rank, so the PETSc matrix is
+ * the serial one; held columns move to the right-hand side, which keeps the
+ * matrix symmetric positive definite for conjugate gradients. Ghost vertices
+ * get their owners' values by PETSc's neighbour-only ghost update.
+ *
+ * Begin() is collective over every rank of the run, empty ones included: it
+ * splits off the ranks that hold triangles (the only ones that enter the
+ * filters' Execute) and numbers the connected components across ranks. Every
+ * other method is collective over the ranks with triangles only.
+ *
+ * Built without PETSc (VTKDEC_HAS_PETSC unset), Available() is false and the
+ * filters gather their solves to one rank instead, with a warning.
+ *
+ * The solvers (CG with a preconditioner per system, chosen by measurement in
+ * bench/README.md) stop at a relative residual ||b - A x|| / ||b|| of
+ * 1e-12 (Report::Tolerance, SetTolerance; the geodesic distance asks for
+ * 1e-14): the solution's relative error is at most that times the condition
+ * number, which keeps heat, Poisson and the distance within 1e-9 of the serial
+ * direct solves on the tested meshes. What ran, the iterations and the residual reach
+ * the filters' field data. PETSc options with the prefix `dec_` (e.g.
+ * PETSC_OPTIONS="-dec_pc_type hypre") override the choice.
+ */
+#ifndef vtkDECDistributedSolver_h
+#define vtkDECDistributedSolver_h
+
+#include "vtkDECComplexPrivate.h"
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDECPartition;
+class vtkPolyData;
+
+class vtkDECDistributedSolver
+{
+public:
+  using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
+
+  /// The preconditioner of conjugate gradients.
+  enum class Preconditioner
+  {
+    Jacobi, ///< diagonal: a heat step whose mass dominates
+    AMG     ///< algebraic multigrid (PETSc GAMG): Poisson-like systems
+  };
+
+  /// What the last Solve() did, for the field data.
+  struct Report
+  {
+    std::string Method;          ///< e.g. "PETSc CG + GAMG (4 ranks)"
+    long long Iterations = 0;    ///< summed over every solve of this object
+    double Residual = 0.0;       ///< largest relative residual of those solves
+    double Tolerance = 1e-12;    ///< the relative residual asked for
+  };
+
+  /// True when this build has PETSc.
+  static bool Available();
+
+  vtkDECDistributedSolver();
+  ~vtkDECDistributedSolver();
+
+  /**
+   * Collective over every rank of `partition` (which is distributed). `core` is
+   * the complex of this rank's prepared piece, null on a rank with no
+   * triangles. False with `error` on every rank when a rank fails.
+   */
+  bool Begin(vtkDECPartition& partition, vtkDECComplexPrivate* core, std::string& error);
+
+  /// The global component of each piece vertex (-1: isolated), and their number.
+  const std::vector<vtkIdType>& Components() const { return this->Component; }
+  vtkIdType NumberOfComponents() const { return this->ComponentCount; }
+  /// The number of ranks that solve (those with triangles).
+  int NumberOfRanks() const;
+
+  ///@{
+  /// Collective reductions over the solving ranks.
+  double Sum(double value) const;
+  double Max(double value) const;
+  long long Sum(long long value) const;
+  bool AllAgree(bool ok) const;
+  /// Element-wise sums of a vector of per-component values (every rank passes the same size).
+  void SumInPlace(std::vector<double>& values) const;
+  /// Element-wise maxima and minima.
+  void MaxInPlace(std::vector<double>& values) const;
+  void MinInPlace(std::vector<long long>& values) const;
+  ///@}
+
+  /**
+   * Collective: sum over the owned vertices v with component c of weight[v] x(v, :),
+   * one row per global component (NumberOfComponents() x x.cols()).
+   */
+  Eigen::MatrixXd ComponentSums(const Eigen::MatrixXd& x, const Eigen::VectorXd& weight) const;
+
+  /**
+   * Collective: A = shift K + diag(mass) on the vertices not `held` (`mass` may be
+   * empty: no diagonal). Rows are the owned vertices'; held and unreferenced
+   * vertices get identity rows. False with `error` on every rank.
+   */
+  bool SetOperator(const SparseMatrix& k, double shift, const Eigen::VectorXd& mass,
+    const std::vector<unsigned char>& held, Preconditioner preconditioner, std::string& error);
+
+  /**
+   * Collective: x with A x = rhs on the free vertices and x = heldValues on the held
+   * ones (heldValues may be empty: 0), one column at a time. `rhs` and
+   * `heldValues` are read on the owned rows; `x` (piece rows) is the initial
+   * guess on input and on output the solution on every piece vertex, ghosts
+   * included. False with `error` on every rank when a solve does not converge.
+   */
+  bool Solve(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& heldValues, Eigen::MatrixXd& x,
+    std::string& error);
+
+  /// Collective: the ghost rows of `x` (piece rows) get their owners' values.
+  void UpdateGhosts(Eigen::MatrixXd& x) const;
+
+  /// The relative residual the next SetOperator() asks for (default 1e-12).
+  void SetTolerance(double tolerance) { this->Last.Tolerance = tolerance; }
+  const Report& GetReport() const { return this->Last; }
+  /// The report as field data: DECSolver, DECSolverIterations, DECSolverResidual,
+  /// DECSolverTolerance.
+  void WriteReport(vtkPolyData* output) const;
+
+private:
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+  std::vector<vtkIdType> Component;
+  vtkIdType ComponentCount = 0;
+  Report Last;
+
+  vtkDECDistributedSolver(const vtkDECDistributedSolver&) = delete;
+  void operator=(const vtkDECDistributedSolver&) = delete;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDECDistributedSolver.h
