@@ -11,9 +11,11 @@ launch (cold, its own peak memory), min - median - max over the repeats:
 
 Filters: DEC Angle Defect and DEC Laplacian (local: each rank works on its
 piece and its ghost layer), DEC Heat Solve, Poisson Solve and Geodesic Distance
-(global solves: gathered to one rank in a build without a distributed solver).
-Then an estimate for 64 ranks from the measured ghost layer: what each rank
-sends for a local filter, and what the gather of a global solve moves.
+(global solves: PETSc on the pieces; gathered to one rank in a build without
+it). ``--petsc-options`` is passed as PETSC_OPTIONS (e.g. "-dec_pc_type hypre"
+to compare preconditioners). Then an estimate for 64 ranks from the measured
+ghost layer and iterations: what each rank sends for a local filter and per
+iteration of a distributed solve.
 """
 
 import argparse
@@ -31,8 +33,10 @@ FILTERS = ["vtkDECAngleDefect", "vtkDECLaplacian", "vtkDECHeatSolve", "vtkDECPoi
 BASE = 810  # 2 * 810 * 808 = 1.31M triangles
 
 
-def launch(build, ranks, resolution, name):
+def launch(build, ranks, resolution, name, petsc_options=""):
     env = dict(os.environ, PYTHONPATH=os.path.join(build, "python"))
+    if petsc_options:
+        env["PETSC_OPTIONS"] = petsc_options
     env.pop("PV_PLUGIN_PATH", None)
     command = [shutil.which("mpirun"), "--allow-run-as-root", "--oversubscribe", "-np",
                str(ranks), shutil.which("pvbatch"), "--symmetric",
@@ -56,29 +60,34 @@ def main():
     parser.add_argument("--ranks", default="1,2")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--filters", default=",".join(FILTERS))
+    parser.add_argument("--modes", default="strong,weak")
+    parser.add_argument("--petsc-options", default="")
     args = parser.parse_args()
     ranks = [int(r) for r in args.ranks.split(",")]
     results = {}
-    for mode in ("strong", "weak"):
+    for mode in args.modes.split(","):
         for r in ranks:
             resolution = BASE if mode == "strong" else int(round(BASE * math.sqrt(r)))
             for name in args.filters.split(","):
-                runs = [launch(args.build, r, resolution, name) for _ in range(args.repeat)]
+                runs = [launch(args.build, r, resolution, name, args.petsc_options)
+                        for _ in range(args.repeat)]
                 results[(mode, r, name)] = (resolution, runs)
                 print("measured %s R=%d %s" % (mode, r, name), file=sys.stderr, flush=True)
     print("| scaling | filter | ranks | triangles | time min – median – max | "
-          "peak RSS per rank (median) | owned / ghost triangles per rank |")
-    print("|---|---|---:|---:|---:|---:|---:|")
+          "peak RSS per rank (median) | owned / ghost triangles per rank | solver (iterations) |")
+    print("|---|---|---:|---:|---:|---:|---:|---|")
     for (mode, r, name), (resolution, runs) in results.items():
         triangles = 2 * resolution * (resolution - 2)
         peaks = [statistics.median(run["peak_mb"][k] for run in runs) for k in range(r)]
         owned = runs[0]["owned"]
         ghost = runs[0]["ghost_cells"]
-        print("| %s | %s | %d | %s | %s | %s | %s |" % (
+        solver = runs[0].get("solver", "")
+        print("| %s | %s | %d | %s | %s | %s | %s | %s |" % (
             mode, name, r, format(triangles, ","), spread([run["seconds"] for run in runs]),
             " / ".join("%.0f MB" % p for p in peaks),
             " / ".join("%s / %s" % (format(int(o), ","), format(int(g), ",")) for o, g in
-                       zip(owned, ghost))))
+                       zip(owned, ghost)),
+            "%s (%d)" % (solver, runs[0].get("iterations", 0)) if solver else "—"))
     # The estimate for 64 ranks, from the 2-rank strong run's ghost layer.
     key = ("strong", 2, "vtkDECAngleDefect")
     if key in results:
@@ -96,17 +105,28 @@ def main():
         halo64 = k * math.sqrt(n64)
         per_array = 8 * halo64 * 3.5
         gathered = 64 * n64 * (0.5 * 32 + 24)  # per vertex: xyz + id; per triangle: 3 ids
+        # A distributed solve: per CG iteration, the ghost rows (about one vertex per halo
+        # triangle) go to the neighbours only, plus a few all-reduces of one number.
+        per_iteration = 8 * halo64
+        iterations = {n: results[("strong", 2, n)][1][0].get("iterations", 0)
+                      for n in FILTERS if ("strong", 2, n) in results}
+        solves = "; ".join("%s %d iterations, %.1f MB" % (n[len("vtkDEC"):], i,
+                                                          i * per_iteration / 1e6)
+                           for n, i in iterations.items() if i)
         print()
         print("Estimate for 64 ranks at 1.31M triangles per rank, from the measured ghost "
               "layer (%d ghost triangles per rank for %s triangles on 2 ranks, k = %.2f): a "
               "piece's halo is about %.0f triangles; a local filter's ghost synchronisation "
               "sends about %.2f MB per rank and output array, and, being an all-gather, each "
-              "rank receives 64 times that (%.0f MB). A global solve gathered to one rank moves "
-              "the whole mesh there (about %.1f GB of points, ids and triangles before any "
-              "array, and the factorization's memory on that rank): it does not scale; a "
-              "distributed solver (PETSc) would move only the halo." % (
+              "rank receives 64 times that (%.0f MB). A distributed solve sends, per "
+              "iteration, its ghost rows to its neighbours only (about %.0f kB per rank) and "
+              "takes a few all-reduces of one number; with the iterations measured on 2 ranks "
+              "(more on 64: multigrid's grow slowly, Jacobi's with the mesh, not with the "
+              "ranks) that is per rank: %s. Gathering the mesh to one rank instead (a build "
+              "without PETSc) would move about %.1f GB there." % (
                   ghost, format(triangles, ","), k, halo64, per_array / 1e6,
-                  64 * per_array / 1e6, gathered / 1e9))
+                  64 * per_array / 1e6, per_iteration / 1e3, solves or "no solve measured",
+                  gathered / 1e9))
 
 
 if __name__ == "__main__":

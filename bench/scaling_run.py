@@ -9,7 +9,8 @@ filter of the comma-separated FILTERS on it, a new filter each time (cold: the
 piece, its ghosts and its complex are made again). Rank 0 prints one line per
 filter: the wall time (barrier to barrier, so the slowest rank's), each rank's
 peak resident memory so far (run one filter per launch for its own peak, as
-bench/scaling.py does), and each rank's owned and ghost triangles.
+bench/scaling.py does), each rank's owned and ghost triangles, and what solved
+(field data DECSolver, DECSolverIterations).
 """
 
 import json
@@ -81,8 +82,13 @@ for name in filters:
         send.InsertNextValue(v)
     controller.AllGather(send, receive)
     values = [receive.GetValue(i) for i in range(receive.GetNumberOfTuples())]
+    fd = out.GetFieldData()
+    solver = fd.GetAbstractArray("DECSolver")
+    iterations = fd.GetArray("DECSolverIterations")
     rows.append({"filter": name, "seconds": seconds,
-                 "peak_mb": values[0::3], "owned": values[1::3], "ghost_cells": values[2::3]})
+                 "peak_mb": values[0::3], "owned": values[1::3], "ghost_cells": values[2::3],
+                 "solver": solver.GetValue(0) if solver is not None else "",
+                 "iterations": int(iterations.GetValue(0)) if iterations is not None else 0})
     del filt, upstream
 if rank == 0:
     print("SCALING " + json.dumps({"ranks": ranks, "resolution": resolution, "rows": rows}))

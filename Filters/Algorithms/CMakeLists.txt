@@ -27,6 +27,7 @@ set(classes
 # Eigen stays in these private headers: wrapped headers never see templates.
 set(private_headers
   vtkDECDistributedGeodesic.h
+  vtkDECDistributedHodge.h
   vtkDECDistributedSolver.h
   vtkDECFilterUtilities.h
   vtkDECPartition.h
@@ -35,6 +36,7 @@ set(private_headers
   vtkDECVectorFieldsPrivate.h)
 set(private_sources
   vtkDECDistributedGeodesic.cxx
+  vtkDECDistributedHodge.cxx
   vtkDECDistributedSolver.cxx
   vtkDECFilterUtilities.cxx
   vtkDECPartition.cxx

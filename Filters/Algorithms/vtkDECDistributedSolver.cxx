@@ -9,6 +9,8 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <array>
+#include <unordered_map>
 #include <limits>
 #include <sstream>
 
@@ -77,24 +79,69 @@ bool InitializePetsc(std::string& error)
     }                                                                                             \
   } while (false)
 
+/// The rows of one kind of element (vertices or triangles): owned ones numbered rank after
+/// rank, then the ghost copies, with a ghosted PETSc vector in that layout.
+struct vtkDECSolverSpace
+{
+  vtkIdType Count = 0;                 // piece elements
+  std::vector<unsigned char> Owned;    // per piece element
+  std::vector<vtkIdType> SlotElement;  // per slot: owned 0..n-1, then ghosts
+  std::vector<PetscInt> Global;        // per piece element: its PETSc row
+  PetscInt OwnedCount = 0;
+  Vec X = nullptr; // ghosted: owned rows, then the ghost rows
+  Vec B = nullptr;
+
+  void Destroy()
+  {
+    if (this->X)
+    {
+      VecDestroy(&this->X);
+    }
+    if (this->B)
+    {
+      VecDestroy(&this->B);
+    }
+  }
+  /// Copy column `c` of x's owned rows into v (owned part only).
+  void Load(Vec v, const Eigen::MatrixXd& x, Eigen::Index c) const
+  {
+    PetscScalar* values = nullptr;
+    VecGetArray(v, &values);
+    for (PetscInt s = 0; s < this->OwnedCount; ++s)
+    {
+      values[s] = x(this->SlotElement[s], c);
+    }
+    VecRestoreArray(v, &values);
+  }
+  /// Ghost update of v, then column `c` of x on every piece element.
+  void Store(Vec v, Eigen::MatrixXd& x, Eigen::Index c) const
+  {
+    VecGhostUpdateBegin(v, INSERT_VALUES, SCATTER_FORWARD);
+    VecGhostUpdateEnd(v, INSERT_VALUES, SCATTER_FORWARD);
+    Vec local = nullptr;
+    VecGhostGetLocalForm(v, &local);
+    const PetscScalar* values = nullptr;
+    VecGetArrayRead(local, &values);
+    for (std::size_t s = 0; s < this->SlotElement.size(); ++s)
+    {
+      x(this->SlotElement[s], c) = values[s];
+    }
+    VecRestoreArrayRead(local, &values);
+    VecGhostRestoreLocalForm(v, &local);
+  }
+};
+
 struct vtkDECDistributedSolver::vtkInternals
 {
   MPI_Comm Comm = MPI_COMM_NULL; // the ranks with triangles
   int Size = 0;
-  vtkIdType NumberOfVertices = 0;
-  std::vector<unsigned char> Owned;
-  std::vector<vtkIdType> Slot;      // per piece vertex: owned 0..n-1, then ghosts
-  std::vector<vtkIdType> SlotVertex; // per slot: the piece vertex
-  std::vector<PetscInt> Global;     // per piece vertex: its PETSc row
-  PetscInt OwnedCount = 0;
-  Vec X = nullptr; // ghosted: owned rows, then the ghost rows
-  Vec B = nullptr;
+  vtkDECSolverSpace Spaces[2]; // vertices, triangles
+  vtkDECSolverSpace* Current = nullptr; // the space of the operator
   Mat A = nullptr;
   KSP Solver = nullptr;
-  std::string Method;
   // Per owned free row: the held columns moved to the right-hand side.
   std::vector<vtkIdType> EliminatedStart;
-  std::vector<vtkIdType> EliminatedVertex;
+  std::vector<vtkIdType> EliminatedElement;
   std::vector<double> EliminatedValue;
   std::vector<unsigned char> Held;
 
@@ -118,46 +165,12 @@ struct vtkDECDistributedSolver::vtkInternals
       return; // too late to free anything; the process is ending
     }
     this->DestroyOperator();
-    if (this->X)
-    {
-      VecDestroy(&this->X);
-    }
-    if (this->B)
-    {
-      VecDestroy(&this->B);
-    }
+    this->Spaces[0].Destroy();
+    this->Spaces[1].Destroy();
     if (this->Comm != MPI_COMM_NULL)
     {
       MPI_Comm_free(&this->Comm);
     }
-  }
-
-  /// Copy column `c` of x's owned rows into the local form of v (owned part only).
-  void Load(Vec v, const Eigen::MatrixXd& x, Eigen::Index c) const
-  {
-    PetscScalar* values = nullptr;
-    VecGetArray(v, &values);
-    for (PetscInt s = 0; s < this->OwnedCount; ++s)
-    {
-      values[s] = x(this->SlotVertex[s], c);
-    }
-    VecRestoreArray(v, &values);
-  }
-  /// Ghost update of v, then column `c` of x on every piece vertex.
-  void Store(Vec v, Eigen::MatrixXd& x, Eigen::Index c) const
-  {
-    VecGhostUpdateBegin(v, INSERT_VALUES, SCATTER_FORWARD);
-    VecGhostUpdateEnd(v, INSERT_VALUES, SCATTER_FORWARD);
-    Vec local = nullptr;
-    VecGhostGetLocalForm(v, &local);
-    const PetscScalar* values = nullptr;
-    VecGetArrayRead(local, &values);
-    for (std::size_t s = 0; s < this->SlotVertex.size(); ++s)
-    {
-      x(this->SlotVertex[s], c) = values[s];
-    }
-    VecRestoreArrayRead(local, &values);
-    VecGhostRestoreLocalForm(v, &local);
   }
 };
 
@@ -176,6 +189,90 @@ vtkDECDistributedSolver::~vtkDECDistributedSolver() = default;
 int vtkDECDistributedSolver::NumberOfRanks() const
 {
   return this->Internals->Size;
+}
+
+long long vtkDECDistributedSolver::GlobalRow(Element element, vtkIdType i) const
+{
+  return this->Internals->Spaces[element == Element::Vertex ? 0 : 1].Global[i];
+}
+
+namespace
+{
+bool AllAgreeOn(MPI_Comm comm, bool ok)
+{
+  int mine = ok ? 1 : 0, all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, comm);
+  return all == 1;
+}
+
+/// Number the owned elements of `space` (its Owned set) after the lower ranks'; `ghosts`
+/// gets one slot per ghost, for the caller to fill with the owners' numbers.
+bool NumberOwned(MPI_Comm comm, vtkDECSolverSpace& space, const char* what,
+  std::vector<PetscInt>& ghosts, std::string& error)
+{
+  space.Count = static_cast<vtkIdType>(space.Owned.size());
+  long long owned = 0;
+  for (unsigned char o : space.Owned)
+  {
+    owned += o;
+  }
+  long long total = 0;
+  MPI_Allreduce(&owned, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  if (!AllAgreeOn(comm, total < static_cast<long long>(std::numeric_limits<PetscInt>::max())))
+  {
+    error = "the mesh has " + std::to_string(total) + " " + what +
+      ", more than this PETSc build's 32-bit indices hold";
+    return false;
+  }
+  long long first = 0;
+  MPI_Exscan(&owned, &first, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  first = rank == 0 ? 0 : first; // MPI_Exscan leaves rank 0's result undefined
+  space.OwnedCount = static_cast<PetscInt>(owned);
+  space.SlotElement.clear();
+  space.Global.assign(space.Count, -1);
+  for (vtkIdType i = 0; i < space.Count; ++i)
+  {
+    if (space.Owned[i])
+    {
+      space.Global[i] = static_cast<PetscInt>(first + space.SlotElement.size());
+      space.SlotElement.push_back(i);
+    }
+  }
+  for (vtkIdType i = 0; i < space.Count; ++i)
+  {
+    if (!space.Owned[i])
+    {
+      space.SlotElement.push_back(i);
+    }
+  }
+  ghosts.assign(space.SlotElement.size() - space.OwnedCount, -1);
+  return true;
+}
+
+/// The ghosts' numbers in place (-1: no owner, an error), then the vectors.
+bool FinishSpace(MPI_Comm comm, vtkDECSolverSpace& space, const char* what,
+  const std::vector<PetscInt>& ghosts, std::string& error)
+{
+  bool numbered = true;
+  for (std::size_t g = 0; g < ghosts.size(); ++g)
+  {
+    numbered = numbered && ghosts[g] >= 0; // no rank owns it
+    space.Global[space.SlotElement[space.OwnedCount + g]] = ghosts[g];
+  }
+  if (!AllAgreeOn(comm, numbered))
+  {
+    error = std::string("a ghost ") + what +
+      " has no owner on any rank (inconsistent ghost layers)";
+    return false;
+  }
+  vtkDECPetscCheck(VecCreateGhost(comm, space.OwnedCount, PETSC_DETERMINE,
+                     static_cast<PetscInt>(ghosts.size()), ghosts.data(), &space.X),
+    "creating the distributed vectors");
+  vtkDECPetscCheck(VecDuplicate(space.X, &space.B), "creating the distributed vectors");
+  return true;
+}
 }
 
 bool vtkDECDistributedSolver::Begin(
@@ -224,65 +321,33 @@ bool vtkDECDistributedSolver::Begin(
   }
   MPI_Comm_size(in.Comm, &in.Size);
 
-  // Rows: the owned vertices, numbered after those of the lower ranks.
+  // Rows: the owned vertices, numbered after those of the lower ranks; the ghosts' numbers
+  // are their owners', found by global point id.
+  vtkDECSolverSpace& space = in.Spaces[0];
   const vtkIdType nv = core->NumberOfVertices;
-  in.NumberOfVertices = nv;
-  in.Owned.assign(nv, 0);
-  in.Slot.assign(nv, -1);
-  in.SlotVertex.clear();
-  long long owned = 0;
+  space.Owned.assign(nv, 0);
   for (vtkIdType v = 0; v < nv; ++v)
   {
-    in.Owned[v] = partition.OwnsVertex(v) ? 1 : 0;
-    owned += in.Owned[v];
+    space.Owned[v] = partition.OwnsVertex(v) ? 1 : 0;
   }
-  long long total = 0;
-  MPI_Allreduce(&owned, &total, 1, MPI_LONG_LONG, MPI_SUM, in.Comm);
-  bool fits = total < static_cast<long long>(std::numeric_limits<PetscInt>::max());
-  if (!this->AllAgree(fits))
+  std::vector<PetscInt> ghosts;
+  if (!NumberOwned(in.Comm, space, "vertices", ghosts, error))
   {
-    error = "the mesh has " + std::to_string(total) +
-      " vertices, more than this PETSc build's 32-bit indices hold";
     return false;
   }
-  long long first = 0;
-  MPI_Exscan(&owned, &first, 1, MPI_LONG_LONG, MPI_SUM, in.Comm);
-  int rank = 0;
-  MPI_Comm_rank(in.Comm, &rank);
-  if (rank == 0)
-  {
-    first = 0; // MPI_Exscan leaves rank 0's result undefined
-  }
-  in.OwnedCount = static_cast<PetscInt>(owned);
   std::vector<PetscInt> application, petsc;
-  application.reserve(owned);
-  petsc.reserve(owned);
-  in.Global.assign(nv, -1);
-  for (vtkIdType v = 0; v < nv; ++v)
+  for (PetscInt s = 0; s < space.OwnedCount; ++s)
   {
-    if (in.Owned[v])
-    {
-      in.Slot[v] = static_cast<vtkIdType>(in.SlotVertex.size());
-      in.SlotVertex.push_back(v);
-      in.Global[v] = static_cast<PetscInt>(first + application.size());
-      application.push_back(static_cast<PetscInt>(partition.GlobalId(v)));
-      petsc.push_back(in.Global[v]);
-    }
+    application.push_back(static_cast<PetscInt>(partition.GlobalId(space.SlotElement[s])));
+    petsc.push_back(space.Global[space.SlotElement[s]]);
   }
-  // Ghost rows: the owners' numbers, found by global point id.
-  std::vector<PetscInt> ghosts;
-  for (vtkIdType v = 0; v < nv; ++v)
+  for (std::size_t g = 0; g < ghosts.size(); ++g)
   {
-    if (!in.Owned[v])
-    {
-      in.Slot[v] = static_cast<vtkIdType>(in.SlotVertex.size());
-      in.SlotVertex.push_back(v);
-      ghosts.push_back(static_cast<PetscInt>(partition.GlobalId(v)));
-    }
+    ghosts[g] = static_cast<PetscInt>(partition.GlobalId(space.SlotElement[space.OwnedCount + g]));
   }
   AO ordering = nullptr;
   PetscErrorCode code = AOCreateMemoryScalable(
-    in.Comm, in.OwnedCount, application.data(), petsc.data(), &ordering);
+    in.Comm, space.OwnedCount, application.data(), petsc.data(), &ordering);
   if (!code)
   {
     code = AOApplicationToPetsc(ordering, static_cast<PetscInt>(ghosts.size()), ghosts.data());
@@ -291,23 +356,99 @@ bool vtkDECDistributedSolver::Begin(
   {
     AODestroy(&ordering);
   }
-  bool numbered = code == 0;
-  for (std::size_t g = 0; numbered && g < ghosts.size(); ++g)
+  if (code)
   {
-    numbered = ghosts[g] >= 0; // AO gives -1 for an id no rank owns
-    in.Global[in.SlotVertex[in.OwnedCount + g]] = ghosts[g];
+    error = "numbering the vertices across ranks: " + PetscText(code);
   }
-  if (!this->AllAgree(numbered))
+  return this->AllAgree(code == 0) && FinishSpace(in.Comm, space, "vertex", ghosts, error);
+}
+
+bool vtkDECDistributedSolver::NumberTriangles(
+  const vtkDECPartition& partition, vtkDECComplexPrivate& core, std::string& error)
+{
+  vtkInternals& in = *this->Internals;
+  vtkDECSolverSpace& space = in.Spaces[1];
+  if (space.X)
   {
-    error = code ? "numbering the vertices across ranks: " + PetscText(code)
-                 : "a ghost vertex has no owner on any rank (inconsistent ghost layers)";
+    return true;
+  }
+  const vtkIdType nf = core.NumberOfTriangles();
+  space.Owned.assign(nf, 0);
+  for (vtkIdType t = 0; t < nf; ++t)
+  {
+    space.Owned[t] = partition.OwnsTriangle(t) ? 1 : 0;
+  }
+  std::vector<PetscInt> ghosts;
+  if (!NumberOwned(in.Comm, space, "triangles", ghosts, error))
+  {
     return false;
   }
-  vtkDECPetscCheck(VecCreateGhost(in.Comm, in.OwnedCount, PETSC_DETERMINE,
-                     static_cast<PetscInt>(ghosts.size()), ghosts.data(), &in.X),
-    "creating the distributed vectors");
-  vtkDECPetscCheck(VecDuplicate(in.X, &in.B), "creating the distributed vectors");
-  return true;
+  // A triangle is known on every rank by its corners' global ids, sorted. Each rank asks for
+  // its ghost triangles (an all-gather of the halo), their owners answer (another).
+  auto key = [&](vtkIdType t) {
+    std::array<long long, 3> k{ partition.GlobalId(core.Triangles[t][0]),
+      partition.GlobalId(core.Triangles[t][1]), partition.GlobalId(core.Triangles[t][2]) };
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::vector<long long> asked;
+  for (std::size_t g = 0; g < ghosts.size(); ++g)
+  {
+    const auto k = key(space.SlotElement[space.OwnedCount + g]);
+    asked.insert(asked.end(), k.begin(), k.end());
+  }
+  auto allGather = [&](const std::vector<long long>& mine, std::vector<int>& offsets) {
+    int count = static_cast<int>(mine.size());
+    std::vector<int> counts(in.Size);
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, in.Comm);
+    offsets.assign(in.Size + 1, 0);
+    for (int r = 0; r < in.Size; ++r)
+    {
+      offsets[r + 1] = offsets[r] + counts[r];
+    }
+    std::vector<long long> all(offsets[in.Size]);
+    MPI_Allgatherv(mine.data(), count, MPI_LONG_LONG, all.data(), counts.data(), offsets.data(),
+      MPI_LONG_LONG, in.Comm);
+    return all;
+  };
+  std::vector<int> askedOffsets, answerOffsets;
+  const std::vector<long long> allAsked = allGather(asked, askedOffsets);
+  struct KeyHash
+  {
+    std::size_t operator()(const std::array<long long, 3>& k) const
+    {
+      return std::hash<long long>()(k[0] * 1000003LL ^ k[1] * 998244353LL ^ k[2]);
+    }
+  };
+  std::unordered_map<std::array<long long, 3>, PetscInt, KeyHash> mine;
+  for (PetscInt s = 0; s < space.OwnedCount; ++s)
+  {
+    mine.emplace(key(space.SlotElement[s]), space.Global[space.SlotElement[s]]);
+  }
+  std::vector<long long> answers; // (position among all asked, PETSc row)
+  for (std::size_t i = 0; 3 * i < allAsked.size(); ++i)
+  {
+    const auto found =
+      mine.find({ allAsked[3 * i], allAsked[3 * i + 1], allAsked[3 * i + 2] });
+    if (found != mine.end())
+    {
+      answers.push_back(static_cast<long long>(i));
+      answers.push_back(found->second);
+    }
+  }
+  const std::vector<long long> allAnswers = allGather(answers, answerOffsets);
+  int rank = 0;
+  MPI_Comm_rank(in.Comm, &rank);
+  const long long begin = askedOffsets[rank] / 3, end = askedOffsets[rank + 1] / 3;
+  for (std::size_t i = 0; 2 * i < allAnswers.size(); ++i)
+  {
+    const long long position = allAnswers[2 * i];
+    if (position >= begin && position < end)
+    {
+      ghosts[position - begin] = static_cast<PetscInt>(allAnswers[2 * i + 1]);
+    }
+  }
+  return FinishSpace(in.Comm, space, "triangle", ghosts, error);
 }
 
 double vtkDECDistributedSolver::Sum(double value) const
@@ -360,10 +501,11 @@ Eigen::MatrixXd vtkDECDistributedSolver::ComponentSums(
   const Eigen::MatrixXd& x, const Eigen::VectorXd& weight) const
 {
   const vtkInternals& in = *this->Internals;
+  const vtkDECSolverSpace& space = in.Spaces[0];
   Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(this->ComponentCount, x.cols());
-  for (vtkIdType v = 0; v < in.NumberOfVertices; ++v)
+  for (vtkIdType v = 0; v < space.Count; ++v)
   {
-    if (in.Owned[v] && this->Component[v] >= 0)
+    if (space.Owned[v] && this->Component[v] >= 0)
     {
       sums.row(this->Component[v]) += weight[v] * x.row(v);
     }
@@ -373,22 +515,29 @@ Eigen::MatrixXd vtkDECDistributedSolver::ComponentSums(
   return sums;
 }
 
-bool vtkDECDistributedSolver::SetOperator(const SparseMatrix& k, double shift,
+bool vtkDECDistributedSolver::SetOperator(Element element, const SparseMatrix& k, double shift,
   const Eigen::VectorXd& mass, const std::vector<unsigned char>& held,
   Preconditioner preconditioner, std::string& error)
 {
   vtkInternals& in = *this->Internals;
   in.DestroyOperator();
+  vtkDECSolverSpace& space = in.Spaces[element == Element::Vertex ? 0 : 1];
+  if (!space.X)
+  {
+    error = "the triangles are not numbered (NumberTriangles)";
+    return false;
+  }
+  in.Current = &space;
   in.Held = held;
   // Preallocation: the columns of each owned row on this rank and on others. K is
   // symmetric, so column v of the column-major K is row v.
-  std::vector<PetscInt> diagonal(in.OwnedCount, 1), offDiagonal(in.OwnedCount, 0);
-  in.EliminatedStart.assign(in.OwnedCount + 1, 0);
-  in.EliminatedVertex.clear();
+  std::vector<PetscInt> diagonal(space.OwnedCount, 1), offDiagonal(space.OwnedCount, 0);
+  in.EliminatedStart.assign(space.OwnedCount + 1, 0);
+  in.EliminatedElement.clear();
   in.EliminatedValue.clear();
-  for (PetscInt s = 0; s < in.OwnedCount; ++s)
+  for (PetscInt s = 0; s < space.OwnedCount; ++s)
   {
-    const vtkIdType v = in.SlotVertex[s];
+    const vtkIdType v = space.SlotElement[s];
     if (!held[v])
     {
       for (SparseMatrix::InnerIterator it(k, static_cast<int>(v)); it; ++it)
@@ -400,10 +549,10 @@ bool vtkDECDistributedSolver::SetOperator(const SparseMatrix& k, double shift,
         }
         if (held[j])
         {
-          in.EliminatedVertex.push_back(j);
+          in.EliminatedElement.push_back(j);
           in.EliminatedValue.push_back(shift * it.value());
         }
-        else if (in.Owned[j])
+        else if (space.Owned[j])
         {
           ++diagonal[s];
         }
@@ -413,17 +562,17 @@ bool vtkDECDistributedSolver::SetOperator(const SparseMatrix& k, double shift,
         }
       }
     }
-    in.EliminatedStart[s + 1] = static_cast<vtkIdType>(in.EliminatedVertex.size());
+    in.EliminatedStart[s + 1] = static_cast<vtkIdType>(in.EliminatedElement.size());
   }
-  vtkDECPetscCheck(MatCreateAIJ(in.Comm, in.OwnedCount, in.OwnedCount, PETSC_DETERMINE,
+  vtkDECPetscCheck(MatCreateAIJ(in.Comm, space.OwnedCount, space.OwnedCount, PETSC_DETERMINE,
                      PETSC_DETERMINE, 0, diagonal.data(), 0, offDiagonal.data(), &in.A),
     "creating the distributed matrix");
   std::vector<PetscInt> columns;
   std::vector<PetscScalar> values;
-  for (PetscInt s = 0; s < in.OwnedCount; ++s)
+  for (PetscInt s = 0; s < space.OwnedCount; ++s)
   {
-    const vtkIdType v = in.SlotVertex[s];
-    const PetscInt row = in.Global[v];
+    const vtkIdType v = space.SlotElement[s];
+    const PetscInt row = space.Global[v];
     columns.clear();
     values.clear();
     if (held[v])
@@ -443,7 +592,7 @@ bool vtkDECDistributedSolver::SetOperator(const SparseMatrix& k, double shift,
         }
         else if (!held[j])
         {
-          columns.push_back(in.Global[j]);
+          columns.push_back(space.Global[j]);
           values.push_back(shift * it.value());
         }
       }
@@ -497,14 +646,15 @@ bool vtkDECDistributedSolver::Solve(const Eigen::MatrixXd& rhs,
     error = "no operator was set";
     return false;
   }
+  const vtkDECSolverSpace& space = *in.Current;
   const bool hasHeld = heldValues.size() > 0;
   for (Eigen::Index c = 0; c < rhs.cols(); ++c)
   {
     PetscScalar* b = nullptr;
-    vtkDECPetscCheck(VecGetArray(in.B, &b), "writing the right-hand side");
-    for (PetscInt s = 0; s < in.OwnedCount; ++s)
+    vtkDECPetscCheck(VecGetArray(space.B, &b), "writing the right-hand side");
+    for (PetscInt s = 0; s < space.OwnedCount; ++s)
     {
-      const vtkIdType v = in.SlotVertex[s];
+      const vtkIdType v = space.SlotElement[s];
       if (in.Held[v])
       {
         b[s] = hasHeld ? heldValues(v, c) : 0.0;
@@ -513,21 +663,21 @@ bool vtkDECDistributedSolver::Solve(const Eigen::MatrixXd& rhs,
       double value = rhs(v, c);
       for (vtkIdType e = in.EliminatedStart[s]; hasHeld && e < in.EliminatedStart[s + 1]; ++e)
       {
-        value -= in.EliminatedValue[e] * heldValues(in.EliminatedVertex[e], c);
+        value -= in.EliminatedValue[e] * heldValues(in.EliminatedElement[e], c);
       }
       b[s] = value;
     }
-    vtkDECPetscCheck(VecRestoreArray(in.B, &b), "writing the right-hand side");
-    in.Load(in.X, x, c);
+    vtkDECPetscCheck(VecRestoreArray(space.B, &b), "writing the right-hand side");
+    space.Load(space.X, x, c);
     PetscReal bNorm = 0.0;
-    vtkDECPetscCheck(VecNorm(in.B, NORM_2, &bNorm), "the norm of the right-hand side");
+    vtkDECPetscCheck(VecNorm(space.B, NORM_2, &bNorm), "the norm of the right-hand side");
     if (bNorm == 0.0)
     {
-      vtkDECPetscCheck(VecSet(in.X, 0.0), "zero solution");
+      vtkDECPetscCheck(VecSet(space.X, 0.0), "zero solution");
     }
     else
     {
-      vtkDECPetscCheck(KSPSolve(in.Solver, in.B, in.X), "the Krylov solve");
+      vtkDECPetscCheck(KSPSolve(in.Solver, space.B, space.X), "the Krylov solve");
       KSPConvergedReason reason;
       PetscInt iterations = 0;
       PetscReal residual = 0.0;
@@ -546,18 +696,18 @@ bool vtkDECDistributedSolver::Solve(const Eigen::MatrixXd& rhs,
         return false;
       }
     }
-    in.Store(in.X, x, c);
+    space.Store(space.X, x, c);
   }
   return true;
 }
 
-void vtkDECDistributedSolver::UpdateGhosts(Eigen::MatrixXd& x) const
+void vtkDECDistributedSolver::UpdateGhosts(Eigen::MatrixXd& x, Element element) const
 {
-  const vtkInternals& in = *this->Internals;
+  const vtkDECSolverSpace& space = this->Internals->Spaces[element == Element::Vertex ? 0 : 1];
   for (Eigen::Index c = 0; c < x.cols(); ++c)
   {
-    in.Load(in.X, x, c);
-    in.Store(in.X, x, c);
+    space.Load(space.X, x, c);
+    space.Store(space.X, x, c);
   }
 }
 
@@ -576,6 +726,10 @@ vtkDECDistributedSolver::~vtkDECDistributedSolver() = default;
 int vtkDECDistributedSolver::NumberOfRanks() const
 {
   return 1;
+}
+long long vtkDECDistributedSolver::GlobalRow(Element, vtkIdType i) const
+{
+  return i;
 }
 bool vtkDECDistributedSolver::Begin(vtkDECPartition&, vtkDECComplexPrivate*, std::string& error)
 {
@@ -606,8 +760,14 @@ Eigen::MatrixXd vtkDECDistributedSolver::ComponentSums(
 {
   return Eigen::MatrixXd::Zero(0, x.cols());
 }
-bool vtkDECDistributedSolver::SetOperator(const SparseMatrix&, double, const Eigen::VectorXd&,
-  const std::vector<unsigned char>&, Preconditioner, std::string& error)
+bool vtkDECDistributedSolver::NumberTriangles(
+  const vtkDECPartition&, vtkDECComplexPrivate&, std::string& error)
+{
+  error = "this build has no PETSc";
+  return false;
+}
+bool vtkDECDistributedSolver::SetOperator(Element, const SparseMatrix&, double,
+  const Eigen::VectorXd&, const std::vector<unsigned char>&, Preconditioner, std::string& error)
 {
   error = "this build has no PETSc";
   return false;
@@ -618,6 +778,6 @@ bool vtkDECDistributedSolver::Solve(
   error = "this build has no PETSc";
   return false;
 }
-void vtkDECDistributedSolver::UpdateGhosts(Eigen::MatrixXd&) const {}
+void vtkDECDistributedSolver::UpdateGhosts(Eigen::MatrixXd&, Element) const {}
 
 #endif

@@ -52,6 +52,13 @@ class vtkDECDistributedSolver
 public:
   using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
 
+  /// The elements a system's unknowns live on.
+  enum class Element
+  {
+    Vertex,  ///< 0-forms (numbered by Begin)
+    Triangle ///< 2-forms (numbered by NumberTriangles)
+  };
+
   /// The preconditioner of conjugate gradients.
   enum class Preconditioner
   {
@@ -81,6 +88,8 @@ public:
    */
   bool Begin(vtkDECPartition& partition, vtkDECComplexPrivate* core, std::string& error);
 
+  /// The PETSc row of piece element `i` (a vertex, or a triangle once numbered).
+  long long GlobalRow(Element element, vtkIdType i) const;
   /// The global component of each piece vertex (-1: isolated), and their number.
   const std::vector<vtkIdType>& Components() const { return this->Component; }
   vtkIdType NumberOfComponents() const { return this->ComponentCount; }
@@ -107,12 +116,28 @@ public:
   Eigen::MatrixXd ComponentSums(const Eigen::MatrixXd& x, const Eigen::VectorXd& weight) const;
 
   /**
-   * Collective: A = shift K + diag(mass) on the vertices not `held` (`mass` may be
-   * empty: no diagonal). Rows are the owned vertices'; held and unreferenced
-   * vertices get identity rows. False with `error` on every rank.
+   * Collective over the solving ranks: number the triangles for Element::Triangle
+   * systems (owned ones rank after rank; ghost copies ask their owners, by the
+   * sorted global ids of their corners). Once per object.
    */
+  bool NumberTriangles(
+    const vtkDECPartition& partition, vtkDECComplexPrivate& core, std::string& error);
+
+  /**
+   * Collective: A = shift K + diag(mass) on the elements not `held` (`mass` may be
+   * empty: no diagonal); K (symmetric) and the vectors are indexed by the piece's
+   * elements. Rows are the owned elements'; held ones get identity rows. False
+   * with `error` on every rank.
+   */
+  bool SetOperator(Element element, const SparseMatrix& k, double shift,
+    const Eigen::VectorXd& mass, const std::vector<unsigned char>& held,
+    Preconditioner preconditioner, std::string& error);
+  /// A system on the vertices.
   bool SetOperator(const SparseMatrix& k, double shift, const Eigen::VectorXd& mass,
-    const std::vector<unsigned char>& held, Preconditioner preconditioner, std::string& error);
+    const std::vector<unsigned char>& held, Preconditioner preconditioner, std::string& error)
+  {
+    return this->SetOperator(Element::Vertex, k, shift, mass, held, preconditioner, error);
+  }
 
   /**
    * Collective: x with A x = rhs on the free vertices and x = heldValues on the held
@@ -124,8 +149,8 @@ public:
   bool Solve(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& heldValues, Eigen::MatrixXd& x,
     std::string& error);
 
-  /// Collective: the ghost rows of `x` (piece rows) get their owners' values.
-  void UpdateGhosts(Eigen::MatrixXd& x) const;
+  /// Collective: the ghost rows of `x` (piece elements) get their owners' values.
+  void UpdateGhosts(Eigen::MatrixXd& x, Element element = Element::Vertex) const;
 
   /// The relative residual the next SetOperator() asks for (default 1e-12).
   void SetTolerance(double tolerance) { this->Last.Tolerance = tolerance; }

@@ -3,6 +3,9 @@
 #include "vtkDECPropertyRange.h"
 
 #include "vtkDECComplex.h"
+#include "vtkDECDistributedHodge.h"
+#include "vtkDECDistributedSolver.h"
+#include "vtkDECPartition.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECHodgeSolver.h"
 #include "vtkDECLinearSolver.h"
@@ -47,7 +50,10 @@ vtkDECHodgeDecomposition::~vtkDECHodgeDecomposition() = default;
 
 namespace
 {
-void AddNorms(vtkFieldData* fd, const char* name, const Eigen::MatrixXd& form, const Eigen::VectorXd& star)
+/// The *1-norm of each component of a 1-form; on a piece, over the owned edges, summed.
+void AddNorms(vtkFieldData* fd, const char* name, const Eigen::MatrixXd& form,
+  const Eigen::VectorXd& star, const vtkDECPartition& partition,
+  const vtkDECDistributedSolver* solver)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
   array->SetName(name);
@@ -55,7 +61,12 @@ void AddNorms(vtkFieldData* fd, const char* name, const Eigen::MatrixXd& form, c
   array->SetNumberOfTuples(1);
   for (Eigen::Index c = 0; c < form.cols(); ++c)
   {
-    const double squared = form.col(c).dot(star.cwiseProduct(form.col(c)));
+    double squared = 0.0;
+    for (Eigen::Index e = 0; e < form.rows(); ++e)
+    {
+      squared += partition.OwnsEdge(e) ? form(e, c) * star[e] * form(e, c) : 0.0;
+    }
+    squared = solver ? solver->Sum(squared) : squared;
     array->SetTypedComponent(0, static_cast<int>(c), std::sqrt(std::max(0.0, squared)));
   }
   fd->RemoveArray(name);
@@ -84,8 +95,15 @@ int vtkDECHodgeDecomposition::Execute(vtkDECExecution& execution)
   }
   auto& core = complex->GetPrivate();
   const auto& defects = core.MeshDefects();
-  if (defects.OrientationConflicts > 0 || defects.NonOrientableComponents > 0 ||
-    core.NumberOfNonManifoldEdges > 0)
+  vtkDECDistributedSolver* solver = execution.Solver;
+  const bool defective = defects.OrientationConflicts > 0 ||
+    defects.NonOrientableComponents > 0 || core.NumberOfNonManifoldEdges > 0;
+  if (solver && !solver->AllAgree(!defective) && !defective)
+  {
+    vtkErrorMacro("another rank's piece is not a consistently oriented manifold (see its error)");
+    return 0;
+  }
+  if (defective)
   {
     vtkErrorMacro("the Hodge decomposition needs a consistently oriented manifold mesh ("
       << defects.OrientationConflicts << " orientation conflicts, "
@@ -100,15 +118,25 @@ int vtkDECHodgeDecomposition::Execute(vtkDECExecution& execution)
   }
   vtkDECHodgeSolver::Result result;
   std::string error;
-  const bool ok = this->Internals->Solver.Decompose(complex, this->DualType,
-    this->ComputeHarmonicBasis != 0, form.Values,
-    [this](double fraction) {
-      this->UpdateProgress(fraction);
-      return !this->CheckAbort();
-    },
-    result, error);
+  const bool ok = solver
+    ? vtkDECDistributedHodge::Decompose(
+        *solver, *execution.Partition, core, this->DualType, form.Values, result, error)
+    : this->Internals->Solver.Decompose(complex, this->DualType, this->ComputeHarmonicBasis != 0,
+        form.Values,
+        [this](double fraction) {
+          this->UpdateProgress(fraction);
+          return !this->CheckAbort();
+        },
+        result, error);
   this->NumberOfFactorizations += result.Factorizations;
-  if (result.NonPositiveStarEdges > 0)
+  if (result.NonPositiveStarEdges > 0 && solver && execution.Partition->Rank() == 0)
+  {
+    vtkWarningMacro(<< result.NonPositiveStarEdges << " edges have a non-positive "
+                    << vtkDECComplex::GetDualTypeName(this->DualType)
+                    << " Hodge star *1 (non-Delaunay edges); the decomposition uses the "
+                       "Barycentric *1, which is always positive");
+  }
+  else if (result.NonPositiveStarEdges > 0 && !solver)
   {
     vtkWarningMacro(<< result.NonPositiveStarEdges << " edges (first: "
                     << result.FirstNonPositiveStarEdge << ") have a non-positive "
@@ -158,16 +186,30 @@ int vtkDECHodgeDecomposition::Execute(vtkDECExecution& execution)
     utils::StoreForm(
       output, complex, utils::Element::Edge, basis[g], "HarmonicBasis" + std::to_string(g), 1, false);
   }
-  AddNorms(fd, "ExactNorm", exact, star1);
-  AddNorms(fd, "CoexactNorm", coexact, star1);
-  AddNorms(fd, "HarmonicNorm", harmonic, star1);
+  AddNorms(fd, "ExactNorm", exact, star1, *execution.Partition, solver);
+  AddNorms(fd, "CoexactNorm", coexact, star1, *execution.Partition, solver);
+  AddNorms(fd, "HarmonicNorm", harmonic, star1, *execution.Partition, solver);
   utils::SetFieldValue<vtkIntArray>(output, "HarmonicBasisSize", static_cast<int>(harmonicSize));
   utils::SetFieldValue<vtkStringArray>(
     output, "HodgeStarDualType", vtkDECComplex::GetDualTypeName(dualType));
-  utils::SetFieldValue<vtkStringArray>(output, "DECSolver", vtkDECLinearSolver::BackendName());
+  if (solver)
+  {
+    solver->WriteReport(output); // the method, iterations, residual and tolerance
+  }
+  else
+  {
+    utils::SetFieldValue<vtkStringArray>(output, "DECSolver", vtkDECLinearSolver::BackendName());
+  }
   utils::AddEdgesArray(output, complex);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+const char* vtkDECHodgeDecomposition::GatherReason()
+{
+  return this->ComputeHarmonicBasis && vtkDECDistributedSolver::Available()
+    ? "the harmonic basis (a spanning tree and cotree of the whole mesh) is not distributed"
+    : this->Superclass::GatherReason();
 }
 
 void vtkDECHodgeDecomposition::ExecutionFinished()

@@ -67,6 +67,12 @@
  * "DECSolver". The two factorizations are kept between executions while the
  * mesh and DualType are unchanged; GetNumberOfFactorizations() counts them.
  *
+ * On a mesh split over ranks (pvbatch, pvserver) in a build with PETSc, both systems are
+ * solved on the pieces (vtkDECDistributedHodge: CG with GAMG, relative residual 1e-12,
+ * reported in "DECSolverIterations", "DECSolverResidual", "DECSolverTolerance"); the norms
+ * and HarmonicBasisSize are the whole mesh's. ComputeHarmonicBasis gathers the mesh to one
+ * rank, with a warning (docs/parallel.md).
+ *
  * @sa vtkDECExteriorDerivative vtkDECHodgeStar vtkDECComplex
  */
 
@@ -108,9 +114,12 @@ public:
   vtkGetMacro(NumberOfFactorizations, int);
 
 protected:
-  /// A global solve: gathered to one rank on a split mesh (not distributed yet; see
-  /// vtkDECAlgorithm and docs/parallel.md).
+  /// A global solve: on a split mesh, solved on the pieces with PETSc; gathered to one rank
+  /// for the harmonic basis (a spanning tree and cotree of the whole mesh) or in a build
+  /// without PETSc (see vtkDECAlgorithm and docs/parallel.md).
   bool SolvesGlobally() override { return true; }
+  bool SolvesDistributed() override { return !this->ComputeHarmonicBasis; }
+  const char* GatherReason() override;
   vtkDECHodgeDecomposition();
   ~vtkDECHodgeDecomposition() override;
 

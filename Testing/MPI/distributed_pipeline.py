@@ -82,6 +82,11 @@ GLOBAL_STEPS = [
     ("geodesic_two", "DECGeodesicDistance", {"SelectInputArray": ["POINTS", "src2"]}, None),
     ("flat_h", "DECFlat", {"SelectInputArray": ["POINTS", "V"], "OutputArrayName": "w"}, None),
     ("hodge", "DECHodgeDecomposition", {"SelectInputArray": ["FIELD", "w"]}, "flat_h"),
+    ("hodge_circumcentric", "DECHodgeDecomposition", {"SelectInputArray": ["FIELD", "w"],
+                                                      "DualType": 1}, "flat_h"),
+    # The harmonic basis needs the whole mesh: gathered.
+    ("hodge_basis", "DECHodgeDecomposition", {"SelectInputArray": ["FIELD", "w"],
+                                              "ComputeHarmonicBasis": 1}, "flat_h"),
     ("topology", "DECTopology", {}, None),
     ("prepare", "DECPrepareMesh", {}, None),
 ]

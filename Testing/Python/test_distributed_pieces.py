@@ -322,8 +322,9 @@ DISTRIBUTED = {"heat": "DECHeatSolve", "heat_cn_dirichlet": "DECHeatSolve",
                "poisson_neumann": "DECPoissonSolve", "poisson_values": "DECPoissonSolve",
                "geodesic": "DECGeodesicDistance", "geodesic_plain": "DECGeodesicDistance",
                "geodesic_dirichlet": "DECGeodesicDistance",
-               "geodesic_two": "DECGeodesicDistance"}
-GLOBAL_LABELS = set(DISTRIBUTED) | {"flat_h", "hodge", "topology", "prepare"}
+               "geodesic_two": "DECGeodesicDistance", "hodge": "DECHodgeDecomposition",
+               "hodge_circumcentric": "DECHodgeDecomposition"}
+GLOBAL_LABELS = set(DISTRIBUTED) | {"flat_h", "hodge_basis", "topology", "prepare"}
 
 MESHES = {
     "sphere": (lambda: _with_fields(_sphere(), global_ids=True), UMBILIC),
@@ -397,7 +398,7 @@ def _only(reference, labels, keep=True):
 # Not distributed yet: they refuse split input on every rank.
 REFUSED = {"prepare": "DECPrepareMesh"}
 # Global solves not distributed yet, and the Betti numbers: gathered.
-GATHERED = {"hodge": "DECHodgeDecomposition", "topology": "DECTopology"}
+GATHERED = {"hodge_basis": "DECHodgeDecomposition", "topology": "DECTopology"}
 
 
 @pytest.mark.parametrize("ranks", [2, 3])
@@ -425,8 +426,9 @@ def test_global_filters_on_split_input(serial_runs, ranks):
                  if "WARN| vtk" + name + " (" in line and "gathered to rank" in line]
         assert len(notes) == 1, (name, notes)  # said once, by the rank that solves
     for label, name in DISTRIBUTED.items():
-        assert not [line for line in done.stderr.splitlines()
-                    if "WARN| vtk" + name + " (" in line and "gathered" in line], name
+        if name not in GATHERED.values():  # (Hodge: only the basis is gathered, said above)
+            assert not [line for line in done.stderr.splitlines()
+                        if "WARN| vtk" + name + " (" in line and "gathered" in line], name
         if label != "heat_explicit":  # no linear solve
             # Only the solve on the pieces reports a residual; it met its tolerance.
             residual = result[label + "/0/fd/DECSolverResidual"][0]
