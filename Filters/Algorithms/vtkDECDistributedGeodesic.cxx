@@ -23,9 +23,9 @@ namespace
 // the peak is recomputed by the next rescaled solve whatever the cotan weights.
 constexpr double ReliableHeat = 1e-8;
 constexpr int MaxSolves = 10000;
-/// The heat steps' preconditioner: Jacobi while the mass dominates (t = h^2 keeps
-/// t max(K_vv / M_v) of order 1 on a good mesh), multigrid beyond.
-constexpr double JacobiRatio = 100.0;
+/// The heat step's preconditioner, as vtkDECHeatSolve's: Jacobi only while the mass
+/// dominates; t = h^2 gives t max(K_vv / M_v) of about 10, where BoomerAMG is faster.
+constexpr double JacobiRatio = 1.0;
 }
 
 bool vtkDECDistributedGeodesic::Compute(vtkDECDistributedSolver& solver,

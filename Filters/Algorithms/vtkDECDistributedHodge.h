@@ -5,7 +5,7 @@
  *
  * Private to DEC::Filters. The steps of vtkDECHodgeSolver::Decompose without the
  * harmonic basis, on the rows of the elements this rank owns, the two systems solved
- * with vtkDECDistributedSolver (CG with GAMG):
+ * with vtkDECDistributedSolver (CG with BoomerAMG):
  *
  * - *1 positive on every owned edge (relative to the whole mesh's largest), else the
  *   barycentric *1 on every rank;

@@ -612,8 +612,14 @@ bool vtkDECDistributedSolver::SetOperator(Element element, const SparseMatrix& k
   vtkDECPetscCheck(KSPSetType(in.Solver, KSPCG), "choosing conjugate gradients");
   PC pc = nullptr;
   vtkDECPetscCheck(KSPGetPC(in.Solver, &pc), "getting the preconditioner");
-  vtkDECPetscCheck(PCSetType(pc, preconditioner == Preconditioner::AMG ? PCGAMG : PCJACOBI),
+  vtkDECPetscCheck(PCSetType(pc, preconditioner == Preconditioner::AMG ? PCHYPRE : PCJACOBI),
     "choosing the preconditioner");
+  if (preconditioner == Preconditioner::AMG)
+  {
+    // BoomerAMG: at 327k triangles on 2 ranks a Poisson solve takes 12 iterations against
+    // GAMG's 226 with its defaults (bench/README.md).
+    vtkDECPetscCheck(PCHYPRESetType(pc, "boomeramg"), "choosing BoomerAMG");
+  }
   vtkDECPetscCheck(KSPSetNormType(in.Solver, KSP_NORM_UNPRECONDITIONED), "setting the norm");
   vtkDECPetscCheck(
     // No divergence test: a heat step's initial guess (the last state) can be far from a
@@ -632,6 +638,12 @@ bool vtkDECDistributedSolver::SetOperator(Element element, const SparseMatrix& k
   std::string ksp = kspType ? kspType : "?", pcName = pcType ? pcType : "?";
   std::transform(ksp.begin(), ksp.end(), ksp.begin(), ::toupper);
   std::transform(pcName.begin(), pcName.end(), pcName.begin(), ::toupper);
+  if (pcName == "HYPRE")
+  {
+    const char* hypreType = nullptr;
+    PCHYPREGetType(pc, &hypreType);
+    pcName = hypreType && std::string(hypreType) == "boomeramg" ? "BoomerAMG" : "hypre";
+  }
   method << "PETSc " << ksp << " + " << pcName << " (" << in.Size << " ranks)";
   this->Last.Method = method.str();
   return true;

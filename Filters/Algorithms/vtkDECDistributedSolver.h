@@ -63,13 +63,13 @@ public:
   enum class Preconditioner
   {
     Jacobi, ///< diagonal: a heat step whose mass dominates
-    AMG     ///< algebraic multigrid (PETSc GAMG): Poisson-like systems
+    AMG     ///< algebraic multigrid (hypre BoomerAMG): Poisson-like systems
   };
 
   /// What the last Solve() did, for the field data.
   struct Report
   {
-    std::string Method;          ///< e.g. "PETSc CG + GAMG (4 ranks)"
+    std::string Method;          ///< e.g. "PETSc CG + BoomerAMG (4 ranks)"
     long long Iterations = 0;    ///< summed over every solve of this object
     double Residual = 0.0;       ///< largest relative residual of those solves
     double Tolerance = 1e-12;    ///< the relative residual asked for

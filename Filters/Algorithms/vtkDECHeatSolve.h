@@ -75,8 +75,8 @@
  * triangle keep their u0 value.
  *
  * On a mesh split over ranks (pvbatch, pvserver) in a build with PETSc, the steps run on
- * the pieces: the implicit ones with conjugate gradients (Jacobi below JacobiRatio, GAMG
- * above), relative residual 1e-12; "DECSolver" names the method and ranks, and
+ * the pieces: the implicit ones with conjugate gradients (Jacobi below JacobiRatio,
+ * BoomerAMG above), relative residual 1e-12; "DECSolver" names the method and ranks, and
  * "DECSolverResidual", "DECSolverTolerance" join "DECSolverIterations". Animation restarts
  * from u0 there, and "IntrinsicDelaunayFlips" is not written (docs/parallel.md).
  *
@@ -242,8 +242,9 @@ protected:
   /// The steps on the pieces of a split mesh (vtkDECDistributedSolver).
   int ExecuteDistributed(vtkDECExecution& execution);
   /// A distributed implicit step whose alpha dt max(K_vv / M_v) is below this runs CG with
-  /// Jacobi, above it CG with algebraic multigrid (bench/README.md: the measurement).
-  static constexpr double JacobiRatio = 100.0;
+  /// Jacobi, above it CG with BoomerAMG: at 318k triangles on 2 ranks Jacobi is as fast at a
+  /// ratio of about 0.6 and 2-2.5x slower from 6 on (bench/README.md).
+  static constexpr double JacobiRatio = 1.0;
   vtkDECHeatSolve();
   ~vtkDECHeatSolve() override;
 

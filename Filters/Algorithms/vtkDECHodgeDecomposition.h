@@ -68,7 +68,7 @@
  * mesh and DualType are unchanged; GetNumberOfFactorizations() counts them.
  *
  * On a mesh split over ranks (pvbatch, pvserver) in a build with PETSc, both systems are
- * solved on the pieces (vtkDECDistributedHodge: CG with GAMG, relative residual 1e-12,
+ * solved on the pieces (vtkDECDistributedHodge: CG with BoomerAMG, relative residual 1e-12,
  * reported in "DECSolverIterations", "DECSolverResidual", "DECSolverTolerance"); the norms
  * and HarmonicBasisSize are the whole mesh's. ComputeHarmonicBasis gathers the mesh to one
  * rank, with a warning (docs/parallel.md).

@@ -75,7 +75,7 @@
  * "IntrinsicDelaunayFlips".
  *
  * On a mesh split over ranks (pvbatch, pvserver) in a build with PETSc, the solve runs on
- * the pieces: conjugate gradients with algebraic multigrid (PETSc GAMG), relative residual
+ * the pieces: conjugate gradients with algebraic multigrid (hypre BoomerAMG), relative residual
  * 1e-12, reported in "DECSolverIterations", "DECSolverResidual" and "DECSolverTolerance";
  * DirichletPointIds are global point ids there, and "IntrinsicDelaunayFlips" is not
  * written (docs/parallel.md).
