@@ -34,15 +34,38 @@ if (VTKDEC_ENABLE_SANITIZERS)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
+# One install layout for every prefix, Debian's (docs/install.md): the libraries and
+# the plugin under lib/<multiarch>, where Debian's ParaView keeps its own, the Python
+# package under lib/python3/dist-packages. `cmake --install --prefix P` and the .deb
+# (cpack, prefix /usr) are then the same tree, made from the same build. A build
+# folder configured before kept GNUInstallDirs' "lib" default: that one is replaced,
+# a CMAKE_INSTALL_LIBDIR given by hand is kept.
+if (CMAKE_LIBRARY_ARCHITECTURE)
+  set(vtkdec_libdir "lib/${CMAKE_LIBRARY_ARCHITECTURE}")
+  get_property(vtkdec_libdir_help CACHE CMAKE_INSTALL_LIBDIR PROPERTY HELPSTRING)
+  if (NOT DEFINED CACHE{CMAKE_INSTALL_LIBDIR} OR vtkdec_libdir_help STREQUAL "Object code libraries (lib)")
+    set(CMAKE_INSTALL_LIBDIR "${vtkdec_libdir}" CACHE PATH
+      "Object code libraries (${vtkdec_libdir}, the layout of Debian's ParaView)" FORCE)
+  endif ()
+endif ()
+include(GNUInstallDirs)
+set(VTKDEC_PYTHON_DESTINATION "lib/python3/dist-packages" CACHE STRING
+  "Where the vtkdec Python package is installed, relative to the prefix")
+mark_as_advanced(VTKDEC_PYTHON_DESTINATION)
+
 # Debian 12 ships VTK only inside ParaView 5.11; building against ParaView's VTK
 # gives one set of binaries that both plain Python and pvpython can load.
-include(GNUInstallDirs)
 find_package(ParaView REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+# Installed binaries find each other relative to themselves ($ORIGIN), so an
+# install tree can be moved; the plugin and the Python modules add the way from
+# their folders to the libraries' (ADD_INSTALL_RPATHS, LIBRARY_DESTINATION).
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 
 # Three modules, each a folder of Filters/: DEC::Core (the complex and the
 # solvers, no pipeline code), DEC::IO (readers), DEC::Filters (the filters).
@@ -53,10 +76,13 @@ vtk_module_scan(
   REQUEST_MODULES   DEC::Core DEC::IO DEC::Filters
   PROVIDES_MODULES  vtkdec_modules
   ENABLE_TESTS      OFF)
+set(vtkdec_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/vtkDEC")
 vtk_module_build(
   MODULES           ${vtkdec_modules}
   INSTALL_EXPORT    DEC
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkDEC"
+  CMAKE_DESTINATION "${vtkdec_cmake_destination}"
   LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/vtkDEC")
 
 if (VTKDEC_WRAP_PYTHON)
@@ -64,11 +90,24 @@ if (VTKDEC_WRAP_PYTHON)
   vtk_module_wrap_python(
     MODULES           ${vtkdec_modules}
     PYTHON_PACKAGE    "vtkdec"
-    MODULE_DESTINATION "python"
+    MODULE_DESTINATION "${VTKDEC_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     BUILD_STATIC      OFF
     INSTALL_HEADERS   OFF
     TARGET            DEC::vtkdec_python)
-  # The pure-Python layer lives beside the generated extension.
+  # MODULE_DESTINATION is both the install folder and the build-tree one; the build
+  # tree keeps its package in python/vtkdec, where the tests and scripts look. The
+  # extension of module DEC::X (library DECX) is the target DECXPython.
+  foreach (module IN LISTS vtkdec_modules)
+    string(REPLACE "::" "" library_name "${module}")
+    if (NOT TARGET "${library_name}Python")
+      message(FATAL_ERROR "vtkDEC: no Python extension target ${library_name}Python for ${module}")
+    endif ()
+    set_property(TARGET "${library_name}Python" PROPERTY
+      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python/vtkdec")
+  endforeach ()
+  # The pure-Python layer lives beside the generated extension, in the build tree
+  # and in the install tree.
   file(GLOB vtkdec_python_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/Python/vtkdec/*.py")
   set(vtkdec_python_outputs)
   foreach (src IN LISTS vtkdec_python_sources)
@@ -79,6 +118,9 @@ if (VTKDEC_WRAP_PYTHON)
     list(APPEND vtkdec_python_outputs "${dst}")
   endforeach ()
   add_custom_target(vtkdec_python_layer ALL DEPENDS ${vtkdec_python_outputs})
+  install(FILES ${vtkdec_python_sources}
+    DESTINATION "${VTKDEC_PYTHON_DESTINATION}/vtkdec"
+    COMPONENT   python)
 endif ()
 
 if (VTKDEC_BUILD_PLUGIN)
@@ -86,12 +128,33 @@ if (VTKDEC_BUILD_PLUGIN)
     PLUGIN_FILES      "${CMAKE_SOURCE_DIR}/Plugin/paraview.plugin"
     PROVIDES_PLUGINS  vtkdec_plugins
     ENABLE_BY_DEFAULT ON)
+  # Installed where Debian's ParaView keeps its own plugins: DECPlugin/DECPlugin.so and
+  # vtkdec.plugins.xml (listed, auto_load="0") in <libdir>/paraview-5.11/plugins.
+  set(vtkdec_plugin_subdirectory
+    "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
   paraview_plugin_build(
     PLUGINS             ${vtkdec_plugins}
-    RUNTIME_DESTINATION bin
-    LIBRARY_DESTINATION lib
-    LIBRARY_SUBDIRECTORY "paraview-plugins")
+    TARGET              DEC::vtkdec_plugins
+    INSTALL_EXPORT      DECPlugins
+    CMAKE_DESTINATION   "${vtkdec_cmake_destination}"
+    HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkDEC"
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "${vtkdec_plugin_subdirectory}"
+    PLUGINS_COMPONENT   paraview_plugins
+    TARGET_COMPONENT    development
+    PLUGINS_FILE_NAME   "vtkdec.plugins.xml")
+  # LIBRARY_SUBDIRECTORY is both the install folder and the build-tree one; the build
+  # tree keeps its plugin in lib/paraview-plugins/DECPlugin, where the tests look.
+  foreach (plugin IN LISTS vtkdec_plugins)
+    set_property(TARGET "${plugin}" PROPERTY
+      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib/paraview-plugins/${plugin}")
+  endforeach ()
 endif ()
+
+# The CMake package, find_package(vtkDEC): DEC::Core, DEC::IO, DEC::Filters
+# (docs/install.md).
+include(CMake/vtkDECInstall.cmake)
 
 if (BUILD_TESTING)
   enable_testing()
