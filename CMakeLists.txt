@@ -152,9 +152,10 @@ if (VTKDEC_BUILD_PLUGIN)
   endforeach ()
 endif ()
 
-# The CMake package, find_package(vtkDEC): DEC::Core, DEC::IO, DEC::Filters
-# (docs/install.md).
+# The CMake package (find_package(vtkDEC): DEC::Core, DEC::IO, DEC::Filters) and the
+# Debian package (cpack -G DEB); docs/install.md.
 include(CMake/vtkDECInstall.cmake)
+include(CMake/vtkDECPackaging.cmake)
 
 if (BUILD_TESTING)
   enable_testing()

@@ -65,6 +65,11 @@ foreach (test_file IN LISTS vtkdec_python_tests)
   set_tests_properties("py.${stem}" PROPERTIES
     ENVIRONMENT "${vtkdec_test_environment}"
     LABELS "python")
+  if (stem STREQUAL "test_debian_package")
+    # It installs vtkdec system-wide for a minute: ParaView then lists a second
+    # DECPlugin and python3 finds a second vtkdec, so nothing else runs meanwhile.
+    set_tests_properties("py.${stem}" PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+  endif ()
 endforeach ()
 
 # --- pvpython / ParaView -----------------------------------------------------

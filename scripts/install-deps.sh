@@ -18,6 +18,9 @@ packages=(
   libopenblas0-pthread
   # The fuzz test (libFuzzer) and the sanitizer run.
   clang libclang-rt-14-dev
+  # The Debian package (cpack -G DEB): dpkg-shlibdeps finds the Depends of the
+  # binaries, which CPack spots with file and reads with readelf.
+  dpkg-dev file binutils
 )
 
 missing=()
