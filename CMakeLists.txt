@@ -38,9 +38,9 @@ endif ()
 # the plugin under lib/<multiarch>, where Debian's ParaView keeps its own, the Python
 # package under lib/python3/dist-packages. `cmake --install --prefix P` and the .deb
 # (cpack, prefix /usr) are then the same tree, made from the same build. A build
-# folder configured before kept GNUInstallDirs' "lib" default: that one is replaced,
-# a CMAKE_INSTALL_LIBDIR given by hand is kept.
-if (CMAKE_LIBRARY_ARCHITECTURE)
+# folder configured before this layout kept GNUInstallDirs' "lib" default: that one
+# is replaced, once; a CMAKE_INSTALL_LIBDIR given by hand is kept.
+if (CMAKE_LIBRARY_ARCHITECTURE AND NOT VTKDEC_LIBDIR_CHOSEN)
   set(vtkdec_libdir "lib/${CMAKE_LIBRARY_ARCHITECTURE}")
   get_property(vtkdec_libdir_help CACHE CMAKE_INSTALL_LIBDIR PROPERTY HELPSTRING)
   if (NOT DEFINED CACHE{CMAKE_INSTALL_LIBDIR} OR vtkdec_libdir_help STREQUAL "Object code libraries (lib)")
@@ -48,6 +48,7 @@ if (CMAKE_LIBRARY_ARCHITECTURE)
       "Object code libraries (${vtkdec_libdir}, the layout of Debian's ParaView)" FORCE)
   endif ()
 endif ()
+set(VTKDEC_LIBDIR_CHOSEN ON CACHE INTERNAL "CMAKE_INSTALL_LIBDIR has its vtkDEC default or the user's")
 include(GNUInstallDirs)
 set(VTKDEC_PYTHON_DESTINATION "lib/python3/dist-packages" CACHE STRING
   "Where the vtkdec Python package is installed, relative to the prefix")
