@@ -2,9 +2,9 @@
 # The Debian package, made by `cpack -G DEB` from the build folder: the install tree
 # of `cmake --install` under /usr, and paraview.conf. The layout is in docs/install.md.
 
-# Debian's ParaView 5.11 reads no plugin configuration file of its own: without
-# <bindir>/paraview.conf, Tools > Manage Plugins lists no plugin that is not loaded,
-# and --plugins=NAME or LoadDistributedPlugin("NAME") find nothing by name. The
+# ParaView's executables read the plugins they offer from <their folder>/paraview.conf,
+# and Debian's ParaView 5.11 ships none: Tools > Manage Plugins then lists no plugin
+# that is not loaded, and --plugins=NAME or LoadDistributedPlugin("NAME") find none. The
 # package installs that file (ParaView's own mechanism, paraview_plugin_write_conf's
 # format: one plugins XML a line, relative to the executables' folder) listing
 # ParaView's plugins XML and ours, so both are listed, none loaded (auto_load="0").
