@@ -20,6 +20,9 @@ packages=(
   petsc-dev
   # The fuzz test (libFuzzer) and the sanitizer run.
   clang libclang-rt-14-dev
+  # The Debian package (cpack -G DEB): dpkg-shlibdeps finds the Depends of the
+  # binaries, which CPack spots with file and reads with readelf.
+  dpkg-dev file binutils
 )
 
 missing=()
