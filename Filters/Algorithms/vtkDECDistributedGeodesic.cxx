@@ -73,23 +73,9 @@ bool vtkDECDistributedGeodesic::Compute(vtkDECDistributedSolver& solver,
   }
   if (!options.IntrinsicDelaunay)
   {
-    // Edges with a negative weight, each counted by the owner of its row's vertex
-    // (rows of vertex pairs i < j by global id).
-    long long negative = 0;
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      for (SparseMatrix::InnerIterator it(k, static_cast<int>(v)); owns(v) && it; ++it)
-      {
-        const vtkIdType j = it.row();
-        if (partition.GlobalId(j) > partition.GlobalId(v) &&
-          it.value() > 1e-12 * std::sqrt(k.coeff(static_cast<int>(v), static_cast<int>(v)) *
-                                 k.coeff(static_cast<int>(j), static_cast<int>(j))))
-        {
-          ++negative;
-        }
-      }
-    }
-    result.NegativeWeights = static_cast<vtkIdType>(solver.Sum(negative));
+    long long edges = 0;
+    result.NegativeWeights =
+      static_cast<vtkIdType>(solver.CountNegativeWeights(k, partition, core, edges));
   }
   const double time = options.TimeFactor * meanEdgeLength * meanEdgeLength;
   const bool hasBoundary = solver.Sum(boundaryVertices) > 0 && options.Boundary != Boundary::Neumann;

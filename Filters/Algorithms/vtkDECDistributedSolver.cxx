@@ -9,6 +9,7 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <unordered_map>
 #include <limits>
@@ -31,6 +32,30 @@ void vtkDECDistributedSolver::WriteReport(vtkPolyData* output) const
     output, "DECSolverIterations", static_cast<vtkIdType>(this->Last.Iterations));
   utils::SetFieldValue<vtkDoubleArray>(output, "DECSolverResidual", this->Last.Residual);
   utils::SetFieldValue<vtkDoubleArray>(output, "DECSolverTolerance", this->Last.Tolerance);
+}
+
+long long vtkDECDistributedSolver::CountNegativeWeights(const SparseMatrix& k,
+  const vtkDECPartition& partition, const vtkDECComplexPrivate& core, long long& edges) const
+{
+  long long negative = 0, owned = 0;
+  for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
+  {
+    owned += partition.OwnsEdge(e) ? 1 : 0;
+  }
+  for (int v = 0; v < k.outerSize(); ++v)
+  {
+    for (SparseMatrix::InnerIterator it(k, v); partition.OwnsVertex(v) && it; ++it)
+    {
+      const int j = static_cast<int>(it.row());
+      if (partition.GlobalId(j) > partition.GlobalId(v) &&
+        it.value() > 1e-12 * std::sqrt(k.coeff(v, v) * k.coeff(j, j)))
+      {
+        ++negative;
+      }
+    }
+  }
+  edges = this->Sum(owned);
+  return this->Sum(negative);
 }
 
 #if VTKDEC_HAS_PETSC
@@ -194,6 +219,16 @@ int vtkDECDistributedSolver::NumberOfRanks() const
 long long vtkDECDistributedSolver::GlobalRow(Element element, vtkIdType i) const
 {
   return this->Internals->Spaces[element == Element::Vertex ? 0 : 1].Global[i];
+}
+
+bool vtkDECDistributedSolver::IsFirstRank() const
+{
+  int rank = -1;
+  if (this->Internals->Comm != MPI_COMM_NULL)
+  {
+    MPI_Comm_rank(this->Internals->Comm, &rank);
+  }
+  return rank == 0;
 }
 
 namespace
@@ -742,6 +777,10 @@ int vtkDECDistributedSolver::NumberOfRanks() const
 long long vtkDECDistributedSolver::GlobalRow(Element, vtkIdType i) const
 {
   return i;
+}
+bool vtkDECDistributedSolver::IsFirstRank() const
+{
+  return true;
 }
 bool vtkDECDistributedSolver::Begin(vtkDECPartition&, vtkDECComplexPrivate*, std::string& error)
 {

@@ -95,6 +95,8 @@ public:
   vtkIdType NumberOfComponents() const { return this->ComponentCount; }
   /// The number of ranks that solve (those with triangles).
   int NumberOfRanks() const;
+  /// True on the first of them: the one that says a solve's warnings.
+  bool IsFirstRank() const;
 
   ///@{
   /// Collective reductions over the solving ranks.
@@ -108,6 +110,14 @@ public:
   void MaxInPlace(std::vector<double>& values) const;
   void MinInPlace(std::vector<long long>& values) const;
   ///@}
+
+  /**
+   * Collective: the edges of the whole mesh with a negative weight in the stiffness `k`
+   * (the rule of vtkDECLaplaceSystem::CountNegativeWeights), each counted by the owner of
+   * its endpoint of smaller global id; `edges` gets the whole mesh's number of edges.
+   */
+  long long CountNegativeWeights(const SparseMatrix& k, const vtkDECPartition& partition,
+    const vtkDECComplexPrivate& core, long long& edges) const;
 
   /**
    * Collective: sum over the owned vertices v with component c of weight[v] x(v, :),

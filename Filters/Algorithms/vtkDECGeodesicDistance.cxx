@@ -299,7 +299,7 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
   options.AvoidUnderflow = this->AvoidUnderflow;
   vtkDECGeodesicSolver::Result result;
   std::string method = vtkDECLinearSolver::BackendName();
-  const bool first = execution.Partition->Rank() == 0 || !solver; // warns for every rank
+  const bool first = !solver || solver->IsFirstRank(); // warnings once, not once per rank
   const bool ok = solver
     ? vtkDECDistributedGeodesic::Compute(*solver, *execution.Partition, core,
         execution.Partition->MeanEdgeLength(), options, isSource, result, method, error)
@@ -311,9 +311,19 @@ int vtkDECGeodesicDistance::Execute(vtkDECExecution& execution)
         result, error);
   this->NumberOfFactorizations += result.Factorizations;
   this->IntrinsicDelaunayFlips = result.Flips;
+  long long edges = core.NumberOfEdges();
+  if (solver)
+  {
+    long long owned = 0; // the whole mesh's edges, each counted by its owner
+    for (vtkIdType e = 0; e < core.NumberOfEdges(); ++e)
+    {
+      owned += execution.Partition->OwnsEdge(e) ? 1 : 0;
+    }
+    edges = solver->Sum(owned);
+  }
   if (first)
   {
-    utils::WarnNegativeWeights(this, result.NegativeWeights, core.NumberOfEdges(),
+    utils::WarnNegativeWeights(this, result.NegativeWeights, static_cast<vtkIdType>(edges),
       "the heat can go negative and the distance is wrong near such edges; turn on "
       "IntrinsicDelaunay (the default)");
   }

@@ -335,7 +335,7 @@ int vtkDECHeatSolve::ExecuteDistributed(vtkDECExecution& execution)
   vtkDECDistributedSolver& solver = *execution.Solver;
   const vtkDECPartition& partition = *execution.Partition;
   const utils::InputForm& form = execution.Form;
-  const bool first = partition.Rank() == 0; // warnings once, not once per rank
+  const bool first = solver.IsFirstRank(); // warnings once, not once per rank
   bool ok = true;
   if (!(this->DiffusionCoefficient > 0.0) || !std::isfinite(this->Time))
   {
@@ -358,6 +358,17 @@ int vtkDECHeatSolve::ExecuteDistributed(vtkDECExecution& execution)
   if (!solver.AllAgree(ok))
   {
     return 0;
+  }
+  if (!solver.AllAgree(system.NegativeWeights == 0)) // collective: every rank asks
+  {
+    // The piece's count is not the mesh's: counted again, each edge by one rank, said once.
+    long long edges = 0;
+    const long long negative = solver.CountNegativeWeights(system.Stiffness, partition, core, edges);
+    if (first)
+    {
+      utils::WarnNegativeWeights(this, static_cast<vtkIdType>(negative),
+        static_cast<vtkIdType>(edges), utils::LaplaceOptions().NegativeWeightsRemedy);
+    }
   }
   if (this->TimeScale == TIME_SURFACE_AREA)
   {

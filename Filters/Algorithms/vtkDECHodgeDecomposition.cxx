@@ -129,7 +129,7 @@ int vtkDECHodgeDecomposition::Execute(vtkDECExecution& execution)
         },
         result, error);
   this->NumberOfFactorizations += result.Factorizations;
-  if (result.NonPositiveStarEdges > 0 && solver && execution.Partition->Rank() == 0)
+  if (result.NonPositiveStarEdges > 0 && solver && solver->IsFirstRank())
   {
     vtkWarningMacro(<< result.NonPositiveStarEdges << " edges have a non-positive "
                     << vtkDECComplex::GetDualTypeName(this->DualType)

@@ -384,6 +384,17 @@ int vtkDECPoissonSolve::ExecuteDistributed(vtkDECExecution& execution)
   {
     return 0;
   }
+  if (!solver.AllAgree(system.NegativeWeights == 0)) // collective: every rank asks
+  {
+    // The piece's count is not the mesh's: counted again, each edge by one rank, said once.
+    long long edges = 0;
+    const long long negative = solver.CountNegativeWeights(system.Stiffness, partition, core, edges);
+    if (solver.IsFirstRank())
+    {
+      utils::WarnNegativeWeights(this, static_cast<vtkIdType>(negative),
+        static_cast<vtkIdType>(edges), options.NegativeWeightsRemedy);
+    }
+  }
   this->UpdateProgress(0.1);
   const Eigen::VectorXd& mass = system.Mass;
 
@@ -412,7 +423,7 @@ int vtkDECPoissonSolve::ExecuteDistributed(vtkDECExecution& execution)
   numberOfHeld = solver.Sum(numberOfHeld);
   if (this->BoundaryCondition == DIRICHLET && numberOfHeld == 0 &&
     (OptionalArrayName(this, 2) || this->DirichletPointIds) && solver.NumberOfRanks() > 0 &&
-    partition.Rank() == 0)
+    solver.IsFirstRank())
   {
     vtkWarningMacro("the Dirichlet point selection holds no point of the mesh: the problem is "
                     "solved as a Neumann one (compatibility correction and mean-zero gauge)");
@@ -530,7 +541,7 @@ int vtkDECPoissonSolve::ExecuteDistributed(vtkDECExecution& execution)
       }
     }
   }
-  if (partition.Rank() == 0)
+  if (solver.IsFirstRank())
   {
     for (const auto& m : nonZeroMeans)
     {

@@ -433,6 +433,15 @@ def test_global_filters_on_split_input(serial_runs, ranks):
             # Only the solve on the pieces reports a residual; it met its tolerance.
             residual = result[label + "/0/fd/DECSolverResidual"][0]
             assert 0.0 <= residual <= result[label + "/0/fd/DECSolverTolerance"][0], label
+    # The solves' warnings carry the whole mesh's counts: E counted here from the triangles.
+    mesh = runs[mesh_name][0]
+    triangles = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    pairs = np.sort(np.r_[triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]], axis=1)
+    edges = len(np.unique(pairs, axis=0))
+    for name in ("DECHeatSolve", "DECPoissonSolve", "DECGeodesicDistance"):
+        counts = [line.split("): ")[1].split(" edges have")[0] for line in done.stderr.splitlines()
+                  if "WARN| vtk" + name + " (" in line and "negative cotan weight" in line]
+        assert counts and all(c.endswith(" of %d" % edges) for c in counts), (name, counts, edges)
     problems = _compare(_only(reference, set(GATHERED) | set(DISTRIBUTED) | {"flat_h"}), result,
                         MESHES[mesh_name][1])
     assert not problems, "mpirun -np %d, %s, split:\n  %s" % (ranks, mesh_name, "\n  ".join(problems))
