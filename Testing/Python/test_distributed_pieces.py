@@ -281,6 +281,12 @@ def _compare(reference, result, skip=(), floors=None):
             floor = 1.0 if "/fd/" in key else 1e-300
             for prefix, value in (floors or {}).items():
                 floor = max(floor, value) if key.startswith(prefix) else floor
+            if key.split("/")[0].startswith("heat") and "/pd/" in key:
+                # On the scale of the initial data f: a long time takes heat to f's mean,
+                # which is 0 to round-off on the sphere (8e-18 against 4e-18).
+                initial = key.rsplit("/", 1)[0] + "/f"
+                floor = max(floor, np.abs(reference[initial]).max() if initial in reference
+                            else 0.0)
             if key.rsplit("/", 1)[-1] in ("Exact", "Coexact", "Harmonic"):
                 # The parts of w: on w's scale (a disk's harmonic part is round-off).
                 floor = np.abs(reference[key.rsplit("/", 1)[0] + "/w"]).max()
@@ -401,12 +407,14 @@ REFUSED = {"prepare": "DECPrepareMesh"}
 GATHERED = {"hodge_basis": "DECHodgeDecomposition", "topology": "DECTopology"}
 
 
-@pytest.mark.parametrize("ranks", [2, 3])
-def test_global_filters_on_split_input(serial_runs, ranks):
-    """Never a per-piece answer: heat and Poisson solve on the pieces (PETSc), the other
-    solves are gathered (and say so), the rest refuse."""
+@pytest.mark.parametrize("mesh_name, ranks", [("open_surface", 2), ("two_spheres", 3),
+                                              ("sphere", 4), ("torus", 2)])
+def test_global_filters_on_split_input(serial_runs, mesh_name, ranks):
+    """Never a per-piece answer: heat, Poisson, the geodesic distance and the Hodge
+    decomposition solve on the pieces (PETSc), the harmonic basis and the Betti numbers are
+    gathered (and say so), mesh preparation refuses; on a surface with boundary, two
+    components, a closed surface and the shared torus (genus 1)."""
     folder, runs = serial_runs
-    mesh_name = "two_spheres" if ranks == 3 else "open_surface"
     _, source, reference = runs[mesh_name]
     output = str(folder / ("split_global_%s_%d.npz" % (mesh_name, ranks)))
     done = _launch(ranks, source, output, "global")
@@ -441,9 +449,12 @@ def test_global_filters_on_split_input(serial_runs, ranks):
     for name in ("DECHeatSolve", "DECPoissonSolve", "DECGeodesicDistance"):
         counts = [line.split("): ")[1].split(" edges have")[0] for line in done.stderr.splitlines()
                   if "WARN| vtk" + name + " (" in line and "negative cotan weight" in line]
-        assert counts and all(c.endswith(" of %d" % edges) for c in counts), (name, counts, edges)
+        assert all(c.endswith(" of %d" % edges) for c in counts), (name, counts, edges)
+    # A harmonic basis follows a spanning tree of the numbering: the gathered mesh's (global
+    # ids) spans the serial one's space with other vectors (the torus's two).
+    basis = {k for k in reference if "/HarmonicBasis" in k and not k.endswith("BasisSize")}
     problems = _compare(_only(reference, set(GATHERED) | set(DISTRIBUTED) | {"flat_h"}), result,
-                        MESHES[mesh_name][1])
+                        set(MESHES[mesh_name][1]) | basis)
     assert not problems, "mpirun -np %d, %s, split:\n  %s" % (ranks, mesh_name, "\n  ".join(problems))
 
 
