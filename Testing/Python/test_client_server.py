@@ -5,7 +5,8 @@ server, runs DEC Angle Defect on a redistributed sphere and fetches the result:
 the global values are the sphere's (chi = 2, no boundary, total defect 4 pi,
 computed here from the mesh's topology, not read from the filter), the fetched
 mesh holds ghost copies (two pieces were used) and its owned points are the
-sphere's points, each once.
+sphere's points, each once. Then DEC Poisson Solve runs on the server's pieces
+(PETSc) and equals the client's own serial solve of the mesh it fetched.
 """
 
 import os
@@ -43,6 +44,46 @@ CLIENT = textwrap.dedent("""
     print("RESULT", fd.GetArray("EulerCharacteristic").GetValue(0),
           fd.GetArray("BoundaryLoops").GetValue(0), repr(fd.GetArray("TotalAngleDefect").GetValue(0)),
           int((ghosts & 1).sum()), len(owned), len({tuple(p) for p in owned}))
+
+    # A global solve on the two server ranks (PETSc), against the same solve run here,
+    # serially (CHOLMOD), by the client's own vtkdec on the mesh the server solved.
+    f = Calculator(Input=mesh, Function="coordsX*coordsY+coordsZ", ResultArrayName="f")
+    poisson = DECPoissonSolve(Input=f, SelectInputArray=["POINTS", "f"])
+    out = sm.Fetch(poisson)
+    ghosts = vtk_to_numpy(out.GetPointData().GetArray("vtkGhostType"))
+    keep = (ghosts & 1) == 0
+    points = vtk_to_numpy(out.GetPoints().GetData())[keep]
+    values = vtk_to_numpy(out.GetPointData().GetArray("Solution"))[keep]
+    residual = out.GetFieldData().GetArray("DECSolverResidual")
+    # The mesh the server solved, whole: its owned points and owned triangles, fetched.
+    import vtkdec
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    all_points = vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64)
+    cell_ghosts = vtk_to_numpy(out.GetCellData().GetArray("vtkGhostType"))
+    polys = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    polys = polys[(cell_ghosts[:len(polys)] & 1) == 0]
+    number = {tuple(p): i for i, p in enumerate(points.astype(np.float64))}
+    triangles = np.array([[number[tuple(all_points[v])] for v in t] for t in polys], np.int64)
+    whole = vtkPolyData()
+    pts = vtkPoints(); pts.SetData(numpy_to_vtk(np.ascontiguousarray(points, np.float64), deep=1))
+    whole.SetPoints(pts)
+    cells = vtkCellArray()
+    cells.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(triangles) + 1, 3, dtype=np.int64),
+                                          deep=1),
+                  numpy_to_vtkIdTypeArray(triangles.ravel(), deep=1))
+    whole.SetPolys(cells)
+    xyz = points.astype(np.float64)
+    f_values = numpy_to_vtk(xyz[:, 0] * xyz[:, 1] + xyz[:, 2], deep=1)
+    f_values.SetName("f")
+    whole.GetPointData().AddArray(f_values)
+    serial = vtkdec.vtkDECPoissonSolve(); serial.SetInputData(whole)
+    serial.SetInputArrayToProcess(0, 0, 0, 0, "f"); serial.Update()
+    ref = vtk_to_numpy(serial.GetOutput().GetPointData().GetArray("Solution"))
+    print("SOLVE", len(points), len(triangles), len(ref),
+          repr(float(np.abs(values - ref).max() / np.abs(ref).max())),
+          repr(residual.GetValue(0)) if residual is not None else "none")
     Disconnect()
 """)
 
@@ -96,3 +137,12 @@ def test_a_client_runs_a_dec_pipeline_on_two_server_ranks(server, tmp_path):
     assert abs(float(total) - 4 * 3.141592653589793) < 1e-9
     assert int(ghost_points) > 0  # two pieces met
     assert int(owned) == int(distinct) == 32 * 30 + 2
+    # The distributed Poisson solve (it reports a residual; the serial one does not) equals
+    # the client's serial solve on every owned point, to the solves' tolerance.
+    solve = [line for line in done.stdout.splitlines() if line.startswith("SOLVE")]
+    assert solve, done.stdout[-3000:] + done.stderr[-3000:]
+    points, triangles, serial_points, difference, residual = solve[0].split()[1:]
+    assert int(points) == int(serial_points) == 32 * 30 + 2
+    assert int(triangles) == 2 * (32 * 30 + 2) - 4  # F = 2V - 4 on a closed genus-0 surface
+    assert float(difference) < 1e-9
+    assert residual != "none" and float(residual) <= 1e-12
