@@ -49,8 +49,11 @@ vtk_module_add_module(DEC::Filters
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(DEC::Filters PRIVATE Eigen3::Eigen)
 
-# PETSc for the global solves of distributed runs (vtkDECDistributedSolver). Without it
-# (or without VTK's MPI module) those solves are gathered to one rank, with a warning.
+# PETSc for the global solves of distributed runs: vtkDECDistributedSolver's backend, the
+# library DECFiltersPETSc beside DECFilters, which DECFilters opens at the first distributed
+# solve (so that a process that never solves on pieces never loads PETSc). Without it (or
+# without VTK's MPI module) those solves are gathered to one rank, with a warning.
+vtk_module_link(DEC::Filters PRIVATE ${CMAKE_DL_LIBS})
 if (VTKDEC_USE_PETSC)
   find_package(PkgConfig QUIET)
   if (PkgConfig_FOUND)
@@ -58,8 +61,18 @@ if (VTKDEC_USE_PETSC)
   endif ()
   if (VTKDEC_PETSC_FOUND AND TARGET VTK::ParallelMPI)
     message(STATUS "vtkDEC: PETSc ${VTKDEC_PETSC_VERSION} for the distributed global solves")
-    vtk_module_link(DEC::Filters PRIVATE PkgConfig::VTKDEC_PETSC VTK::ParallelMPI)
-    vtk_module_definitions(DEC::Filters PRIVATE VTKDEC_HAS_PETSC=1)
+    add_library(DECFiltersPETSc MODULE vtkDECDistributedSolverPETSc.cxx)
+    target_link_libraries(DECFiltersPETSc PRIVATE
+      DEC::Filters DEC::Core Eigen3::Eigen VTK::ParallelMPI VTK::ParallelCore
+      PkgConfig::VTKDEC_PETSC)
+    target_include_directories(DECFiltersPETSc PRIVATE
+      "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/Filters/Core")
+    # A plain module: no "lib" prefix games, found by name beside libDECFilters.so.
+    set_target_properties(DECFiltersPETSc PROPERTIES
+      PREFIX "lib"
+      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+      INSTALL_RPATH "$ORIGIN")
+    install(TARGETS DECFiltersPETSc LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   else ()
     message(STATUS "vtkDEC: PETSc (pkg-config PETSc) or VTK::ParallelMPI not found: "
       "distributed runs gather their global solves to one rank")

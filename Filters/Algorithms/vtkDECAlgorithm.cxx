@@ -108,7 +108,7 @@ int vtkDECAlgorithm::RequestData(
   else if (distributedSolve)
   {
     // Collective over every rank (empty ones too); then Execute on the ranks with triangles.
-    solver.reset(new vtkDECDistributedSolver);
+    solver = vtkDECDistributedSolver::Create(); // Available(): the backend loaded
     std::string error;
     const bool proceed = start == utils::Start::Proceed;
     if (!this->AcceptsSplitSelection(execution))

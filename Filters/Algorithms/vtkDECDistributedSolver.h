@@ -21,8 +21,10 @@
  * filters' Execute) and numbers the connected components across ranks. Every
  * other method is collective over the ranks with triangles only.
  *
- * Built without PETSc (VTKDEC_HAS_PETSC unset), Available() is false and the
- * filters gather their solves to one rank instead, with a warning.
+ * The PETSc implementation lives in its own library, DECFiltersPETSc, opened
+ * on demand (Available(), Create()): built without PETSc, or when that library
+ * does not load, Available() is false and the filters gather their solves to
+ * one rank instead, with a warning.
  *
  * The solvers (CG with a preconditioner per system, chosen by measurement in
  * bench/README.md) stop at a relative residual ||b - A x|| / ||b|| of
@@ -75,40 +77,46 @@ public:
     double Tolerance = 1e-12;    ///< the relative residual asked for
   };
 
-  /// True when this build has PETSc.
+  /**
+   * True when the PETSc backend (the library DECFiltersPETSc, beside DECFilters) is
+   * built and loads. It is opened at the first call, not when DECFilters loads: a
+   * process that never solves on pieces never loads PETSc and its libraries.
+   */
   static bool Available();
+  /// A solver of the backend, or null when it is not Available().
+  static std::unique_ptr<vtkDECDistributedSolver> Create();
 
-  vtkDECDistributedSolver();
-  ~vtkDECDistributedSolver();
+  virtual ~vtkDECDistributedSolver() = default;
 
   /**
    * Collective over every rank of `partition` (which is distributed). `core` is
    * the complex of this rank's prepared piece, null on a rank with no
    * triangles. False with `error` on every rank when a rank fails.
    */
-  bool Begin(vtkDECPartition& partition, vtkDECComplexPrivate* core, std::string& error);
+  virtual bool Begin(
+    vtkDECPartition& partition, vtkDECComplexPrivate* core, std::string& error) = 0;
 
   /// The PETSc row of piece element `i` (a vertex, or a triangle once numbered).
-  long long GlobalRow(Element element, vtkIdType i) const;
+  virtual long long GlobalRow(Element element, vtkIdType i) const = 0;
   /// The global component of each piece vertex (-1: isolated), and their number.
   const std::vector<vtkIdType>& Components() const { return this->Component; }
   vtkIdType NumberOfComponents() const { return this->ComponentCount; }
   /// The number of ranks that solve (those with triangles).
-  int NumberOfRanks() const;
+  virtual int NumberOfRanks() const = 0;
   /// True on the first of them: the one that says a solve's warnings.
-  bool IsFirstRank() const;
+  virtual bool IsFirstRank() const = 0;
 
   ///@{
   /// Collective reductions over the solving ranks.
-  double Sum(double value) const;
-  double Max(double value) const;
-  long long Sum(long long value) const;
-  bool AllAgree(bool ok) const;
+  virtual double Sum(double value) const = 0;
+  virtual double Max(double value) const = 0;
+  virtual long long Sum(long long value) const = 0;
+  virtual bool AllAgree(bool ok) const = 0;
   /// Element-wise sums of a vector of per-component values (every rank passes the same size).
-  void SumInPlace(std::vector<double>& values) const;
+  virtual void SumInPlace(std::vector<double>& values) const = 0;
   /// Element-wise maxima and minima.
-  void MaxInPlace(std::vector<double>& values) const;
-  void MinInPlace(std::vector<long long>& values) const;
+  virtual void MaxInPlace(std::vector<double>& values) const = 0;
+  virtual void MinInPlace(std::vector<long long>& values) const = 0;
   ///@}
 
   /**
@@ -123,15 +131,16 @@ public:
    * Collective: sum over the owned vertices v with component c of weight[v] x(v, :),
    * one row per global component (NumberOfComponents() x x.cols()).
    */
-  Eigen::MatrixXd ComponentSums(const Eigen::MatrixXd& x, const Eigen::VectorXd& weight) const;
+  virtual Eigen::MatrixXd ComponentSums(
+    const Eigen::MatrixXd& x, const Eigen::VectorXd& weight) const = 0;
 
   /**
    * Collective over the solving ranks: number the triangles for Element::Triangle
    * systems (owned ones rank after rank; ghost copies ask their owners, by the
    * sorted global ids of their corners). Once per object.
    */
-  bool NumberTriangles(
-    const vtkDECPartition& partition, vtkDECComplexPrivate& core, std::string& error);
+  virtual bool NumberTriangles(
+    const vtkDECPartition& partition, vtkDECComplexPrivate& core, std::string& error) = 0;
 
   /**
    * Collective: A = shift K + diag(mass) on the elements not `held` (`mass` may be
@@ -139,9 +148,9 @@ public:
    * elements. Rows are the owned elements'; held ones get identity rows. False
    * with `error` on every rank.
    */
-  bool SetOperator(Element element, const SparseMatrix& k, double shift,
+  virtual bool SetOperator(Element element, const SparseMatrix& k, double shift,
     const Eigen::VectorXd& mass, const std::vector<unsigned char>& held,
-    Preconditioner preconditioner, std::string& error);
+    Preconditioner preconditioner, std::string& error) = 0;
   /// A system on the vertices.
   bool SetOperator(const SparseMatrix& k, double shift, const Eigen::VectorXd& mass,
     const std::vector<unsigned char>& held, Preconditioner preconditioner, std::string& error)
@@ -156,11 +165,11 @@ public:
    * guess on input and on output the solution on every piece vertex, ghosts
    * included. False with `error` on every rank when a solve does not converge.
    */
-  bool Solve(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& heldValues, Eigen::MatrixXd& x,
-    std::string& error);
+  virtual bool Solve(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& heldValues,
+    Eigen::MatrixXd& x, std::string& error) = 0;
 
   /// Collective: the ghost rows of `x` (piece elements) get their owners' values.
-  void UpdateGhosts(Eigen::MatrixXd& x, Element element = Element::Vertex) const;
+  virtual void UpdateGhosts(Eigen::MatrixXd& x, Element element = Element::Vertex) const = 0;
 
   /// The relative residual the next SetOperator() asks for (default 1e-12).
   void SetTolerance(double tolerance) { this->Last.Tolerance = tolerance; }
@@ -169,9 +178,8 @@ public:
   /// DECSolverTolerance.
   void WriteReport(vtkPolyData* output) const;
 
-private:
-  struct vtkInternals;
-  std::unique_ptr<vtkInternals> Internals;
+protected:
+  vtkDECDistributedSolver() = default;
   std::vector<vtkIdType> Component;
   vtkIdType ComponentCount = 0;
   Report Last;
