@@ -294,38 +294,19 @@ bool vtkDECDistributedGeodesic::Compute(vtkDECDistributedSolver& solver,
       unresolved += owns(first) ? 1 : 0;
       continue;
     }
-    double value[3];
+    double value[3], added[3] = { 0.0, 0.0, 0.0 }, p[6], xy[3][2];
     for (int i = 0; i < 3; ++i)
     {
       value[i] = mantissa[f[i]] * std::exp(scale[f[i]] - top);
     }
-    double p[6];
+    tri.Layout(t, xy);
+    std::copy(&xy[0][0], &xy[0][0] + 6, p);
+    if (vtkDECGeodesicSolver::AddUnitGradientDivergence(p, cotangents.data() + 3 * t, value, added))
     {
-      double xy[3][2];
-      tri.Layout(t, xy);
-      std::copy(&xy[0][0], &xy[0][0] + 6, p);
-    }
-    double g[2] = { 0.0, 0.0 };
-    for (int i = 0; i < 3; ++i)
-    {
-      const double* a = p + 2 * ((i + 1) % 3);
-      const double* b = p + 2 * ((i + 2) % 3);
-      g[0] += value[i] * -(b[1] - a[1]);
-      g[1] += value[i] * (b[0] - a[0]);
-    }
-    const double norm = std::hypot(g[0], g[1]);
-    if (!(norm > 0.0))
-    {
-      continue;
-    }
-    const double x[2] = { -g[0] / norm, -g[1] / norm };
-    for (int i = 0; i < 3; ++i)
-    {
-      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-      const double e1 = (p[2 * i1] - p[2 * i]) * x[0] + (p[2 * i1 + 1] - p[2 * i + 1]) * x[1];
-      const double e2 = (p[2 * i2] - p[2 * i]) * x[0] + (p[2 * i2 + 1] - p[2 * i + 1]) * x[1];
-      divergence(f[i], 0) +=
-        0.5 * (cotangents[3 * t + i2] * e1 + cotangents[3 * t + i1] * e2);
+      for (int i = 0; i < 3; ++i)
+      {
+        divergence(f[i], 0) += added[i];
+      }
     }
   }
   result.Unresolved = static_cast<vtkIdType>(solver.Sum(unresolved));

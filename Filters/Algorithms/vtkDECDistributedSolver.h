@@ -96,6 +96,8 @@ public:
   virtual bool Begin(
     vtkDECPartition& partition, vtkDECComplexPrivate* core, std::string& error) = 0;
 
+  /// The whole mesh's number of vertices (or triangles, once numbered): the rows.
+  virtual long long GlobalCount(Element element) const = 0;
   /// The PETSc row of piece element `i` (a vertex, or a triangle once numbered).
   virtual long long GlobalRow(Element element, vtkIdType i) const = 0;
   /// The global component of each piece vertex (-1: isolated), and their number.

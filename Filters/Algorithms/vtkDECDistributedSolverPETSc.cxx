@@ -30,6 +30,7 @@ public:
   vtkDECPetscSolver();
   ~vtkDECPetscSolver() override;
   bool Begin(vtkDECPartition& partition, vtkDECComplexPrivate* core, std::string& error) override;
+  long long GlobalCount(Element element) const override;
   long long GlobalRow(Element element, vtkIdType i) const override;
   int NumberOfRanks() const override;
   bool IsFirstRank() const override;
@@ -111,6 +112,7 @@ struct vtkDECSolverSpace
   std::vector<vtkIdType> SlotElement;  // per slot: owned 0..n-1, then ghosts
   std::vector<PetscInt> Global;        // per piece element: its PETSc row
   PetscInt OwnedCount = 0;
+  long long Total = 0; // over the ranks
   Vec X = nullptr; // ghosted: owned rows, then the ghost rows
   Vec B = nullptr;
 
@@ -209,6 +211,11 @@ int vtkDECPetscSolver::NumberOfRanks() const
   return this->Internals->Size;
 }
 
+long long vtkDECPetscSolver::GlobalCount(Element element) const
+{
+  return this->Internals->Spaces[element == Element::Vertex ? 0 : 1].Total;
+}
+
 long long vtkDECPetscSolver::GlobalRow(Element element, vtkIdType i) const
 {
   return this->Internals->Spaces[element == Element::Vertex ? 0 : 1].Global[i];
@@ -258,6 +265,7 @@ bool NumberOwned(MPI_Comm comm, vtkDECSolverSpace& space, const char* what,
   MPI_Comm_rank(comm, &rank);
   first = rank == 0 ? 0 : first; // MPI_Exscan leaves rank 0's result undefined
   space.OwnedCount = static_cast<PetscInt>(owned);
+  space.Total = total;
   space.SlotElement.clear();
   space.Global.assign(space.Count, -1);
   for (vtkIdType i = 0; i < space.Count; ++i)

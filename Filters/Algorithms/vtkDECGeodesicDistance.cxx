@@ -115,12 +115,7 @@ bool ReadSources(vtkDECGeodesicDistance* self, vtkInformationVector* selectionIn
   if (solver && self->GetNumberOfSourcePointIds() > 0)
   {
     // A piece of a split mesh: the ids are global point ids, reached on some rank.
-    long long owned = 0;
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      owned += partition.OwnsVertex(v) ? 1 : 0;
-    }
-    const long long ni = solver->Sum(owned);
+    const long long ni = solver->GlobalCount(vtkDECDistributedSolver::Element::Vertex);
     std::unordered_map<vtkIdType, std::size_t> wanted;
     for (vtkIdType k = 0; k < self->GetNumberOfSourcePointIds(); ++k)
     {

@@ -372,14 +372,8 @@ int vtkDECHeatSolve::ExecuteDistributed(vtkDECExecution& execution)
   }
   if (this->TimeScale == TIME_SURFACE_AREA)
   {
-    // Time in units of the whole mesh's area, not the piece's.
-    const auto& areas = core.TriangleAreas();
-    double pieceArea = 0.0;
-    for (std::size_t t = 0; t < areas.size(); ++t)
-    {
-      pieceArea += partition.OwnsTriangle(static_cast<vtkIdType>(t)) ? areas[t] : 0.0;
-    }
-    options.TimeStep = this->Time * solver.Sum(pieceArea) / this->NumberOfSteps;
+    // Time in units of the whole mesh's area (reduced once per execution), not the piece's.
+    options.TimeStep = this->Time * execution.Partition->SurfaceArea() / this->NumberOfSteps;
   }
   const vtkIdType nv = core.NumberOfVertices;
   const Eigen::VectorXd& mass = system.Mass;

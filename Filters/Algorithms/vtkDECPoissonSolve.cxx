@@ -365,12 +365,8 @@ int vtkDECPoissonSolve::ExecuteDistributed(vtkDECExecution& execution)
   options.IntrinsicDelaunay = this->IntrinsicDelaunay;
   vtkDECLaplaceOptions coreOptions;
   vtkDECLaplaceSystem system;
-  long long owned = 0;
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    owned += partition.OwnsVertex(v) ? 1 : 0;
-  }
-  const vtkIdType numberOfVertices = solver.Sum(owned);
+  const vtkIdType numberOfVertices =
+    solver.GlobalCount(vtkDECDistributedSolver::Element::Vertex);
   std::vector<unsigned char> held;
   Eigen::MatrixXd heldValues;
   ok = utils::ToCoreOptions(options, coreOptions, error) && system.Build(core, coreOptions, error) &&

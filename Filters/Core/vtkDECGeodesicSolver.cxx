@@ -109,6 +109,35 @@ struct vtkDECGeodesicSolver::Internals
   }
 };
 
+bool vtkDECGeodesicSolver::AddUnitGradientDivergence(
+  const double* p, const double* cot, const double value[3], double divergence[3])
+{
+  // grad u in the triangle's layout: sum_i u_i perp(p_(i+2) - p_(i+1)) / (2A).
+  double g[2] = { 0.0, 0.0 };
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* a = p + 2 * ((i + 1) % 3);
+    const double* b = p + 2 * ((i + 2) % 3);
+    g[0] += value[i] * -(b[1] - a[1]);
+    g[1] += value[i] * (b[0] - a[0]);
+  }
+  const double norm = std::hypot(g[0], g[1]);
+  if (!(norm > 0.0))
+  {
+    return false;
+  }
+  const double x[2] = { -g[0] / norm, -g[1] / norm };
+  for (int i = 0; i < 3; ++i)
+  {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    // Edge (i, i1) is opposite corner i2, edge (i, i2) opposite corner i1.
+    const double e1 = (p[2 * i1] - p[2 * i]) * x[0] + (p[2 * i1 + 1] - p[2 * i + 1]) * x[1];
+    const double e2 = (p[2 * i2] - p[2 * i]) * x[0] + (p[2 * i2 + 1] - p[2 * i + 1]) * x[1];
+    divergence[i] += 0.5 * (cot[i2] * e1 + cot[i1] * e2);
+  }
+  return true;
+}
+
 vtkDECGeodesicSolver::vtkDECGeodesicSolver()
   : Cache(new Internals)
 {
@@ -459,8 +488,8 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
     return true;
   }
 
-  // ---- unit directions X = -grad u / |grad u| ----------------------------
-  std::vector<double> direction(2 * nf, 0.0);
+  // ---- unit directions X = -grad u / |grad u| and their divergence -------
+  Eigen::VectorXd divergence = Eigen::VectorXd::Zero(nv);
   for (vtkIdType t = 0; t < nf; ++t)
   {
     const auto& f = tri.Triangles[t];
@@ -474,46 +503,21 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
       ++unresolved;
       continue;
     }
-    double value[3];
+    double value[3], added[3] = { 0.0, 0.0, 0.0 };
     for (int i = 0; i < 3; ++i)
     {
       value[i] = mantissa[f[i]] * std::exp(scale[f[i]] - top);
     }
-    // grad u in the triangle's layout: sum_i u_i perp(p_(i+2) - p_(i+1)) / (2A).
-    const double* p = cache.Layouts.data() + 6 * t;
-    double g[2] = { 0.0, 0.0 };
-    for (int i = 0; i < 3; ++i)
+    if (AddUnitGradientDivergence(
+          cache.Layouts.data() + 6 * t, cache.Cotangents.data() + 3 * t, value, added))
     {
-      const double* a = p + 2 * ((i + 1) % 3);
-      const double* b = p + 2 * ((i + 2) % 3);
-      g[0] += value[i] * -(b[1] - a[1]);
-      g[1] += value[i] * (b[0] - a[0]);
-    }
-    const double norm = std::hypot(g[0], g[1]);
-    if (norm > 0.0)
-    {
-      direction[2 * t] = -g[0] / norm;
-      direction[2 * t + 1] = -g[1] / norm;
+      for (int i = 0; i < 3; ++i)
+      {
+        divergence[f[i]] += added[i];
+      }
     }
   }
   result.HeatSolves = solves;
-
-  // ---- divergence and Poisson --------------------------------------------
-  Eigen::VectorXd divergence = Eigen::VectorXd::Zero(nv);
-  for (vtkIdType t = 0; t < nf; ++t)
-  {
-    const auto& f = tri.Triangles[t];
-    const double* p = cache.Layouts.data() + 6 * t;
-    const double* x = direction.data() + 2 * t;
-    for (int i = 0; i < 3; ++i)
-    {
-      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-      // Edge (i, i1) is opposite corner i2, edge (i, i2) opposite corner i1.
-      const double e1 = (p[2 * i1] - p[2 * i]) * x[0] + (p[2 * i1 + 1] - p[2 * i + 1]) * x[1];
-      const double e2 = (p[2 * i2] - p[2 * i]) * x[0] + (p[2 * i2 + 1] - p[2 * i + 1]) * x[1];
-      divergence[f[i]] += 0.5 * (cache.Cotangents[3 * t + i2] * e1 + cache.Cotangents[3 * t + i1] * e2);
-    }
-  }
   // The Poisson factor from the other thread.
   std::shared_ptr<const vtkDECLinearSolver> poisson;
   if (poissonSize > 0)

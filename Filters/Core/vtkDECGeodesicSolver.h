@@ -74,6 +74,15 @@ public:
     const std::vector<unsigned char>& isSource, const std::function<bool(double)>& progress,
     Result& result, std::string& error);
 
+  /**
+   * One triangle of the heat method: X = -grad u / |grad u| from the heat `value` at its
+   * corners in its 2-D layout `p` (corner k at p[2k], p[2k+1]), and what the divergence of X
+   * gets at each corner (`cot`: the corner cotangents), added to `divergence`. False, and
+   * nothing added, where grad u is 0. Shared with the distributed solver.
+   */
+  static bool AddUnitGradientDivergence(
+    const double* p, const double* cot, const double value[3], double divergence[3]);
+
 private:
   struct Internals;
   std::unique_ptr<Internals> Cache;

@@ -3,7 +3,11 @@
 What this exercises is vtkDECPartition (Filters/Algorithms), the piece, ghost,
 ownership, reduction, gather and scatter layer every DEC filter goes through on
 a split mesh; its collective steps need several ranks, so it is tested here,
-through the filters, rather than alone.
+through the filters, rather than alone. So are the distributed solves over it:
+vtkDECDistributedSolver (PETSc: heat and Poisson), vtkDECDistributedGeodesic (the
+heat method) and vtkDECDistributedHodge (the Hodge decomposition), each against the
+serial run on split input (test_global_filters_on_split_input,
+test_solves_on_a_partitioned_file_with_empty_ranks).
 
 Every mesh runs through Testing/MPI/distributed_pipeline.py under
 ``mpirun -np N pvbatch`` for N = 1 (the serial run: one piece, no ghosts), 2, 3
