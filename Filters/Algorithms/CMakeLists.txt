@@ -21,7 +21,28 @@ set(classes
   vtkDECPoissonSolve
   vtkDECHodgeDecomposition
   vtkDECCurvature
-  vtkDECGeodesicDistance)
+  vtkDECGeodesicDistance
+  vtkDECVolumeAlgorithm)
+
+# The volume filters (grids of tetrahedra); while they are being written, a class is built
+# once its source exists.
+set(volume_classes
+  vtkDECVolumeDualMesh
+  vtkDECVolumeExteriorDerivative
+  vtkDECVolumeHodgeStar
+  vtkDECVolumeLaplacian
+  vtkDECVolumeHeatSolve
+  vtkDECVolumePoissonSolve
+  vtkDECVolumeDeRham
+  vtkDECVolumeSharp
+  vtkDECVolumeFlat
+  vtkDECVolumeHodgeDecomposition
+  vtkDECVolumeTopology)
+foreach (volume_class IN LISTS volume_classes)
+  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${volume_class}.cxx")
+    list(APPEND classes ${volume_class})
+  endif ()
+endforeach ()
 
 # DEC::Filters: the VTK pipeline algorithms over DEC::Core.
 # Eigen stays in these private headers: wrapped headers never see templates.
@@ -33,7 +54,8 @@ set(private_headers
   vtkDECPartition.h
   vtkDECPropertyRange.h
   vtkDECSelectedPoints.h
-  vtkDECVectorFieldsPrivate.h)
+  vtkDECVectorFieldsPrivate.h
+  vtkDECVolumeUtilities.h)
 set(private_sources
   vtkDECDistributedGeodesic.cxx
   vtkDECDistributedHodge.cxx
@@ -41,7 +63,8 @@ set(private_sources
   vtkDECFilterUtilities.cxx
   vtkDECPartition.cxx
   vtkDECSelectedPoints.cxx
-  vtkDECVectorFieldsPrivate.cxx)
+  vtkDECVectorFieldsPrivate.cxx
+  vtkDECVolumeUtilities.cxx)
 
 vtk_module_add_module(DEC::Filters
   CLASSES ${classes}

@@ -21,6 +21,7 @@ set(private_headers
   vtkDECPoissonSolver.h)
 set(private_sources
   vtkDECBettiNumbers.cxx
+  vtkDECComplexVolume.cxx
   vtkDECFactorizationCache.cxx
   vtkDECGeodesicSolver.cxx
   vtkDECHeatSolver.cxx

@@ -4,6 +4,7 @@
 #include "vtkDECParitySets.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <numeric>
 #include <utility>
@@ -329,5 +330,278 @@ vtkDECBettiNumbers vtkDECBettiNumbers::Compute(vtkDECComplexPrivate& core, vtkId
   result.B0 = ncomp;
   result.B2 = CycleDimension(core, maximumRankWork);
   result.B1 = result.B2 < 0 ? -1 : result.B0 + result.B2 - result.EulerCharacteristic;
+  return result;
+}
+
+vtkDECBettiNumbers vtkDECBettiNumbers::ComputeVolume(
+  vtkDECComplexPrivate& core, vtkIdType maximumRankWork)
+{
+  using Index = vtkDECComplexPrivate::Index;
+  vtkDECBettiNumbers result;
+  const vtkIdType nv = core.NumberOfVertices;
+  const vtkIdType ne = core.NumberOfEdges();
+  const vtkIdType nf = core.NumberOfTriangles();
+  const vtkIdType nt = core.NumberOfTetrahedra();
+  result.EulerCharacteristic = core.NumberOfReferencedVertices - ne + nf - nt;
+  result.B0 = core.NumberOfComponents();
+  {
+    // Components of the boundary surface, joined through its edges.
+    vtkDECParitySets sets(nv);
+    vtkIdType count = 0;
+    std::vector<unsigned char> seen(nv, 0);
+    for (vtkIdType f = 0; f < nf; ++f)
+    {
+      if (!core.TriangleIsBoundary[f])
+      {
+        continue;
+      }
+      const auto& tri = core.Triangles[f];
+      for (Index v : tri)
+      {
+        if (!seen[v])
+        {
+          seen[v] = 1;
+          ++count;
+        }
+      }
+      count -= sets.Union(tri[0], tri[1], 0) == 1 ? 1 : 0;
+      count -= sets.Union(tri[1], tri[2], 0) == 1 ? 1 : 0;
+    }
+    result.BoundaryComponents = count;
+    result.BoundaryLoops = count;
+  }
+
+  // ---- elementary collapses: cofaces alive per cell -------------------------------------
+  std::vector<unsigned char> tetAlive(nt, 1), triAlive(nf, 1), edgeAlive(ne, 1), vertAlive(nv, 0);
+  std::vector<Index> triCofaces(nf), edgeCofaces(ne, 0), vertCofaces(nv, 0);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    triCofaces[f] = static_cast<Index>(core.TriangleDegree(f));
+    for (Index e : core.TriangleEdges[f])
+    {
+      ++edgeCofaces[e];
+    }
+  }
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    ++vertCofaces[core.Edges[e][0]];
+    ++vertCofaces[core.Edges[e][1]];
+  }
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    vertAlive[v] = core.VertexIsReferenced[v];
+  }
+  std::vector<Index> queue;
+  // A free triangle (one live tetrahedron) goes with that tetrahedron.
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    if (triCofaces[f] == 1)
+    {
+      queue.push_back(static_cast<Index>(f));
+    }
+  }
+  while (!queue.empty())
+  {
+    const Index f = queue.back();
+    queue.pop_back();
+    if (!triAlive[f] || triCofaces[f] != 1)
+    {
+      continue;
+    }
+    Index tet = -1;
+    for (Index h = core.TriangleTetrahedronOffsets[f]; h < core.TriangleTetrahedronOffsets[f + 1]; ++h)
+    {
+      if (tetAlive[core.TriangleTetrahedra[h]])
+      {
+        tet = core.TriangleTetrahedra[h];
+      }
+    }
+    tetAlive[tet] = 0;
+    triAlive[f] = 0;
+    for (Index g : core.TetrahedronTriangles[tet])
+    {
+      if (--triCofaces[g] == 1 && triAlive[g])
+      {
+        queue.push_back(g);
+      }
+    }
+    for (Index e : core.TriangleEdges[f])
+    {
+      --edgeCofaces[e];
+    }
+  }
+  // A free edge (one live triangle, which then has no live tetrahedron) goes with it.
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    if (edgeCofaces[e] == 1)
+    {
+      queue.push_back(static_cast<Index>(e));
+    }
+  }
+  while (!queue.empty())
+  {
+    const Index e = queue.back();
+    queue.pop_back();
+    if (!edgeAlive[e] || edgeCofaces[e] != 1)
+    {
+      continue;
+    }
+    Index f = -1;
+    for (Index h = core.EdgeTriangleOffsets[e]; h < core.EdgeTriangleOffsets[e + 1]; ++h)
+    {
+      if (triAlive[core.EdgeTriangles[h]])
+      {
+        f = core.EdgeTriangles[h];
+      }
+    }
+    if (f < 0 || triCofaces[f] != 0)
+    {
+      continue; // not free after all (cannot happen: a live tetrahedron gives e two triangles)
+    }
+    triAlive[f] = 0;
+    edgeAlive[e] = 0;
+    for (Index g : core.TriangleEdges[f])
+    {
+      if (--edgeCofaces[g] == 1 && edgeAlive[g])
+      {
+        queue.push_back(g);
+      }
+    }
+    --vertCofaces[core.Edges[e][0]];
+    --vertCofaces[core.Edges[e][1]];
+  }
+  // A free vertex (one live edge) goes with it. The CSR of the edges at each vertex:
+  std::vector<Index> vertexEdgeOffsets(nv + 1, 0), vertexEdges(2 * ne);
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    ++vertexEdgeOffsets[core.Edges[e][0] + 1];
+    ++vertexEdgeOffsets[core.Edges[e][1] + 1];
+  }
+  std::partial_sum(vertexEdgeOffsets.begin(), vertexEdgeOffsets.end(), vertexEdgeOffsets.begin());
+  {
+    std::vector<Index> cursor(vertexEdgeOffsets.begin(), vertexEdgeOffsets.end() - 1);
+    for (vtkIdType e = 0; e < ne; ++e)
+    {
+      vertexEdges[cursor[core.Edges[e][0]]++] = static_cast<Index>(e);
+      vertexEdges[cursor[core.Edges[e][1]]++] = static_cast<Index>(e);
+    }
+  }
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    if (vertAlive[v] && vertCofaces[v] == 1)
+    {
+      queue.push_back(static_cast<Index>(v));
+    }
+  }
+  while (!queue.empty())
+  {
+    const Index v = queue.back();
+    queue.pop_back();
+    if (!vertAlive[v] || vertCofaces[v] != 1)
+    {
+      continue;
+    }
+    Index e = -1;
+    for (Index h = vertexEdgeOffsets[v]; h < vertexEdgeOffsets[v + 1]; ++h)
+    {
+      if (edgeAlive[vertexEdges[h]])
+      {
+        e = vertexEdges[h];
+      }
+    }
+    if (e < 0 || edgeCofaces[e] != 0)
+    {
+      continue;
+    }
+    edgeAlive[e] = 0;
+    vertAlive[v] = 0;
+    const Index other = core.Edges[e][0] == v ? core.Edges[e][1] : core.Edges[e][0];
+    if (--vertCofaces[other] == 1 && vertAlive[other])
+    {
+      queue.push_back(other);
+    }
+  }
+
+  // ---- the homology of what is left --------------------------------------------------
+  // Renumber the live cells, then b_k = c_k - rank d_k - rank d_(k+1) (rank d_0 = 0, rank of
+  // the graph's d from its components), each rank the larger of two modular ranks.
+  auto renumber = [](const std::vector<unsigned char>& alive, std::vector<vtkIdType>& id) {
+    id.assign(alive.size(), -1);
+    vtkIdType n = 0;
+    for (std::size_t i = 0; i < alive.size(); ++i)
+    {
+      if (alive[i])
+      {
+        id[i] = n++;
+      }
+    }
+    return n;
+  };
+  std::vector<vtkIdType> edgeId, triId;
+  const vtkIdType c1 = renumber(edgeAlive, edgeId);
+  const vtkIdType c2 = renumber(triAlive, triId);
+  vtkIdType c0 = 0, c3 = 0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    c0 += vertAlive[v] ? 1 : 0;
+  }
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    c3 += tetAlive[t] ? 1 : 0;
+  }
+  vtkIdType rank1 = 0;
+  {
+    vtkDECParitySets sets(nv);
+    for (vtkIdType e = 0; e < ne; ++e)
+    {
+      if (edgeAlive[e] && sets.Union(core.Edges[e][0], core.Edges[e][1], 0) == 1)
+      {
+        ++rank1; // joins two trees of the forest
+      }
+    }
+  }
+  using Rows = std::vector<std::vector<std::pair<vtkIdType, std::int64_t>>>;
+  Rows rows2, rows3;
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    if (triAlive[f])
+    {
+      std::vector<std::pair<vtkIdType, std::int64_t>> row;
+      for (int k = 0; k < 3; ++k)
+      {
+        row.emplace_back(edgeId[core.TriangleEdges[f][k]], core.TriangleEdgeSigns[f][k]);
+      }
+      std::sort(row.begin(), row.end());
+      rows2.push_back(row);
+    }
+  }
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    if (tetAlive[t])
+    {
+      std::vector<std::pair<vtkIdType, std::int64_t>> row;
+      for (int k = 0; k < 4; ++k)
+      {
+        row.emplace_back(triId[core.TetrahedronTriangles[t][k]], core.TetrahedronTriangleSigns[t][k]);
+      }
+      std::sort(row.begin(), row.end());
+      rows3.push_back(row);
+    }
+  }
+  auto rank = [maximumRankWork](const Rows& rows, vtkIdType ncols) -> vtkIdType {
+    if (rows.empty())
+    {
+      return 0;
+    }
+    const vtkIdType a = ModularRank(rows, ncols, 2147483647ULL, maximumRankWork);
+    const vtkIdType b = ModularRank(rows, ncols, 2147483629ULL, maximumRankWork);
+    return a < 0 || b < 0 ? -1 : std::max(a, b);
+  };
+  const vtkIdType rank2 = rank(rows2, c1);
+  const vtkIdType rank3 = rank(rows3, c2);
+  result.B1 = rank2 < 0 ? -1 : c1 - rank1 - rank2;
+  result.B2 = rank2 < 0 || rank3 < 0 ? -1 : c2 - rank2 - rank3;
+  result.B3 = rank3 < 0 ? -1 : c3 - rank3;
+  (void)c0;
   return result;
 }

@@ -19,6 +19,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkSMPTools.h"
 #include "vtkWeakPointer.h"
 
@@ -192,13 +194,45 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
   this->NumberOfVertices = nv;
   this->CellOffset = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
 
+  if (!this->ReadPoints(points, error))
+  {
+    return false;
+  }
+
+  vtkCellArray* polys = mesh->GetPolys();
+  const vtkIdType nf = polys ? polys->GetNumberOfCells() : 0;
+  if (nf > 0)
+  {
+    error = polys->IsStorage64Bit()
+      ? ReadTriangles(polys->GetOffsetsArray64()->GetPointer(0),
+          polys->GetConnectivityArray64()->GetPointer(0), nf, nv, this->CellOffset,
+          this->Triangles)
+      : ReadTriangles(polys->GetOffsetsArray32()->GetPointer(0),
+          polys->GetConnectivityArray32()->GetPointer(0), nf, nv, this->CellOffset,
+          this->Triangles);
+    if (!error.empty())
+    {
+      this->Triangles.clear();
+      return false;
+    }
+  }
+  this->BuildEdges();
+  return true;
+}
+
+bool vtkDECComplexPrivate::ReadPoints(vtkPoints* points, std::string& error)
+{
+  const vtkIdType nv = this->NumberOfVertices;
   const vtkIdType bad = CopyPoints(points, nv, this->Points);
   if (bad >= 0)
   {
     const double* p = this->Point(bad);
     std::ostringstream msg;
     msg << "point " << bad << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ", "
-        << p[2] << "); if no triangle uses it, DECPrepareMesh (RemoveUnusedPoints) removes it";
+        << p[2]
+        << (this->Dimension == 3
+               ? "); if no tetrahedron uses it, Clean to Grid removes it"
+               : "); if no triangle uses it, DECPrepareMesh (RemoveUnusedPoints) removes it");
     error = msg.str();
     return false;
   }
@@ -230,24 +264,6 @@ bool vtkDECComplexPrivate::Build(vtkPolyData* mesh, std::string& error)
     this->InverseLengthScale = std::ldexp(1.0, -exponent);
   }
 
-  vtkCellArray* polys = mesh->GetPolys();
-  const vtkIdType nf = polys ? polys->GetNumberOfCells() : 0;
-  if (nf > 0)
-  {
-    error = polys->IsStorage64Bit()
-      ? ReadTriangles(polys->GetOffsetsArray64()->GetPointer(0),
-          polys->GetConnectivityArray64()->GetPointer(0), nf, nv, this->CellOffset,
-          this->Triangles)
-      : ReadTriangles(polys->GetOffsetsArray32()->GetPointer(0),
-          polys->GetConnectivityArray32()->GetPointer(0), nf, nv, this->CellOffset,
-          this->Triangles);
-    if (!error.empty())
-    {
-      this->Triangles.clear();
-      return false;
-    }
-  }
-  this->BuildEdges();
   return true;
 }
 
@@ -418,6 +434,7 @@ void vtkDECComplexPrivate::BuildEdges(bool wideIndices)
 
 void vtkDECComplexPrivate::Reset()
 {
+  this->ResetVolume();
   this->NumberOfVertices = 0;
   this->CellOffset = 0;
   this->LengthScale = 1.0;
@@ -1515,6 +1532,19 @@ std::uint64_t MeshFingerprint(vtkPolyData* mesh)
   return fingerprint.Value();
 }
 
+/// The same for a grid: coordinates, cells and cell types.
+std::uint64_t GridFingerprint(vtkUnstructuredGrid* grid)
+{
+  Fingerprinter fingerprint;
+  vtkPoints* points = grid->GetPoints();
+  fingerprint.AddArray(points ? points->GetData() : nullptr);
+  vtkCellArray* cells = grid->GetCells();
+  fingerprint.AddArray(cells ? cells->GetOffsetsArray() : nullptr);
+  fingerprint.AddArray(cells ? cells->GetConnectivityArray() : nullptr);
+  fingerprint.AddArray(grid->GetCellTypesArray());
+  return fingerprint.Value();
+}
+
 struct CacheEntry
 {
   vtkWeakPointer<vtkPoints> Points;
@@ -1526,7 +1556,7 @@ struct CacheEntry
   vtkSmartPointer<vtkDECComplex> Complex;
   // Data sets (at their MTime) whose contents matched the fingerprint: asking
   // again for the same, unmodified data set needs no new fingerprint.
-  std::vector<std::pair<vtkWeakPointer<vtkPolyData>, vtkMTimeType>> Verified;
+  std::vector<std::pair<vtkWeakPointer<vtkDataSet>, vtkMTimeType>> Verified;
 };
 constexpr std::size_t MaximumVerifiedMeshes = 16;
 constexpr std::size_t MaximumCachedComplexes = 4;
@@ -1538,18 +1568,20 @@ std::vector<CacheEntry>& Cache()
 }
 }
 
-vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::string& error)
+namespace
 {
-  if (!mesh)
-  {
-    error = "no input mesh";
-    return nullptr;
-  }
-  vtkPoints* points = mesh->GetPoints();
-  vtkCellArray* polys = mesh->GetPolys();
+/**
+ * The cached complex of `mesh` (points, cells, the cell offset that tells polys of a polydata
+ * from a grid's cells), or a new one made by `build` and cached. `fingerprint` hashes what the
+ * complex is built from.
+ */
+template <typename Fingerprint, typename BuildComplex>
+vtkSmartPointer<vtkDECComplex> AcquireShared(vtkDataSet* mesh, vtkPoints* points,
+  vtkCellArray* polys, vtkIdType offset, bool cacheable, Fingerprint&& computeFingerprint,
+  BuildComplex&& build, std::string& error)
+{
   const vtkMTimeType pointsTime = points ? points->GetMTime() : 0;
   const vtkMTimeType polysTime = polys ? polys->GetMTime() : 0;
-  const vtkIdType offset = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
   const vtkMTimeType meshTime = mesh->GetMTime();
   auto sameObjects = [&](const CacheEntry& entry) {
     return entry.Points == points && entry.Polys == polys && entry.PointsTime == pointsTime &&
@@ -1572,13 +1604,13 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
       }
     }
   }
-  const std::uint64_t fingerprint = MeshFingerprint(mesh);
+  const std::uint64_t fingerprint = computeFingerprint();
   std::lock_guard<std::mutex> lock(CacheMutex);
   auto& cache = Cache();
   cache.erase(std::remove_if(cache.begin(), cache.end(),
                 [](const CacheEntry& entry) { return !entry.Points || !entry.Polys; }),
     cache.end());
-  if (points && polys && mesh->GetNumberOfStrips() == 0)
+  if (points && polys && cacheable)
   {
     for (std::size_t i = 0; i < cache.size(); ++i)
     {
@@ -1606,7 +1638,7 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
     }
   }
   auto complex = vtkSmartPointer<vtkDECComplex>::New();
-  if (!complex->Build(mesh))
+  if (!build(complex.GetPointer()))
   {
     error = complex->GetErrorMessage();
     return nullptr;
@@ -1618,8 +1650,46 @@ vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::st
       cache.erase(cache.begin());
     }
     cache.push_back({ points, polys, pointsTime, polysTime, offset, fingerprint, complex,
-      { { vtkWeakPointer<vtkPolyData>(mesh), meshTime } } });
+      { { vtkWeakPointer<vtkDataSet>(mesh), meshTime } } });
   }
+  return complex;
+}
+}
+
+vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkPolyData* mesh, std::string& error)
+{
+  if (!mesh)
+  {
+    error = "no input mesh";
+    return nullptr;
+  }
+  return AcquireShared(mesh, mesh->GetPoints(), mesh->GetPolys(),
+    mesh->GetNumberOfVerts() + mesh->GetNumberOfLines(), mesh->GetNumberOfStrips() == 0,
+    [mesh]() { return MeshFingerprint(mesh); },
+    [mesh](vtkDECComplex* complex) { return complex->Build(mesh); }, error);
+}
+
+vtkSmartPointer<vtkDECComplex> vtkDECComplex::Acquire(vtkUnstructuredGrid* grid, std::string& error)
+{
+  if (!grid)
+  {
+    error = "no input grid";
+    return nullptr;
+  }
+  // Offset -1: a grid's cells, never a polydata's polys.
+  return AcquireShared(grid, grid->GetPoints(), grid->GetCells(), -1, true,
+    [grid]() { return GridFingerprint(grid); },
+    [grid](vtkDECComplex* complex) { return complex->Build(grid); }, error);
+}
+
+vtkDECComplex* vtkDECComplex::GetSharedComplex(vtkUnstructuredGrid* grid)
+{
+  if (!grid || !grid->GetPoints() || !grid->GetCells())
+  {
+    return nullptr;
+  }
+  std::string error;
+  vtkSmartPointer<vtkDECComplex> complex = vtkDECComplex::Acquire(grid, error);
   return complex;
 }
 
@@ -1657,6 +1727,90 @@ bool vtkDECComplex::Build(vtkPolyData* mesh)
   const bool ok = this->Private->Build(mesh, this->ErrorMessage);
   this->Modified();
   return ok;
+}
+
+bool vtkDECComplex::Build(vtkUnstructuredGrid* grid)
+{
+  this->ErrorMessage.clear();
+  const bool ok = this->Private->BuildVolume(grid, this->ErrorMessage);
+  this->Modified();
+  return ok;
+}
+
+bool vtkDECComplex::IsMetricValid()
+{
+  return this->Private->Dimension == 3 ? this->Private->NumberOfDegenerateTetrahedra() == 0
+                                       : this->GetNumberOfDegenerateTriangles() == 0;
+}
+int vtkDECComplex::GetDimension()
+{
+  return this->Private->Dimension;
+}
+vtkIdType vtkDECComplex::GetNumberOfTetrahedra()
+{
+  return this->Private->NumberOfTetrahedra();
+}
+vtkIdType vtkDECComplex::GetNumberOfBoundaryTriangles()
+{
+  return this->Private->NumberOfBoundaryTriangles;
+}
+vtkIdType vtkDECComplex::GetNumberOfNonManifoldTriangles()
+{
+  return this->Private->NumberOfNonManifoldTriangles;
+}
+vtkIdType vtkDECComplex::GetFirstNonManifoldTriangle()
+{
+  return this->Private->FirstNonManifoldTriangle;
+}
+vtkIdType vtkDECComplex::GetNumberOfOrientationConflictTriangles()
+{
+  return this->Private->NumberOfOrientationConflictTriangles;
+}
+vtkIdType vtkDECComplex::GetFirstOrientationConflictTriangle()
+{
+  return this->Private->FirstOrientationConflictTriangle;
+}
+vtkIdType vtkDECComplex::GetNumberOfDegenerateTetrahedra()
+{
+  return this->Private->NumberOfDegenerateTetrahedra();
+}
+vtkIdType vtkDECComplex::GetFirstDegenerateTetrahedron()
+{
+  return this->Private->FirstDegenerateTetrahedron();
+}
+vtkIdType vtkDECComplex::GetNumberOfInvertedTetrahedra()
+{
+  return this->Private->NumberOfInvertedTetrahedra();
+}
+vtkIdType vtkDECComplex::GetFirstInvertedTetrahedron()
+{
+  return this->Private->FirstInvertedTetrahedron();
+}
+
+void vtkDECComplex::GetTriangles(vtkIdTypeArray* triangles)
+{
+  if (!triangles)
+  {
+    return;
+  }
+  triangles->SetNumberOfComponents(3);
+  triangles->SetNumberOfTuples(this->Private->NumberOfTriangles());
+  AdviseArray(triangles);
+  vtkIdType* out = triangles->GetPointer(0);
+  for (const auto& t : this->Private->Triangles)
+  {
+    *out++ = t[0];
+    *out++ = t[1];
+    *out++ = t[2];
+  }
+}
+
+vtkSmartPointer<vtkIdTypeArray> vtkDECComplex::NewTrianglesArray()
+{
+  auto triangles = vtkSmartPointer<vtkIdTypeArray>::New();
+  triangles->SetName(vtkDECComplex::TrianglesArrayName());
+  this->GetTriangles(triangles);
+  return triangles;
 }
 
 vtkIdType vtkDECComplex::GetNumberOfVertices()
@@ -1706,7 +1860,7 @@ vtkIdType vtkDECComplex::GetTriangleCellOffset()
 vtkIdType vtkDECComplex::GetEulerCharacteristic()
 {
   return this->Private->NumberOfReferencedVertices - this->Private->NumberOfEdges() +
-    this->Private->NumberOfTriangles();
+    this->Private->NumberOfTriangles() - this->Private->NumberOfTetrahedra();
 }
 vtkIdType vtkDECComplex::GetNumberOfBoundaryLoops()
 {
@@ -1752,6 +1906,9 @@ vtkIdType vtkDECComplex::GetOperatorRows(int op)
     case D1:
     case Star2:
       return this->GetNumberOfTriangles();
+    case D2:
+    case Star3:
+      return this->GetNumberOfTetrahedra();
     default:
       return this->GetNumberOfVertices();
   }
@@ -1767,7 +1924,10 @@ vtkIdType vtkDECComplex::GetOperatorColumns(int op)
     case Star1:
       return this->GetNumberOfEdges();
     case Star2:
+    case D2:
       return this->GetNumberOfTriangles();
+    case Star3:
+      return this->GetNumberOfTetrahedra();
     default:
       return this->GetNumberOfVertices();
   }
@@ -1795,7 +1955,7 @@ vtkDECComplexPrivate::SparseMatrix DiagonalMatrix(const double* d, Eigen::Index 
 bool CheckOperatorRequest(
   vtkDECComplex* self, int op, int dualType, bool haveArrays, const char* caller)
 {
-  if (!haveArrays || op < vtkDECComplex::D0 || op > vtkDECComplex::MixedMass)
+  if (!haveArrays || op < vtkDECComplex::D0 || op > vtkDECComplex::Star3)
   {
     vtkErrorWithObjectMacro(self, << caller << ": unknown operator " << op << " or null output arrays");
     return false;
@@ -1805,13 +1965,87 @@ bool CheckOperatorRequest(
     vtkErrorWithObjectMacro(self, << caller << ": unknown dual type " << dualType);
     return false;
   }
-  if (op != vtkDECComplex::D0 && op != vtkDECComplex::D1 && !self->IsMetricValid())
+  const bool volume = self->GetDimension() == 3;
+  if (!volume && (op == vtkDECComplex::D2 || op == vtkDECComplex::Star3))
   {
-    vtkErrorWithObjectMacro(self, << caller << ": triangle " << self->GetFirstDegenerateTriangle()
-                                  << " has zero area; the mesh has no metric");
+    vtkErrorWithObjectMacro(self, << caller << ": D2 and Star3 are operators of a volume (a grid "
+                                                 "of tetrahedra); this complex is a surface");
+    return false;
+  }
+  const bool topological =
+    op == vtkDECComplex::D0 || op == vtkDECComplex::D1 || op == vtkDECComplex::D2;
+  if (volume && !topological &&
+    (op == vtkDECComplex::MixedMass || dualType == vtkDECComplex::Incentric))
+  {
+    vtkErrorWithObjectMacro(self, << caller << ": "
+                                  << (op == vtkDECComplex::MixedMass ? "MixedMass" : "the Incentric dual")
+                                  << " is defined on surfaces only; a volume's stars and mass are "
+                                     "Barycentric or Circumcentric");
+    return false;
+  }
+  if (!topological && !self->IsMetricValid())
+  {
+    if (volume)
+    {
+      vtkErrorWithObjectMacro(self, << caller << ": tetrahedron "
+                                    << self->GetFirstDegenerateTetrahedron()
+                                    << " has zero volume; the grid has no metric");
+    }
+    else
+    {
+      vtkErrorWithObjectMacro(self, << caller << ": triangle " << self->GetFirstDegenerateTriangle()
+                                    << " has zero area; the mesh has no metric");
+    }
     return false;
   }
   return true;
+}
+
+/// The diagonal of a star or mass operator, or null for the others.
+const double* OperatorDiagonal(
+  vtkDECComplexPrivate& p, int op, int dualType, vtkDECComplexPrivate::Vector& owned, vtkIdType& n)
+{
+  if (p.Dimension == 3)
+  {
+    const int degree = op == vtkDECComplex::Star0 || op == vtkDECComplex::Mass ? 0
+      : op == vtkDECComplex::Star1                                             ? 1
+      : op == vtkDECComplex::Star2                                             ? 2
+      : op == vtkDECComplex::Star3                                             ? 3
+                                                                               : -1;
+    if (degree < 0)
+    {
+      return nullptr;
+    }
+    const auto& star = p.VolumeStar(degree, dualType);
+    n = static_cast<vtkIdType>(star.size());
+    return star.data();
+  }
+  if (op == vtkDECComplex::Star0 || op == vtkDECComplex::Mass || op == vtkDECComplex::MixedMass)
+  {
+    const auto& areas =
+      op == vtkDECComplex::MixedMass ? p.VertexMixedAreas() : p.VertexDualAreas(dualType);
+    n = static_cast<vtkIdType>(areas.size());
+    return areas.data();
+  }
+  if (op == vtkDECComplex::Star1 || op == vtkDECComplex::Star2)
+  {
+    owned = op == vtkDECComplex::Star1 ? p.Star1(dualType) : p.Star2();
+    n = owned.size();
+    return owned.data();
+  }
+  return nullptr;
+}
+
+/// The *1 of the Laplacian -d0^T *1 d0 for `dualType`.
+vtkDECComplexPrivate::Vector LaplacianStar(vtkDECComplexPrivate& p, int dualType)
+{
+  if (p.Dimension == 3)
+  {
+    const auto& star = p.VolumeStar(1, dualType);
+    return Eigen::Map<const vtkDECComplexPrivate::Vector>(
+      star.data(), static_cast<Eigen::Index>(star.size()));
+  }
+  return p.Star1(dualType);
 }
 
 /// Operator `op` (a vtkDECComplex::Operators code) as stored: column-major.
@@ -1823,35 +2057,22 @@ vtkDECComplexPrivate::SparseMatrix OperatorMatrix(vtkDECComplexPrivate& p, int o
       return p.D0();
     case vtkDECComplex::D1:
       return p.D1();
-    case vtkDECComplex::Star0:
-    case vtkDECComplex::Mass:
-    {
-      const auto& areas = p.VertexDualAreas(dualType);
-      return DiagonalMatrix(areas.data(), static_cast<Eigen::Index>(areas.size()));
-    }
-    case vtkDECComplex::Star1:
-    {
-      const vtkDECComplexPrivate::Vector star = p.Star1(dualType);
-      return DiagonalMatrix(star.data(), star.size());
-    }
-    case vtkDECComplex::Star2:
-    {
-      const vtkDECComplexPrivate::Vector star = p.Star2();
-      return DiagonalMatrix(star.data(), star.size());
-    }
+    case vtkDECComplex::D2:
+      return p.D2();
     case vtkDECComplex::Laplacian:
     {
       // L = -K, negated in place (Eigen's -K would build a second matrix entry by entry).
-      vtkDECComplexPrivate::SparseMatrix laplacian = p.Stiffness(p.Star1(dualType));
+      vtkDECComplexPrivate::SparseMatrix laplacian = p.Stiffness(LaplacianStar(p, dualType));
       double* value = laplacian.valuePtr();
       std::transform(value, value + laplacian.nonZeros(), value, [](double x) { return -x; });
       return laplacian;
     }
-    case vtkDECComplex::MixedMass:
     default:
     {
-      const auto& mixed = p.VertexMixedAreas();
-      return DiagonalMatrix(mixed.data(), static_cast<Eigen::Index>(mixed.size()));
+      vtkDECComplexPrivate::Vector owned;
+      vtkIdType n = 0;
+      const double* diagonal = OperatorDiagonal(p, op, dualType, owned, n);
+      return DiagonalMatrix(diagonal, static_cast<Eigen::Index>(n));
     }
   }
 }
@@ -1934,25 +2155,39 @@ bool WriteOperatorCSR(vtkDECComplexPrivate& p, int op, int dualType, IndexArray*
     offset[n] = static_cast<Index>(width * n);
     return true;
   }
+  if (op == vtkDECComplex::D2)
+  {
+    // Row t of d2: its four triangles, ascending, with their signs.
+    const vtkIdType n = p.NumberOfTetrahedra();
+    SizeForWriting(rowOffsets, n + 1);
+    SizeForWriting(columns, 4 * n);
+    SizeForWriting(values, 4 * n);
+    Index* offset = rowOffsets->GetPointer(0);
+    Index* column = columns->GetPointer(0);
+    double* value = values->GetPointer(0);
+    vtkDECParallel::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        offset[r] = static_cast<Index>(4 * r);
+        const auto& tf = p.TetrahedronTriangles[r];
+        int order[4] = { 0, 1, 2, 3 };
+        std::sort(order, order + 4, [&tf](int a, int b) { return tf[a] < tf[b]; });
+        for (int k = 0; k < 4; ++k)
+        {
+          column[4 * r + k] = static_cast<Index>(tf[order[k]]);
+          value[4 * r + k] = static_cast<double>(p.TetrahedronTriangleSigns[r][order[k]]);
+        }
+      }
+    });
+    offset[n] = static_cast<Index>(4 * n);
+    return true;
+  }
   if (op != vtkDECComplex::Laplacian)
   {
     // The stars and masses are diagonal: entry r of row r, straight from their vectors.
     vtkDECComplexPrivate::Vector owned;
-    const double* diagonal = nullptr;
     vtkIdType n = 0;
-    if (op == vtkDECComplex::Star0 || op == vtkDECComplex::Mass || op == vtkDECComplex::MixedMass)
-    {
-      const auto& areas = op == vtkDECComplex::MixedMass ? p.VertexMixedAreas()
-                                                         : p.VertexDualAreas(dualType);
-      diagonal = areas.data();
-      n = static_cast<vtkIdType>(areas.size());
-    }
-    else
-    {
-      owned = op == vtkDECComplex::Star1 ? p.Star1(dualType) : p.Star2();
-      diagonal = owned.data();
-      n = owned.size();
-    }
+    const double* diagonal = OperatorDiagonal(p, op, dualType, owned, n);
     SizeForWriting(rowOffsets, n + 1);
     SizeForWriting(columns, n);
     SizeForWriting(values, n);
@@ -1965,7 +2200,7 @@ bool WriteOperatorCSR(vtkDECComplexPrivate& p, int op, int dualType, IndexArray*
   }
   // The Laplacian -K(*1), symmetric: its compressed columns are its rows, written straight
   // into the arrays (no matrix in between).
-  const vtkDECComplexPrivate::Vector star = p.Star1(dualType);
+  const vtkDECComplexPrivate::Vector star = LaplacianStar(p, dualType);
   const vtkIdType nv = p.NumberOfVertices;
   SizeForWriting(rowOffsets, nv + 1);
   AssembleStiffness(p, star.data(), -1.0, rowOffsets->GetPointer(0), [&](vtkIdType nnz) {

@@ -31,6 +31,14 @@
  * FORM_DEGREE() and FORM_IS_DUAL(). The DualTypes codes are those of
  * vtkDECOptions.
  *
+ * Volumes: Build(vtkUnstructuredGrid*) makes the same complex one dimension up
+ * for a grid of tetrahedra (GetDimension() 3): the triangles are then every
+ * distinct face (i < j < k, sorted, published as "DECTriangles"), the edges are
+ * built from them as on a surface, and D2, Star3 and the volume Hodge stars are
+ * added (docs/conventions.md, "Volumes"). Circumcentric stars are signed, so
+ * d0^T *1 d0 is the P1 finite-element stiffness matrix of the grid exactly.
+ * Zero-volume tetrahedra have no metric (IsMetricValid() false).
+ *
  * @warning Non-manifold edges (more than two triangles) are accepted: every
  * local operator is the sum over incident triangles, which is well defined.
  * Degenerate (zero-area) triangles have no metric: IsMetricValid() is false and
@@ -56,6 +64,7 @@ class vtkIdTypeArray;
 class vtkTypeInt32Array;
 class vtkInformationIntegerKey;
 class vtkPolyData;
+class vtkUnstructuredGrid;
 class vtkDECComplexPrivate;
 
 class DECCORE_EXPORT vtkDECComplex : public vtkObject
@@ -83,7 +92,9 @@ public:
     Star2 = 4,     ///< F x F diagonal, 1 / triangle area
     Laplacian = 5, ///< V x V, -d0^T *1 d0 (weak, analyst's sign)
     Mass = 6,      ///< V x V diagonal lumped mass (same as Star0 for the dual type)
-    MixedMass = 7  ///< V x V diagonal Voronoi area clamped on obtuse triangles (Meyer 2003)
+    MixedMass = 7, ///< V x V diagonal Voronoi area clamped on obtuse triangles (Meyer 2003)
+    D2 = 8,        ///< T x F exterior derivative on 2-forms (volumes)
+    Star3 = 9      ///< T x T diagonal, 1 / tetrahedron volume (volumes)
   };
 
   /**
@@ -93,6 +104,16 @@ public:
    */
   bool Build(vtkPolyData* mesh);
 
+  /**
+   * Build the volume complex of a grid of tetrahedra (GetDimension() becomes 3).
+   * Returns false (reason in GetErrorMessage()) when a cell is not a tetrahedron
+   * (naming the first and its type), a tetrahedron uses a point id out of range
+   * or twice, or a point is NaN/Inf. Zero-volume and inverted tetrahedra are
+   * accepted here and counted (GetNumberOfDegenerateTetrahedra(),
+   * GetNumberOfInvertedTetrahedra()); the volume filters refuse the former.
+   */
+  bool Build(vtkUnstructuredGrid* grid);
+
 #ifndef __VTK_WRAP__
   /**
    * A complex for this mesh, shared with every other filter that asked for the
@@ -100,10 +121,13 @@ public:
    * nullptr and fills `error` when Build() fails.
    */
   static vtkSmartPointer<vtkDECComplex> Acquire(vtkPolyData* mesh, std::string& error);
+  /// The same for a grid of tetrahedra (its points and cells objects, unchanged since).
+  static vtkSmartPointer<vtkDECComplex> Acquire(vtkUnstructuredGrid* grid, std::string& error);
 #endif
 
   /// Shared complex for Python users; nullptr when the mesh is not valid.
   static vtkDECComplex* GetSharedComplex(vtkPolyData* mesh);
+  static vtkDECComplex* GetSharedComplex(vtkUnstructuredGrid* grid);
 
   /// Forget every cached complex (tests and memory-conscious callers).
   static void ClearCache();
@@ -127,13 +151,41 @@ public:
   vtkIdType GetFirstDegenerateTriangle();
   vtkIdType GetFirstNonManifoldEdge();
 
-  /// True when every triangle has a positive area (a metric exists).
-  bool IsMetricValid() { return this->GetNumberOfDegenerateTriangles() == 0; }
+  /// True when every triangle (volumes: tetrahedron) has a positive area (volume): a metric exists.
+  bool IsMetricValid();
+
+  ///@{
+  /**
+   * Volumes. GetDimension() is 2 for a triangle mesh, 3 for a grid of
+   * tetrahedra. Boundary triangles belong to one tetrahedron; non-manifold ones
+   * to more than two; an orientation conflict is an interior triangle that its
+   * two tetrahedra orient the same way; inverted tetrahedra have a negative
+   * signed volume (left-handed vertex order). First...() gives -1 when none.
+   */
+  int GetDimension();
+  vtkIdType GetNumberOfTetrahedra();
+  vtkIdType GetNumberOfBoundaryTriangles();
+  vtkIdType GetNumberOfNonManifoldTriangles();
+  vtkIdType GetFirstNonManifoldTriangle();
+  vtkIdType GetNumberOfOrientationConflictTriangles();
+  vtkIdType GetFirstOrientationConflictTriangle();
+  vtkIdType GetNumberOfDegenerateTetrahedra();
+  vtkIdType GetFirstDegenerateTetrahedron();
+  vtkIdType GetNumberOfInvertedTetrahedra();
+  vtkIdType GetFirstInvertedTetrahedron();
+  ///@}
+
+  /// The triangle table (F tuples, 3 components, i < j < k, sorted) of a volume complex.
+  void GetTriangles(vtkIdTypeArray* triangles);
+  /// A new "DECTriangles" array for field data.
+  vtkSmartPointer<vtkIdTypeArray> NewTrianglesArray();
+  /// The name of the triangle-table field array of volumes: "DECTriangles".
+  static const char* TrianglesArrayName() { return "DECTriangles"; }
 
   /// Cell id of triangle 0 in the polydata (number of verts plus lines).
   vtkIdType GetTriangleCellOffset();
 
-  /// V - E + F over the referenced vertices, the edges and the triangles.
+  /// V - E + F over the referenced vertices, the edges and the triangles (volumes: - T).
   vtkIdType GetEulerCharacteristic();
 
   /// Number of closed loops formed by boundary edges.

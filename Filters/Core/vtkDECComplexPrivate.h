@@ -25,7 +25,9 @@
 #include <string>
 #include <vector>
 
+class vtkPoints;
 class vtkPolyData;
+class vtkUnstructuredGrid;
 class vtkDECIntrinsicTriangulation;
 
 class DECCORE_EXPORT vtkDECComplexPrivate
@@ -39,6 +41,8 @@ public:
   bool Build(vtkPolyData* mesh, std::string& error);
   /// Forget everything (an empty complex).
   void Reset();
+  /// Copy NumberOfVertices points and set the length scale; false (with `error`) on NaN/Inf.
+  bool ReadPoints(vtkPoints* points, std::string& error);
   /// Edges, incidences and the vertex flags from Triangles (called by Build).
   /// The sort runs on 32-bit entries when 6F and V fit in them, else on 64-bit ones;
   /// `wideIndices` forces the latter (the tables are the same: the tests compare them).
@@ -158,6 +162,65 @@ public:
   };
   const Defects& MeshDefects();
 
+  // ---- volume: the complex of a tetrahedral grid (BuildVolume) --------
+  /**
+   * Read the tetrahedra and points of a grid; false with `error` on invalid
+   * input (a cell that is not a tetrahedron, an out-of-range or repeated point
+   * id, a non-finite point). The triangles are then every distinct face of the
+   * tetrahedra as (i < j < k), sorted lexicographically, and the edges are built
+   * from them as for a surface (BuildEdges), so d0 and d1 are the surface code's.
+   * Dimension becomes 3. O(T) time and memory: counting sorts, no search.
+   */
+  bool BuildVolume(vtkUnstructuredGrid* grid, std::string& error);
+  /// 2 for a triangle mesh (Build), 3 for a tetrahedral grid (BuildVolume).
+  int Dimension = 2;
+  std::vector<std::array<Index, 4>> Tetrahedra;           ///< the grid's cells, in order
+  std::vector<std::array<Index, 4>> TetrahedronTriangles; ///< triangle k is opposite corner k
+  /// Row of d2: the sign of triangle k in the boundary of the tetrahedron,
+  /// (-1)^k times the parity of the sort of the other three corners.
+  std::vector<std::array<signed char, 4>> TetrahedronTriangleSigns;
+  std::vector<Index> TriangleTetrahedronOffsets{ 0 }; ///< CSR: tetrahedra of triangle f
+  std::vector<Index> TriangleTetrahedra;              ///< tetrahedron ids, ascending
+  std::vector<unsigned char> TriangleIsBoundary;      ///< 1 where one tetrahedron has f
+  std::vector<unsigned char> EdgeIsBoundary;          ///< 1 on the edges of those
+  vtkIdType NumberOfBoundaryTriangles = 0;
+  vtkIdType NumberOfNonManifoldTriangles = 0; ///< more than two tetrahedra
+  vtkIdType FirstNonManifoldTriangle = -1;
+  /// Interior triangles whose two tetrahedra induce the same orientation on them.
+  vtkIdType NumberOfOrientationConflictTriangles = 0;
+  vtkIdType FirstOrientationConflictTriangle = -1;
+
+  vtkIdType NumberOfTetrahedra() const { return static_cast<vtkIdType>(this->Tetrahedra.size()); }
+  vtkIdType TriangleDegree(vtkIdType f) const
+  {
+    return this->TriangleTetrahedronOffsets[f + 1] - this->TriangleTetrahedronOffsets[f];
+  }
+  /**
+   * The six edges of tetrahedron t in the order of its corner pairs
+   * (0,1), (0,2), (0,3), (1,2), (1,3), (2,3) (VolumeEdgePairs).
+   */
+  void TetrahedronEdges(vtkIdType t, Index edges[6]) const;
+  /// Signed volume of each tetrahedron, det(b - a, c - a, d - a) / 6: positive when right-handed.
+  const std::vector<double>& TetrahedronVolumes();
+  /// Tetrahedra whose volume is zero relative to their longest edge (no metric), and the first.
+  vtkIdType NumberOfDegenerateTetrahedra();
+  vtkIdType FirstDegenerateTetrahedron();
+  /// Tetrahedra with a negative signed volume (left-handed vertex order), and the first.
+  vtkIdType NumberOfInvertedTetrahedra();
+  vtkIdType FirstInvertedTetrahedron();
+  /**
+   * The diagonal Hodge stars of the volume complex (docs/conventions.md, "Volumes"):
+   * degree 0 the dual cell volume of each vertex, 1 the dual face area over the
+   * edge length, 2 the dual edge length over the triangle area, 3 one over the
+   * (unsigned) tetrahedron volume. Circumcentric ones are signed: the *1 of
+   * d0^T *1 d0 is then the P1 finite-element stiffness, exactly.
+   */
+  const std::vector<double>& VolumeStar(int degree, int dualType);
+  /// Dual vertex of each tetrahedron (centroid or circumcenter), 3T coordinates.
+  const std::vector<double>& TetrahedronDualPoints(int dualType);
+  /// T x F exterior derivative on 2-forms (d2 = boundary3^T), d2 d1 = 0 exactly.
+  const SparseMatrix& D2();
+
   // ---- geometry (lazy) ------------------------------------------------
   const std::vector<double>& EdgeLengths();
   const std::vector<double>& TriangleAreas();
@@ -217,7 +280,13 @@ private:
   std::vector<double> EdgeLengthsCache, TriangleAreasCache, CornerAnglesCache,
     CornerCotangentsCache, MixedAreasCache;
   std::array<std::vector<double>, 3> DualPointsCache, DualLengthsCache, DualAreasCache;
-  std::unique_ptr<SparseMatrix> D0Cache, D1Cache;
+  std::unique_ptr<SparseMatrix> D0Cache, D1Cache, D2Cache;
+  std::vector<double> VolumesCache;
+  std::array<std::array<std::vector<double>, 4>, 2> VolumeStarCache; // [dualType][degree]
+  std::array<std::vector<double>, 2> TetrahedronDualPointsCache;
+  vtkIdType DegenerateTetrahedra = -1, FirstDegenerateTet = -1;
+  vtkIdType InvertedTetrahedra = -1, FirstInvertedTet = -1;
+  void ResetVolume();
   std::unique_ptr<Defects> DefectsCache;
   std::vector<double> AngleDefectsCache;
   std::shared_ptr<const vtkDECIntrinsicTriangulation> IntrinsicCache;

@@ -10,5 +10,5 @@ stored forms (see ``vtkdec._forms``); ``vtkdec.meshes`` builds test meshes.
 from .DECCore import *  # noqa: F401,F403
 from .DECIO import *  # noqa: F401,F403
 from .DECFilters import *  # noqa: F401,F403
-from ._forms import operators, piece_operators, get_form, set_form, form_info  # noqa: F401
+from ._forms import operators, VolumeOperators, piece_operators, get_form, set_form, form_info  # noqa: F401
 from . import meshes  # noqa: F401

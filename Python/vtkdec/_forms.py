@@ -18,17 +18,22 @@ import scipy.sparse
 
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkTypeInt32Array
-from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkUnstructuredGrid
 
 from .DECCore import vtkDECComplex
 
-__all__ = ["Operators", "operators", "PieceOperators", "piece_operators", "get_form",
+__all__ = ["Operators", "VolumeOperators", "operators", "PieceOperators", "piece_operators", "get_form",
            "set_form", "form_info"]
 
 #: The operators of a mesh, each a ``scipy.sparse.csr_matrix``.
 Operators = namedtuple(
     "Operators",
     ["d0", "d1", "star0", "star1", "star2", "laplacian", "mass", "mixed_mass"])
+
+#: The operators of a grid of tetrahedra, each a ``scipy.sparse.csr_matrix``.
+VolumeOperators = namedtuple(
+    "VolumeOperators",
+    ["d0", "d1", "d2", "star0", "star1", "star2", "star3", "laplacian", "mass"])
 
 _DUAL_TYPES = {
     "barycentric": vtkDECComplex.Barycentric,
@@ -45,6 +50,17 @@ _OPERATOR_CODES = [
     ("laplacian", vtkDECComplex.Laplacian),
     ("mass", vtkDECComplex.Mass),
     ("mixed_mass", vtkDECComplex.MixedMass),
+]
+_VOLUME_OPERATOR_CODES = [
+    ("d0", vtkDECComplex.D0),
+    ("d1", vtkDECComplex.D1),
+    ("d2", vtkDECComplex.D2),
+    ("star0", vtkDECComplex.Star0),
+    ("star1", vtkDECComplex.Star1),
+    ("star2", vtkDECComplex.Star2),
+    ("star3", vtkDECComplex.Star3),
+    ("laplacian", vtkDECComplex.Laplacian),
+    ("mass", vtkDECComplex.Mass),
 ]
 _TOPOLOGICAL = (vtkDECComplex.D0, vtkDECComplex.D1)
 
@@ -100,8 +116,48 @@ def _view(array):
     return numpy_support.vtk_to_numpy(array)
 
 
+def _matrices(complex_, codes, dual):
+    matrices = {}
+    for name, code in codes:
+        # 32-bit indices, scipy's own for these sizes: csr_matrix keeps the views as they are.
+        offsets, cols, vals = vtkTypeInt32Array(), vtkTypeInt32Array(), vtkDoubleArray()
+        if not complex_.GetOperatorCSR(code, dual, offsets, cols, vals):
+            raise ValueError("vtkDECComplex.GetOperatorCSR failed for %s" % name)
+        shape = (complex_.GetOperatorRows(code), complex_.GetOperatorColumns(code))
+        # The VTK arrays' memory, shared (no copy): numpy keeps each array alive.
+        matrices[name] = scipy.sparse.csr_matrix(
+            (_view(vals), _view(cols), _view(offsets)), shape=shape, copy=False)
+    return matrices
+
+
+def _volume_operators(grid, dual_type):
+    if isinstance(dual_type, str) and dual_type.strip().lower() == "incentric" or dual_type == 2:
+        raise ValueError("the incentric dual is defined on surfaces only: use "
+                         "'barycentric' or 'circumcentric' on a grid of tetrahedra")
+    dual = _dual_type(dual_type)
+    complex_ = vtkDECComplex.GetSharedComplex(grid)
+    if complex_ is None:
+        probe = vtkDECComplex()
+        if not probe.Build(grid):
+            raise ValueError("cannot build the DEC complex of this grid: %s"
+                             % probe.GetErrorMessage())
+        raise ValueError("cannot build the DEC complex of this grid")
+    if not complex_.IsMetricValid():
+        t = complex_.GetFirstDegenerateTetrahedron()
+        raise ValueError("tetrahedron %d has zero volume (%d such tetrahedra): the Hodge stars "
+                         "need a metric" % (t, complex_.GetNumberOfDegenerateTetrahedra()))
+    return VolumeOperators(**_matrices(complex_, _VOLUME_OPERATOR_CODES, dual))
+
+
 def operators(polydata, dual_type="circumcentric"):
-    """All DEC operators of a triangle mesh as ``scipy.sparse.csr_matrix``.
+    """All DEC operators of a triangle mesh (or a grid of tetrahedra) as ``scipy.sparse.csr_matrix``.
+
+    Given a ``vtkUnstructuredGrid`` of tetrahedra, returns a ``VolumeOperators``
+    namedtuple ``(d0, d1, d2, star0, star1, star2, star3, laplacian, mass)``
+    with shapes (E, V), (F, E), (T, F), (V, V), (E, E), (F, F), (T, T), (V, V),
+    (V, V), the triangles in ``DECTriangles`` order (docs/conventions.md,
+    "Volumes"); ``dual_type`` is then "barycentric" or "circumcentric", and the
+    circumcentric ``laplacian`` is minus the P1 finite-element stiffness matrix.
 
     Parameters
     ----------
@@ -129,6 +185,9 @@ def operators(polydata, dual_type="circumcentric"):
         zero-area triangle (no metric, so no Hodge star); the message names
         the problem.
     """
+    grid = getattr(polydata, "VTKObject", polydata)
+    if isinstance(grid, vtkUnstructuredGrid):
+        return _volume_operators(grid, dual_type)
     pd = _polydata(polydata)
     dual = _dual_type(dual_type)
     complex_ = _shared_complex(pd)  # the filters' cached complex, not a new one
@@ -138,17 +197,7 @@ def operators(polydata, dual_type="circumcentric"):
             "triangle %d (cell %d) has zero area (%d such triangles): the Hodge "
             "stars need a metric" % (t, t + complex_.GetTriangleCellOffset(),
                                      complex_.GetNumberOfDegenerateTriangles()))
-    matrices = {}
-    for name, code in _OPERATOR_CODES:
-        # 32-bit indices, scipy's own for these sizes: csr_matrix keeps the views as they are.
-        offsets, cols, vals = vtkTypeInt32Array(), vtkTypeInt32Array(), vtkDoubleArray()
-        if not complex_.GetOperatorCSR(code, dual, offsets, cols, vals):
-            raise ValueError("vtkDECComplex.GetOperatorCSR failed for %s" % name)
-        shape = (complex_.GetOperatorRows(code), complex_.GetOperatorColumns(code))
-        # The VTK arrays' memory, shared (no copy): numpy keeps each array alive.
-        matrices[name] = scipy.sparse.csr_matrix(
-            (_view(vals), _view(cols), _view(offsets)), shape=shape, copy=False)
-    return Operators(**matrices)
+    return Operators(**_matrices(complex_, _OPERATOR_CODES, dual))
 
 
 #: The operators of one rank's piece of a partitioned mesh, and what identifies its elements.

@@ -1,10 +1,15 @@
-"""Analytic triangle-mesh generators for testing and demonstrating vtkDEC.
+"""Analytic triangle-mesh and tetrahedral-grid generators for testing and demonstrating vtkDEC.
 
 Every generator returns a :class:`vtkPolyData` whose only cells are
 triangles stored in ``GetPolys()``, with double-precision ``vtkPoints``.
 All constructions are vectorised with numpy (no Python loop runs over
 triangles), so large meshes such as ``icosphere(8)`` (1,310,720 triangles)
 are built in a few seconds.
+
+The volume generators (``tetrahedral_box``, ``tetrahedral_box_with_tunnel``,
+``tetrahedral_box_with_cavity``, ``grid_from_arrays``) return a
+``vtkUnstructuredGrid`` of ``VTK_TETRA`` cells, every tetrahedron positively
+oriented (right-handed vertex order, positive signed volume).
 
 Orientation conventions: closed surfaces are oriented with outward normals
 (vertices counter-clockwise when seen from outside), flat meshes in the
@@ -26,7 +31,8 @@ import numpy as np
 
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonDataModel import (
+    VTK_TETRA, vtkCellArray, vtkPolyData, vtkUnstructuredGrid)
 
 __all__ = [
     "from_arrays",
@@ -38,6 +44,11 @@ __all__ = [
     "obtuse_grid",
     "single_triangle",
     "reversed_copy",
+    "grid_from_arrays",
+    "grid_to_arrays",
+    "tetrahedral_box",
+    "tetrahedral_box_with_tunnel",
+    "tetrahedral_box_with_cavity",
 ]
 
 _ID_DTYPE = np.dtype(numpy_support.ID_TYPE_CODE)
@@ -569,3 +580,129 @@ def reversed_copy(polydata):
         numpy_support.numpy_to_vtkIdTypeArray(new_conn, deep=True))
     out.SetPolys(cells)
     return out
+
+
+# ---------------------------------------------------------------------------
+# Tetrahedral grids
+# ---------------------------------------------------------------------------
+
+def grid_from_arrays(points, tetrahedra):
+    """Build a ``vtkUnstructuredGrid`` of ``VTK_TETRA`` cells from numpy arrays.
+
+    ``points`` (n, 3) and ``tetrahedra`` (m, 4) vertex indices; both deep-copied.
+    The vertex order is kept as given (it is the tetrahedron's orientation).
+    """
+    pts = np.ascontiguousarray(points, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] != 3:
+        raise ValueError("points must have shape (n, 3), got %s" % (pts.shape,))
+    tets = np.asarray(tetrahedra)
+    if tets.size == 0:
+        tets = tets.reshape(0, 4)
+    if tets.ndim != 2 or tets.shape[1] != 4:
+        raise ValueError("tetrahedra must have shape (m, 4), got %s" % (tets.shape,))
+    tets = np.ascontiguousarray(tets, dtype=_ID_DTYPE)
+    if tets.size and (tets.min() < 0 or tets.max() >= len(pts)):
+        raise ValueError("tetrahedron vertex index out of range [0, %d)" % len(pts))
+    vpts = vtkPoints()
+    vpts.SetDataTypeToDouble()
+    vpts.SetData(numpy_support.numpy_to_vtk(pts, deep=True))
+    offsets = np.arange(0, 4 * len(tets) + 1, 4, dtype=_ID_DTYPE)
+    cells = vtkCellArray()
+    cells.SetData(numpy_support.numpy_to_vtkIdTypeArray(offsets, deep=True),
+                  numpy_support.numpy_to_vtkIdTypeArray(tets.ravel(), deep=True))
+    grid = vtkUnstructuredGrid()
+    grid.SetPoints(vpts)
+    grid.SetCells(VTK_TETRA, cells)
+    return grid
+
+
+def grid_to_arrays(grid):
+    """``(points (n, 3), tetrahedra (m, 4))`` of a grid of tetrahedra, as numpy arrays."""
+    pts = numpy_support.vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    offsets, conn = _cell_array_to_numpy(grid.GetCells())
+    if len(offsets) > 1 and not np.all(np.diff(offsets) == 4):
+        raise ValueError("the grid has cells that are not tetrahedra")
+    return pts, conn.reshape(-1, 4)
+
+
+# The six tetrahedra of the Kuhn (Freudenthal) split of a unit cube around its diagonal from
+# corner 0 to corner 7, corners numbered 4 x + 2 y + z: conforming across neighbouring cubes.
+_KUHN = np.array([[0, 4, 6, 7], [0, 4, 5, 7], [0, 1, 5, 7],
+                  [0, 1, 3, 7], [0, 2, 3, 7], [0, 2, 6, 7]])
+
+
+def _box_arrays(n, jitter, seed):
+    n = int(n)
+    if n < 1:
+        raise ValueError("n must be at least 1")
+    g = np.linspace(0.0, 1.0, n + 1)
+    x, y, z = np.meshgrid(g, g, g, indexing="ij")
+    points = np.c_[x.ravel(), y.ravel(), z.ravel()]
+    if jitter:
+        rng = np.random.default_rng(seed)
+        inner = np.all((points > 0) & (points < 1), axis=1)
+        points[inner] += rng.uniform(-jitter, jitter, (int(inner.sum()), 3)) / n
+    i, j, k = np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij")
+    base = ((i * (n + 1) + j) * (n + 1) + k).ravel()
+    corner = np.array([(a * (n + 1) + b) * (n + 1) + c
+                       for a in (0, 1) for b in (0, 1) for c in (0, 1)])
+    cubes = base[:, None] + corner[None, :]                  # (n^3, 8)
+    tets = cubes[:, _KUHN].reshape(-1, 4)                    # 6 per cube
+    cube_of = np.repeat(np.c_[i.ravel(), j.ravel(), k.ravel()], 6, axis=0)
+    return points, _positively_oriented(points, tets), cube_of
+
+
+def _positively_oriented(points, tets):
+    p = points[tets]
+    det = np.einsum("ij,ij->i", p[:, 1] - p[:, 0],
+                    np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 0]))
+    tets = tets.copy()
+    flip = det < 0
+    tets[flip, 2], tets[flip, 3] = tets[flip, 3].copy(), tets[flip, 2].copy()
+    return tets
+
+
+def _compact(points, tets):
+    used = np.unique(tets)
+    remap = -np.ones(len(points), dtype=np.int64)
+    remap[used] = np.arange(len(used))
+    return points[used], remap[tets]
+
+
+def tetrahedral_box(n=4, jitter=0.0, seed=0):
+    """The unit cube [0, 1]^3 as n^3 small cubes split into 6 tetrahedra each.
+
+    ``jitter`` moves every interior vertex by up to ``jitter / n`` in each
+    coordinate (uniform, ``seed``); 0.3 keeps every tetrahedron positive.
+    (n + 1)^3 points and 6 n^3 tetrahedra; Betti numbers (1, 0, 0, 0).
+    """
+    points, tets, _ = _box_arrays(n, jitter, seed)
+    return grid_from_arrays(points, tets)
+
+
+def tetrahedral_box_with_tunnel(n=6, jitter=0.0, seed=0):
+    """The unit cube with a square tunnel along z through its middle third.
+
+    The small cubes of the middle third in x and y are removed (``n`` a
+    multiple of 3, at least 3). Betti numbers (1, 1, 0, 0).
+    """
+    if n < 3 or n % 3:
+        raise ValueError("n must be a multiple of 3")
+    points, tets, cube = _box_arrays(n, jitter, seed)
+    third = n // 3
+    hole = ((cube[:, 0] >= third) & (cube[:, 0] < 2 * third) &
+            (cube[:, 1] >= third) & (cube[:, 1] < 2 * third))
+    return grid_from_arrays(*_compact(points, tets[~hole]))
+
+
+def tetrahedral_box_with_cavity(n=6, jitter=0.0, seed=0):
+    """The unit cube with a closed cubic cavity, its middle third, removed.
+
+    ``n`` a multiple of 3, at least 3. Betti numbers (1, 0, 1, 0).
+    """
+    if n < 3 or n % 3:
+        raise ValueError("n must be a multiple of 3")
+    points, tets, cube = _box_arrays(n, jitter, seed)
+    third = n // 3
+    hole = np.all((cube >= third) & (cube < 2 * third), axis=1)
+    return grid_from_arrays(*_compact(points, tets[~hole]))
