@@ -31,6 +31,18 @@ set(vtkdec_plugin_xmls
   # The order of Filters > DEC in the GUI (a ParaViewFilters menu configuration)
   DECFiltersMenu.xml)
 
+# Volumes (grids of tetrahedra): one XML per vtkDECVolume... filter; while they are being
+# written, a proxy is registered once its XML exists.
+foreach (volume_xml IN ITEMS
+    DECVolumeTopology.xml DECVolumeDualMesh.xml DECVolumeDeRham.xml
+    DECVolumeExteriorDerivative.xml DECVolumeHodgeStar.xml DECVolumeLaplacian.xml
+    DECVolumeSharp.xml DECVolumeFlat.xml DECVolumePoissonSolve.xml DECVolumeHeatSolve.xml
+    DECVolumeHodgeDecomposition.xml)
+  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${volume_xml}")
+    list(APPEND vtkdec_plugin_xmls ${volume_xml})
+  endif ()
+endforeach ()
+
 list(TRANSFORM vtkdec_plugin_xmls PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/"
   OUTPUT_VARIABLE vtkdec_plugin_xml_paths)
 
