@@ -18,6 +18,7 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -199,7 +200,13 @@ public:
    * The six edges of tetrahedron t in the order of its corner pairs
    * (0,1), (0,2), (0,3), (1,2), (1,3), (2,3) (VolumeEdgePairs).
    */
-  void TetrahedronEdges(vtkIdType t, Index edges[6]) const;
+  void TetrahedronEdges(vtkIdType t, Index edges[6]) const
+  {
+    const auto& table = this->TetrahedronEdgeTable[t];
+    std::copy(table.begin(), table.end(), edges);
+  }
+  /// TetrahedronEdges of every tetrahedron (filled by BuildVolume).
+  std::vector<std::array<Index, 6>> TetrahedronEdgeTable;
   /// Signed volume of each tetrahedron, det(b - a, c - a, d - a) / 6: positive when right-handed.
   const std::vector<double>& TetrahedronVolumes();
   /// Tetrahedra whose volume is zero relative to their longest edge (no metric), and the first.

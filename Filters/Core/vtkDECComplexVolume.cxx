@@ -286,6 +286,29 @@ bool vtkDECComplexPrivate::BuildVolume(vtkUnstructuredGrid* grid, std::string& e
 
   this->BuildEdges();
 
+  // The six edges of each tetrahedron: the face opposite a corner c other than the pair's two
+  // holds the edge, opposite the fourth corner d in that (sorted) triangle.
+  vtkDECParallel::ReserveLarge(this->TetrahedronEdgeTable, nt);
+  this->TetrahedronEdgeTable.resize(nt);
+  vtkDECParallel::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const auto& tet = this->Tetrahedra[t];
+      for (int n = 0; n < 6; ++n)
+      {
+        const int a = EdgePairs[n][0], b = EdgePairs[n][1];
+        int c = 0;
+        while (c == a || c == b)
+        {
+          ++c;
+        }
+        const int d = 6 - a - b - c;
+        const vtkIdType f = this->TetrahedronTriangles[t][c];
+        this->TetrahedronEdgeTable[t][n] = this->TriangleEdges[f][this->CornerSlot(f, tet[d])];
+      }
+    }
+  });
+
   // The boundary: triangles of one tetrahedron, their edges and vertices. Surface notions
   // (boundary and non-manifold edges by triangle count) do not apply to a volume.
   this->NumberOfNonManifoldEdges = 0;
@@ -348,6 +371,7 @@ void vtkDECComplexPrivate::ResetVolume()
   this->TetrahedronTriangleSigns.clear();
   this->TriangleTetrahedronOffsets.assign(1, 0);
   this->TriangleTetrahedra.clear();
+  this->TetrahedronEdgeTable.clear();
   this->TriangleIsBoundary.clear();
   this->EdgeIsBoundary.clear();
   this->NumberOfBoundaryTriangles = 0;
@@ -370,25 +394,6 @@ void vtkDECComplexPrivate::ResetVolume()
   }
   this->DegenerateTetrahedra = this->FirstDegenerateTet = -1;
   this->InvertedTetrahedra = this->FirstInvertedTet = -1;
-}
-
-void vtkDECComplexPrivate::TetrahedronEdges(vtkIdType t, Index edges[6]) const
-{
-  const auto& tet = this->Tetrahedra[t];
-  for (int n = 0; n < 6; ++n)
-  {
-    const int a = EdgePairs[n][0], b = EdgePairs[n][1];
-    // The face opposite a corner c other than a and b holds the edge; in that (sorted)
-    // triangle the edge is opposite the fourth corner d.
-    int c = 0;
-    while (c == a || c == b)
-    {
-      ++c;
-    }
-    const int d = 6 - a - b - c;
-    const vtkIdType f = this->TetrahedronTriangles[t][c];
-    edges[n] = this->TriangleEdges[f][this->CornerSlot(f, tet[d])];
-  }
 }
 
 const std::vector<double>& vtkDECComplexPrivate::TetrahedronVolumes()
@@ -521,156 +526,149 @@ const std::vector<double>& vtkDECComplexPrivate::TetrahedronDualPoints(int dualT
 const std::vector<double>& vtkDECComplexPrivate::VolumeStar(int degree, int dualType)
 {
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  degree = std::min(std::max(degree, 0), 3);
   const int which = dualType == vtkDECOptions::Circumcentric ? 1 : 0;
   const bool circumcentric = which == 1;
-  auto& star = this->VolumeStarCache[which][std::min(std::max(degree, 0), 3)];
+  auto& cache = this->VolumeStarCache[which];
   const vtkIdType nt = this->NumberOfTetrahedra();
   const vtkIdType sizes[4] = { this->NumberOfVertices, this->NumberOfEdges(),
     this->NumberOfTriangles(), nt };
-  const vtkIdType n = sizes[std::min(std::max(degree, 0), 3)];
-  if (static_cast<vtkIdType>(star.size()) == n)
+  auto ready = [&](int k) { return static_cast<vtkIdType>(cache[k].size()) == sizes[k]; };
+  if (ready(degree))
   {
-    return star;
+    return cache[degree];
   }
   const double L = this->LengthScale;
   const auto& volumes = this->TetrahedronVolumes();
-  if (degree >= 3)
+  if (degree == 3)
   {
     // *3 = 1 / |volume|: a 3-form's value is its integral over the tetrahedron.
+    auto& star = cache[3];
     star.resize(nt);
-    for (vtkIdType t = 0; t < nt; ++t)
-    {
-      star[t] = 1.0 / std::abs(volumes[t]);
-    }
+    vtkDECParallel::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        star[t] = 1.0 / std::abs(volumes[t]);
+      }
+    });
     return star;
   }
-  std::vector<double> sum(n, 0.0);
   if (degree == 2)
   {
-    // Dual edge of triangle f: from the center of f to the center of each tetrahedron at f,
-    // signed for the circumcentric dual (positive where the tetrahedron's circumcenter lies
-    // on its own side of f). *2 = its length / area(f).
+    // Dual edge of triangle f: from the center of f to the center of each tetrahedron at f.
+    // Circumcentric: signed, positive where the tetrahedron's circumcenter lies on its own
+    // side of f; since circumcenter(t) - circumcenter(f) is normal to f, that is the distance
+    // of circumcenter(t) from the plane of f (no circumcenter of f needed). Barycentric:
+    // |centroid(t) - centroid(f)|. One pass over the triangles: *2 = length / area(f).
     const auto& centers = this->TetrahedronDualPoints(dualType);
-    for (vtkIdType t = 0; t < nt; ++t)
-    {
-      const auto& tet = this->Tetrahedra[t];
-      const double* center = centers.data() + 3 * t;
-      for (int k = 0; k < 4; ++k)
+    auto& star = cache[2];
+    star.resize(sizes[2]);
+    vtkDECParallel::For(0, sizes[2], [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType f = begin; f < end; ++f)
       {
-        int other[3];
-        OtherCorners(k, other);
-        const double* a = this->Point(tet[other[0]]);
-        double u[3], v[3], faceCenter[3], toCenter[3];
-        this->UnitDifference(a, this->Point(tet[other[1]]), u);
-        this->UnitDifference(a, this->Point(tet[other[2]]), v);
-        if (circumcentric)
+        const auto& tri = this->Triangles[f];
+        const double* a = this->Point(tri[0]);
+        double u[3], v[3], normal[3];
+        this->UnitDifference(a, this->Point(tri[1]), u);
+        this->UnitDifference(a, this->Point(tri[2]), v);
+        vtkMath::Cross(u, v, normal);
+        const double twiceArea = vtkMath::Normalize(normal); // at unit scale
+        double length = 0.0;
+        for (Index h = this->TriangleTetrahedronOffsets[f]; h < this->TriangleTetrahedronOffsets[f + 1];
+             ++h)
         {
-          double r[3], normal[3], toCorner[3];
-          TriangleCircumcenterOffset(u, v, r);
+          const Index t = this->TriangleTetrahedra[h];
+          const double* center = centers.data() + 3 * t;
+          double toCenter[3];
           for (int i = 0; i < 3; ++i)
           {
-            faceCenter[i] = r[i];
-            toCenter[i] = (center[i] - a[i]) / L - r[i];
+            toCenter[i] = (center[i] - a[i]) * this->InverseLengthScale;
           }
-          vtkMath::Cross(u, v, normal);
-          vtkMath::Normalize(normal);
-          this->UnitDifference(a, this->Point(tet[k]), toCorner);
-          const double side = vtkMath::Dot(normal, toCorner) >= 0.0 ? 1.0 : -1.0;
-          sum[this->TetrahedronTriangles[t][k]] += side * vtkMath::Dot(normal, toCenter) * L;
-        }
-        else
-        {
-          for (int i = 0; i < 3; ++i)
+          if (circumcentric)
           {
-            faceCenter[i] = (u[i] + v[i]) / 3.0;
-            toCenter[i] = (center[i] - a[i]) / L - faceCenter[i];
+            // The corner of t opposite f tells its side.
+            const auto& tet = this->Tetrahedra[t];
+            int k = 0;
+            while (k < 3 && this->TetrahedronTriangles[t][k] != f)
+            {
+              ++k;
+            }
+            double toCorner[3];
+            this->UnitDifference(a, this->Point(tet[k]), toCorner);
+            const double side = vtkMath::Dot(normal, toCorner) >= 0.0 ? 1.0 : -1.0;
+            length += side * vtkMath::Dot(normal, toCenter);
           }
-          sum[this->TetrahedronTriangles[t][k]] += vtkMath::Norm(toCenter) * L;
+          else
+          {
+            for (int i = 0; i < 3; ++i)
+            {
+              toCenter[i] -= (u[i] + v[i]) / 3.0;
+            }
+            length += vtkMath::Norm(toCenter);
+          }
         }
+        // length * L / (twiceArea / 2 * L^2)
+        star[f] = 2.0 * length / twiceArea * this->InverseLengthScale;
       }
-    }
-    const auto& areas = this->TriangleAreas();
-    star.resize(n);
-    for (vtkIdType f = 0; f < n; ++f)
-    {
-      star[f] = sum[f] / areas[f];
-    }
+    });
     return star;
   }
-  if (circumcentric)
+  if (!circumcentric && degree == 0)
   {
-    // The P1 stiffness of each tetrahedron, K_ab = |V| grad(l_a) . grad(l_b); *1 of edge ab is
-    // -sum K_ab (the cotan weight, (1/6) sum l_cd cot(theta_cd)), and the Voronoi volume of a
-    // vertex the pyramids over its edges' dual faces, sum l_ab^2 *1_ab / 6.
-    const auto& lengths = this->EdgeLengths();
-    for (vtkIdType t = 0; t < nt; ++t)
-    {
-      const auto& tet = this->Tetrahedra[t];
-      double x[3][3];
-      for (int k = 0; k < 3; ++k)
-      {
-        this->UnitDifference(this->Point(tet[0]), this->Point(tet[k + 1]), x[k]);
-      }
-      const double det = Determinant(x[0], x[1], x[2]); // 6 V, signed, unit scale
-      double g[4][3];
-      vtkMath::Cross(x[1], x[2], g[1]);
-      vtkMath::Cross(x[2], x[0], g[2]);
-      vtkMath::Cross(x[0], x[1], g[3]);
-      for (int i = 0; i < 3; ++i)
-      {
-        g[1][i] /= det;
-        g[2][i] /= det;
-        g[3][i] /= det;
-        g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
-      }
-      const double volume = std::abs(det) / 6.0;
-      Index edges[6];
-      this->TetrahedronEdges(t, edges);
-      for (int m = 0; m < 6; ++m)
-      {
-        const double w = -volume * vtkMath::Dot(g[EdgePairs[m][0]], g[EdgePairs[m][1]]) * L;
-        if (degree == 1)
-        {
-          sum[edges[m]] += w;
-        }
-        else
-        {
-          const double l = lengths[edges[m]];
-          sum[tet[EdgePairs[m][0]]] += l * l * w / 6.0;
-          sum[tet[EdgePairs[m][1]]] += l * l * w / 6.0;
-        }
-      }
-    }
-  }
-  else if (degree == 0)
-  {
+    auto& star = cache[0];
+    star.assign(this->NumberOfVertices, 0.0);
     for (vtkIdType t = 0; t < nt; ++t)
     {
       for (Index v : this->Tetrahedra[t])
       {
-        sum[v] += 0.25 * std::abs(volumes[t]);
+        star[v] += 0.25 * std::abs(volumes[t]);
       }
     }
+    return star;
   }
-  else
-  {
-    // Barycentric dual face of edge ab in tetrahedron t: the triangles (midpoint of ab, center
-    // of a face at ab, center of t), one per face of t at ab; *1 = their area / |ab|.
-    for (vtkIdType t = 0; t < nt; ++t)
+  // Per tetrahedron (in parallel) the values of its six edges; then one pass adds them up.
+  // Circumcentric: the P1 stiffness K_ab = |V| grad(l_a) . grad(l_b); *1 of edge ab is
+  // -sum K_ab (the cotan weight (1/6) sum l_cd cot(theta_cd)), and the Voronoi volume of a
+  // vertex the pyramids over its edges' dual faces, sum l_ab^2 *1_ab / 6: both at once.
+  // Barycentric *1: the dual face of edge ab in t is the triangles (midpoint of ab, centroid
+  // of a face of t at ab, centroid of t); *1 = their area / |ab|.
+  std::vector<double> part(6 * nt);
+  vtkDECParallel::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
     {
       const auto& tet = this->Tetrahedra[t];
       double x[4][3];
-      for (int k = 0; k < 4; ++k)
+      x[0][0] = x[0][1] = x[0][2] = 0.0;
+      for (int k = 1; k < 4; ++k)
       {
         this->UnitDifference(this->Point(tet[0]), this->Point(tet[k]), x[k]);
+      }
+      if (circumcentric)
+      {
+        const double det = Determinant(x[1], x[2], x[3]); // 6 V, signed, unit scale
+        double g[4][3];
+        vtkMath::Cross(x[2], x[3], g[1]);
+        vtkMath::Cross(x[3], x[1], g[2]);
+        vtkMath::Cross(x[1], x[2], g[3]);
+        for (int i = 0; i < 3; ++i)
+        {
+          g[1][i] /= det;
+          g[2][i] /= det;
+          g[3][i] /= det;
+          g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
+        }
+        const double volume = std::abs(det) / 6.0;
+        for (int m = 0; m < 6; ++m)
+        {
+          part[6 * t + m] = -volume * vtkMath::Dot(g[EdgePairs[m][0]], g[EdgePairs[m][1]]) * L;
+        }
+        continue;
       }
       double center[3];
       for (int i = 0; i < 3; ++i)
       {
-        center[i] = 0.25 * (x[0][i] + x[1][i] + x[2][i] + x[3][i]);
+        center[i] = 0.25 * (x[1][i] + x[2][i] + x[3][i]);
       }
-      Index edges[6];
-      this->TetrahedronEdges(t, edges);
       for (int m = 0; m < 6; ++m)
       {
         const int a = EdgePairs[m][0], b = EdgePairs[m][1];
@@ -691,17 +689,48 @@ const std::vector<double>& vtkDECComplexPrivate::VolumeStar(int degree, int dual
           vtkMath::Cross(toFace, toCenter, n);
           area += 0.5 * vtkMath::Norm(n);
         }
-        sum[edges[m]] += area * L * L;
+        part[6 * t + m] = area * L * L;
       }
     }
-    const auto& lengths = this->EdgeLengths();
-    for (vtkIdType e = 0; e < n; ++e)
+  });
+  const auto& lengths = this->EdgeLengths();
+  auto& star1 = cache[1];
+  star1.assign(sizes[1], 0.0);
+  std::vector<double> voronoi;
+  if (circumcentric)
+  {
+    voronoi.assign(this->NumberOfVertices, 0.0);
+  }
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    const auto& edges = this->TetrahedronEdgeTable[t];
+    for (int m = 0; m < 6; ++m)
     {
-      sum[e] /= lengths[e];
+      const double w = part[6 * t + m];
+      star1[edges[m]] += w;
+      if (circumcentric)
+      {
+        const double l = lengths[edges[m]];
+        const double pyramid = l * l * w / 6.0;
+        voronoi[this->Tetrahedra[t][EdgePairs[m][0]]] += pyramid;
+        voronoi[this->Tetrahedra[t][EdgePairs[m][1]]] += pyramid;
+      }
     }
   }
-  star.swap(sum);
-  return star;
+  if (!circumcentric)
+  {
+    vtkDECParallel::For(0, sizes[1], [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType e = begin; e < end; ++e)
+      {
+        star1[e] /= lengths[e];
+      }
+    });
+  }
+  else
+  {
+    cache[0].swap(voronoi);
+  }
+  return cache[degree];
 }
 
 const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D2()
