@@ -36,5 +36,17 @@
     <Proxy group="filters" name="DECPoissonSolve" />
     <Proxy group="filters" name="DECGeodesicDistance" />
     <Proxy group="filters" name="DECHodgeDecomposition" />
+    <!-- Volumes: grids of tetrahedra -->
+    <Proxy group="filters" name="DECVolumeTopology" />
+    <Proxy group="filters" name="DECVolumeDualMesh" />
+    <Proxy group="filters" name="DECVolumeDeRham" />
+    <Proxy group="filters" name="DECVolumeExteriorDerivative" />
+    <Proxy group="filters" name="DECVolumeHodgeStar" />
+    <Proxy group="filters" name="DECVolumeLaplacian" />
+    <Proxy group="filters" name="DECVolumeSharp" />
+    <Proxy group="filters" name="DECVolumeFlat" />
+    <Proxy group="filters" name="DECVolumeHeatSolve" />
+    <Proxy group="filters" name="DECVolumePoissonSolve" />
+    <Proxy group="filters" name="DECVolumeHodgeDecomposition" />
   </Category>
 </ParaViewFilters>

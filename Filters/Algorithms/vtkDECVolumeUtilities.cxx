@@ -96,7 +96,11 @@ bool ReadForm(vtkDataArray* array, int association, vtkDECComplex* complex, Form
           "mark it with vtkDECComplex::MarkForm (degree 1 or 2)";
         return false;
       }
-      form.Where = info->Get(vtkDECComplex::FORM_DEGREE()) == 2 ? Element::Triangle : Element::Edge;
+      // The element a form lives on: its degree, or 3 - degree for a dual form.
+      const bool dual = info->Has(vtkDECComplex::FORM_IS_DUAL()) &&
+        info->Get(vtkDECComplex::FORM_IS_DUAL()) != 0;
+      const int degree = info->Get(vtkDECComplex::FORM_DEGREE());
+      form.Where = (dual ? 3 - degree : degree) == 2 ? Element::Triangle : Element::Edge;
     }
     else if (n == ne)
     {
@@ -305,10 +309,16 @@ void FormsOnElements(vtkUnstructuredGrid* source, vtkDECComplex* complex, int de
       continue;
     }
     vtkInformation* info = array->GetInformation();
-    if (n == other && info && info->Has(vtkDECComplex::FORM_DEGREE()) &&
-      info->Get(vtkDECComplex::FORM_DEGREE()) != degree)
+    if (n == other && info && info->Has(vtkDECComplex::FORM_DEGREE()))
     {
-      continue; // E = F: the degree key tells them apart
+      // E = F: the degree key tells them apart (a dual form lives on 3 - degree).
+      const bool dual = info->Has(vtkDECComplex::FORM_IS_DUAL()) &&
+        info->Get(vtkDECComplex::FORM_IS_DUAL()) != 0;
+      const int formDegree = info->Get(vtkDECComplex::FORM_DEGREE());
+      if ((dual ? 3 - formDegree : formDegree) != degree)
+      {
+        continue;
+      }
     }
     out->GetCellData()->AddArray(array);
   }

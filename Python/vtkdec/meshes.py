@@ -638,18 +638,25 @@ def _box_arrays(n, jitter, seed):
     g = np.linspace(0.0, 1.0, n + 1)
     x, y, z = np.meshgrid(g, g, g, indexing="ij")
     points = np.c_[x.ravel(), y.ravel(), z.ravel()]
-    if jitter:
-        rng = np.random.default_rng(seed)
-        inner = np.all((points > 0) & (points < 1), axis=1)
-        points[inner] += rng.uniform(-jitter, jitter, (int(inner.sum()), 3)) / n
     i, j, k = np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij")
     base = ((i * (n + 1) + j) * (n + 1) + k).ravel()
     corner = np.array([(a * (n + 1) + b) * (n + 1) + c
                        for a in (0, 1) for b in (0, 1) for c in (0, 1)])
     cubes = base[:, None] + corner[None, :]                  # (n^3, 8)
-    tets = cubes[:, _KUHN].reshape(-1, 4)                    # 6 per cube
+    # Oriented on the regular grid (half of the Kuhn tetrahedra are left-handed as listed).
+    tets = _positively_oriented(points, cubes[:, _KUHN].reshape(-1, 4))
     cube_of = np.repeat(np.c_[i.ravel(), j.ravel(), k.ravel()], 6, axis=0)
-    return points, _positively_oriented(points, tets), cube_of
+    if jitter:
+        rng = np.random.default_rng(seed)
+        inner = np.all((points > 0) & (points < 1), axis=1)
+        points[inner] += rng.uniform(-jitter, jitter, (int(inner.sum()), 3)) / n
+        p = points[tets]
+        det = np.einsum("ij,ij->i", p[:, 1] - p[:, 0],
+                        np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 0]))
+        if np.any(det <= 0):
+            raise ValueError("jitter %g inverts %d tetrahedra of the %d-box (seed %d): use a "
+                             "smaller jitter" % (jitter, int(np.sum(det <= 0)), n, seed))
+    return points, tets, cube_of
 
 
 def _positively_oriented(points, tets):
@@ -673,7 +680,8 @@ def tetrahedral_box(n=4, jitter=0.0, seed=0):
     """The unit cube [0, 1]^3 as n^3 small cubes split into 6 tetrahedra each.
 
     ``jitter`` moves every interior vertex by up to ``jitter / n`` in each
-    coordinate (uniform, ``seed``); 0.3 keeps every tetrahedron positive.
+    coordinate (uniform, ``seed``); a jitter that would invert a tetrahedron
+    raises ValueError (0.2 never does: every tetrahedron keeps a positive volume).
     (n + 1)^3 points and 6 n^3 tetrahedra; Betti numbers (1, 0, 0, 0).
     """
     points, tets, _ = _box_arrays(n, jitter, seed)

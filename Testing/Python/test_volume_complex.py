@@ -46,7 +46,7 @@ def positively_oriented(points, tets):
 
 GRIDS = {
     "box": lambda: meshes.tetrahedral_box(4),
-    "jittered_box": lambda: meshes.tetrahedral_box(5, jitter=0.3, seed=1),
+    "jittered_box": lambda: meshes.tetrahedral_box(5, jitter=0.2, seed=1),
     "tunnel": lambda: meshes.tetrahedral_box_with_tunnel(6, jitter=0.2),
     "cavity": lambda: meshes.tetrahedral_box_with_cavity(6, jitter=0.2),
     "delaunay": delaunay_grid,
@@ -194,7 +194,7 @@ def test_circumcentric_dual_edges_join_circumcenters():
 
 
 def test_operators_are_scale_invariant():
-    grid = meshes.tetrahedral_box(3, jitter=0.3)
+    grid = meshes.tetrahedral_box(3, jitter=0.2)
     points, tets = meshes.grid_to_arrays(grid)
     base = vtkdec.operators(grid)
     for s in (1e-60, 1e60):
