@@ -101,13 +101,13 @@ int vtkDECVolumeAlgorithm::RequestData(
   }
   // Warnings a user should see, each naming the first element (docs/conventions.md).
   auto& core = complex->GetPrivate();
-  if (this->NeedsMetric() && complex->GetNumberOfInvertedTetrahedra() > 0)
+  if (complex->GetNumberOfInvertedTetrahedra() > 0)
   {
     vtkWarningMacro(<< complex->GetNumberOfInvertedTetrahedra()
                     << " tetrahedra are inverted (negative signed volume, left-handed vertex "
                        "order), the first is cell "
                     << complex->GetFirstInvertedTetrahedron()
-                    << "; the metric uses their unsigned volume and d their vertex order");
+                    << "; the metric uses their unsigned volume, d and 3-forms their vertex order");
   }
   if (core.NumberOfOrientationConflictTriangles > 0)
   {
