@@ -12,19 +12,27 @@ Sources > Alphabetical > Sphere, Apply; Filters > Alphabetical > Triangulate,
 Apply; then for each filter of FILTERS it selects Triangulate1 in the Pipeline
 Browser and clicks Filters > DEC > <filter> (DEC Laplacian through Filters >
 Alphabetical), Apply. The playback fails (non-zero exit) if a menu entry is
-missing. Then the order: with DECTopology1 current (its output has the point,
+missing. Then a grid of tetrahedra: Sources > Alphabetical > Wavelet, Apply; Filters >
+Alphabetical > Tetrahedralize, Apply; Filters > DEC > DEC Volume Topology, Apply; Filters >
+Alphabetical > Gradient, Apply (a point vector array beside the scalars and the topology's
+field arrays, the arrays the volume filters' input domains ask for). Then the order: with
+DECTopology1 current (its output has the point,
 vector and field arrays every filter's input domain asks for, so every entry is
 enabled), it opens Filters > DEC with the keyboard and triggers the entry at
-position 0, 1, ..., 18 (Down k times, Return), once each, without Apply. The
+position 0, 1, ..., 18 (Down k times, Return), once each, without Apply; the volume
+entries after them are disabled there (their input domain takes grids of tetrahedra only,
+and the walk skips disabled entries). With Gradient1 current it triggers the entries at
+positions 19, ..., 29, the "DEC Volume ..." filters (the surface entries before them are
+enabled on a vtkUnstructuredGrid too: their domains take any vtkDataSet). The
 check script, run in the GUI's Python shell, records every pipeline object, the
 proxies' menu hints, facts about the applied filters' outputs and the proxies
 those keystrokes created, in creation order, in a JSON file; colours
 DECLaplacian1 by its result and saves a screenshot of the GUI's render view to
 <build>/Testing/gui_screenshot.png. A second, short playback starts paraview
 without --plugins, loads the plugin as the README tells users to (Tools > Manage
-Plugins > Load New, the .so file) and triggers the first and the last entry of
-Filters > DEC. The driver asserts on the exit codes, the JSON (the created
-order must be MENU, the workflow order of Plugin/DECFiltersMenu.xml) and the
+Plugins > Load New, the .so file) and triggers the first and the last enabled entry
+of Filters > DEC on Triangulate1 (the last surface entry). The driver asserts on the exit codes, the JSON (the created
+order must be MENU then VOLUME_MENU, the order of Plugin/DECFiltersMenu.xml) and the
 screenshot's pixels.
 
 Environment: as guitest.py (VTKDEC_PLUGIN, PV_PLUGIN_PATH, VTKDEC_BUILD_DIR).
@@ -64,9 +72,17 @@ MENU = [
     "DECGradient", "DECDivergence", "DECCurl", "DECSharp", "DECFlat",
     "DECHeatSolve", "DECPoissonSolve", "DECGeodesicDistance", "DECHodgeDecomposition",
 ]
+# Then the volume filters (grids of tetrahedra), disabled while a polydata is current.
+VOLUME_MENU = [
+    "DECVolumeTopology", "DECVolumeDualMesh", "DECVolumeDeRham", "DECVolumeExteriorDerivative",
+    "DECVolumeHodgeStar", "DECVolumeLaplacian", "DECVolumeSharp", "DECVolumeFlat",
+    "DECVolumeHeatSolve", "DECVolumePoissonSolve", "DECVolumeHodgeDecomposition",
+]
 
 TRIANGULATE = "/0/0/0"            # server / Sphere1 / Triangulate1
 TOPOLOGY = TRIANGULATE + "/0"     # DECTopology1, the first child of Triangulate1
+# server / Wavelet1 / Tetrahedralize1 / DECVolumeTopology1 / Gradient1
+GRADIENT = "/0/1/0/0/0"
 
 
 def events_xml(check_script):
@@ -76,8 +92,16 @@ def events_xml(check_script):
     for name, _ in FILTERS:
         submenu = "Alphabetical" if name == "DECLaplacian" else "DEC"
         xml += [select_in_pipeline(TRIANGULATE), menu("menuFilters", submenu, name), accept()]
+    # The grid of tetrahedra, applied before the walks (an Apply after them would apply the
+    # filters they create).
+    xml += [menu("menuSources", "Alphabetical", "RTAnalyticSource"), accept(),
+            menu("menuFilters", "Alphabetical", "DataSetTriangleFilter"), accept(),
+            menu("menuFilters", "DEC", "DECVolumeTopology"), accept(),
+            menu("menuFilters", "Alphabetical", "Gradient"), accept()]
     for position in range(len(MENU)):
         xml += [select_in_pipeline(TOPOLOGY), menu_by_position("menuFilters", "DEC", position)]
+    for position in range(len(MENU), len(MENU) + len(VOLUME_MENU)):
+        xml += [select_in_pipeline(GRADIENT), menu_by_position("menuFilters", "DEC", position)]
     xml.append(run_script(check_script))
     return xml
 
@@ -94,7 +118,8 @@ with open(%(result)r, "w") as f:
 
 def dialog_events_xml(created_script):
     """The plugin loaded through Tools > Manage Plugins (no --plugins): Filters > DEC is
-    there, in the same order (its first and its last entry, on Triangulate1)."""
+    there, in the same order (its first and its last entry enabled on Triangulate1, a
+    polydata: the volume entries after it are disabled)."""
     return [open_python_shell(), guitest.load_plugin_from_dialog(),
             menu("menuSources", "Alphabetical", "SphereSource"), accept(),
             menu("menuFilters", "Alphabetical", "Triangulate"), accept(),
@@ -129,6 +154,19 @@ try:
     out["menu_order"] = [p.GetXMLName() for _, _, p in walked]
     for _, _, p in reversed(walked):
         Delete(p)
+    # The same for the volume walk on Gradient1 (Wavelet > Tetrahedralize > DEC Volume
+    # Topology > Gradient).
+    gradient = FindSource("Gradient1")
+    walked = sorted((p.SMProxy.GetGlobalID(), n, p) for (n, _), p in GetSources().items()
+                    if "Input" in p.ListProperties() and gradient is not None
+                    and p.Input == gradient)
+    out["volume_menu_order"] = [p.GetXMLName() for _, _, p in walked]
+    for _, _, p in reversed(walked):
+        Delete(p)
+    volume_topology = FindSource("DECVolumeTopology1")
+    if volume_topology is not None:
+        betti = servermanager.Fetch(volume_topology).GetFieldData().GetArray("BettiNumbers")
+        out["volume_betti"] = [betti.GetValue(k) for k in range(4)] if betti else None
     by_xml = {p.GetXMLName(): (n, p) for (n, _), p in GetSources().items()}
     pdm = servermanager.ProxyManager().SMProxyManager.GetProxyDefinitionManager()
     tri_data = servermanager.Fetch(tri)
@@ -284,6 +322,17 @@ def main():
     if order != MENU:
         problems.append("Filters > DEC is not in the workflow order: the entries at positions "
                         "0..%d created %s, expected %s" % (len(MENU) - 1, order, MENU))
+    volume_order = facts.get("volume_menu_order")
+    print("Filters > DEC on a grid of tetrahedra, positions %d..%d: %s"
+          % (len(MENU), len(MENU) + len(VOLUME_MENU) - 1, volume_order))
+    if volume_order != VOLUME_MENU:
+        problems.append("Filters > DEC on Gradient1 (a grid of tetrahedra): the entries at "
+                        "positions %d..%d created %s, expected %s"
+                        % (len(MENU), len(MENU) + len(VOLUME_MENU) - 1, volume_order,
+                           VOLUME_MENU))
+    if facts.get("volume_betti") != [1, 0, 0, 0]:
+        problems.append("DECVolumeTopology1 on the tetrahedralized Wavelet: BettiNumbers %r, "
+                        "expected [1, 0, 0, 0]" % facts.get("volume_betti"))
     print("loaded with Tools > Manage Plugins, created: %s" % created)
     if created != ["SphereSource", "TriangleFilter", MENU[0], MENU[-1]]:
         problems.append("with the plugin loaded through Tools > Manage Plugins, the first and "
@@ -292,8 +341,9 @@ def main():
     if problems:
         guitest.fail("\n  ".join(["%d problem(s):" % len(problems)] + problems))
     print("PASS: %d DEC filters created through the menus in the GUI; Filters > DEC in the "
-          "workflow order (%d entries), also when loaded through Tools > Manage Plugins"
-          % (len(FILTERS), len(MENU)))
+          "workflow order (%d entries, then %d volume entries on a grid of tetrahedra), also "
+          "when loaded through Tools > Manage Plugins" % (len(FILTERS), len(MENU),
+                                                          len(VOLUME_MENU)))
     return 0
 
 
