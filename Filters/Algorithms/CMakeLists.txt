@@ -47,19 +47,24 @@ endforeach ()
 # DEC::Filters: the VTK pipeline algorithms over DEC::Core.
 # Eigen stays in these private headers: wrapped headers never see templates.
 set(private_headers
+  vtkDECDeRhamMapPrivate.h
   vtkDECDistributedGeodesic.h
   vtkDECDistributedHodge.h
   vtkDECDistributedSolver.h
+  vtkDECExpressionPrivate.h
   vtkDECFilterUtilities.h
   vtkDECPartition.h
   vtkDECPropertyRange.h
+  vtkDECQuadraturePrivate.h
   vtkDECSelectedPoints.h
   vtkDECVectorFieldsPrivate.h
   vtkDECVolumeUtilities.h)
 set(private_sources
+  vtkDECDeRhamMapPrivate.cxx
   vtkDECDistributedGeodesic.cxx
   vtkDECDistributedHodge.cxx
   vtkDECDistributedSolver.cxx
+  vtkDECExpressionPrivate.cxx
   vtkDECFilterUtilities.cxx
   vtkDECPartition.cxx
   vtkDECSelectedPoints.cxx
