@@ -19,10 +19,12 @@ if [[ ! -f "$build_dir/build.ninja" ]]; then
     -DVTKDEC_USE_CHOLMOD=OFF \
     -DPython3_EXECUTABLE=/usr/bin/python3
 fi
-ninja -C "$build_dir" -j"${VTKDEC_JOBS:-2}" FuzzDECOFFReader FuzzDECPLYReader FuzzDECFilters
+ninja -C "$build_dir" -j"${VTKDEC_JOBS:-2}" FuzzDECOFFReader FuzzDECPLYReader FuzzDECFilters \
+  FuzzDECVolumeFilters
 
 status=0
-for target in off:FuzzDECOFFReader ply:FuzzDECPLYReader filters:FuzzDECFilters; do
+for target in off:FuzzDECOFFReader ply:FuzzDECPLYReader filters:FuzzDECFilters \
+    volume:FuzzDECVolumeFilters; do
   corpus=${target%%:*}
   binary=${target##*:}
   work="$build_dir/corpus/$corpus"

@@ -26,7 +26,7 @@ endif ()
 set(vtkdec_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
   -fno-sanitize-recover=undefined)
 foreach (target_and_module IN ITEMS FuzzDECOFFReader=DEC::IO FuzzDECPLYReader=DEC::IO
-    FuzzDECFilters=DEC::Filters)
+    FuzzDECFilters=DEC::Filters FuzzDECVolumeFilters=DEC::Filters)
   string(REPLACE "=" ";" pair "${target_and_module}")
   list(GET pair 0 target)
   list(GET pair 1 module)
@@ -46,6 +46,8 @@ if (BUILD_TESTING)
     COMMAND FuzzDECPLYReader -runs=0 "${CMAKE_CURRENT_SOURCE_DIR}/corpus/ply")
   add_test(NAME fuzz.FuzzDECFilters
     COMMAND FuzzDECFilters -runs=0 "${CMAKE_CURRENT_SOURCE_DIR}/corpus/filters")
+  add_test(NAME fuzz.FuzzDECVolumeFilters
+    COMMAND FuzzDECVolumeFilters -runs=0 "${CMAKE_CURRENT_SOURCE_DIR}/corpus/volume")
   set_tests_properties(fuzz.FuzzDECOFFReader fuzz.FuzzDECPLYReader fuzz.FuzzDECFilters
-    PROPERTIES LABELS "fuzz")
+    fuzz.FuzzDECVolumeFilters PROPERTIES LABELS "fuzz")
 endif ()

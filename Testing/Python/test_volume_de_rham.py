@@ -298,7 +298,16 @@ def test_a_reversed_tetrahedron_integrates_to_minus(run_filter):
     P = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
     for tet, sign in (([0, 1, 2, 3], 1), ([1, 0, 2, 3], -1)):
         grid = meshes.grid_from_arrays(P, [tet])
-        r = values(de_rham(run_filter, grid, 3, "x*y*z + 1")[1], 3)
+        alg = vtkdec.vtkDECVolumeDeRham()
+        alg.SetInputData(grid)
+        alg.SetDegree(3)
+        alg.SetExpression("x*y*z + 1")
+        out, errors, warnings = run_filter(alg)
+        assert not errors
+        # The reversed one is named in the inverted-tetrahedra warning, and only it.
+        assert [w for w in warnings if "inverted" in w and "cell 0" in w] == \
+            (warnings if sign < 0 else []) and len(warnings) == (1 if sign < 0 else 0)
+        r = values(out, 3)
         # integral over the unit corner of x y z is 1/720, of 1 is 1/6
         assert abs(r[0] - sign * (1 / 720 + 1 / 6)) < 1e-15
 
