@@ -19,7 +19,7 @@
 namespace vtkDECSelectedPoints
 {
 bool InputPointIds(
-  vtkDataObject* input, vtkPolyData* surface, std::vector<vtkIdType>& ids, std::string& error)
+  vtkDataObject* input, vtkDataSet* surface, std::vector<vtkIdType>& ids, std::string& error)
 {
   const vtkIdType n = surface->GetNumberOfPoints();
   ids.resize(n);
@@ -45,7 +45,7 @@ bool InputPointIds(
   return true;
 }
 
-bool Mark(vtkSelection* selection, vtkDataObject* input, vtkPolyData* surface,
+bool Mark(vtkSelection* selection, vtkDataObject* input, vtkDataSet* surface,
   std::vector<unsigned char>& marked, std::string& error)
 {
   if (!selection || selection->GetNumberOfNodes() == 0)

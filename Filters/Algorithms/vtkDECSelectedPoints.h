@@ -10,7 +10,8 @@
  * (Hover Points On, the spreadsheet view, the render view's selection tools).
  * When the input is a vtkPolyData the surface is the input itself; any other
  * data set gets its outer surface extracted (vtkDECAlgorithm), whose point data
- * "vtkOriginalPointIds" maps each surface point back to its input point.
+ * "vtkOriginalPointIds" maps each surface point back to its input point. The volume
+ * filters pass their grid as both (the complex's vertices are the grid's points).
  */
 
 #ifndef vtkDECSelectedPoints_h
@@ -22,7 +23,7 @@
 #include <vector>
 
 class vtkDataObject;
-class vtkPolyData;
+class vtkDataSet;
 class vtkSelection;
 
 namespace vtkDECSelectedPoints
@@ -33,7 +34,7 @@ namespace vtkDECSelectedPoints
  * otherwise. False with `error` when an extracted surface has no such array.
  */
 bool InputPointIds(
-  vtkDataObject* input, vtkPolyData* surface, std::vector<vtkIdType>& ids, std::string& error);
+  vtkDataObject* input, vtkDataSet* surface, std::vector<vtkIdType>& ids, std::string& error);
 
 /**
  * Set marked[v] = 1 (marked has one entry per point of `surface`) for every
@@ -50,7 +51,7 @@ bool InputPointIds(
  * `error` when the nodes select elements other than points and cells, or mix
  * points and cells.
  */
-bool Mark(vtkSelection* selection, vtkDataObject* input, vtkPolyData* surface,
+bool Mark(vtkSelection* selection, vtkDataObject* input, vtkDataSet* surface,
   std::vector<unsigned char>& marked, std::string& error);
 }
 
