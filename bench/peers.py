@@ -75,11 +75,17 @@ WORKER_IMPORTS = {
 }
 
 
-def measurement(name, kind):
-    def register(fn):
-        MEASUREMENTS[name] = (kind, fn)
-        return fn
-    return register
+def registrar(measurements):
+    """A decorator @measurement(name, kind) that registers a function in `measurements`."""
+    def measurement(name, kind):
+        def register(fn):
+            measurements[name] = (kind, fn)
+            return fn
+        return register
+    return measurement
+
+
+measurement = registrar(MEASUREMENTS)
 
 
 # Table rows: (job, label, (vtkDEC measurement, result key),
@@ -708,9 +714,12 @@ def ensure_venv(venv):
 
 
 class Workers:
-    """Runs a measurement (or a helper) of this script in its own process."""
+    """Runs a measurement (or a helper) of a script (this one by default) in its own process;
+    `measurements` is that script's MEASUREMENTS."""
 
-    def __init__(self, build, venv_python):
+    def __init__(self, build, venv_python, script=None, measurements=None):
+        self.script = os.path.abspath(script or __file__)
+        self.measurements = MEASUREMENTS if measurements is None else measurements
         base = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
         self.env = {"vtkdec": dict(base, PYTHONPATH=os.path.join(build, "python")),
                     "vtk": base, "venv": base}
@@ -719,7 +728,7 @@ class Workers:
 
     def run(self, kind, args, name=None):
         """The JSON the worker prints last, or {"failed": reason}."""
-        cmd = [self.python[kind], os.path.abspath(__file__)] + args
+        cmd = [self.python[kind], self.script] + args
         proc = subprocess.run(cmd, env=self.env[kind], stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True)
         for line in proc.stderr.splitlines():
@@ -733,7 +742,7 @@ class Workers:
         return json.loads(proc.stdout.strip().splitlines()[-1])
 
     def measure(self, name, mesh):
-        return self.run(MEASUREMENTS[name][0], ["--worker", name, "--mesh", mesh], name)
+        return self.run(self.measurements[name][0], ["--worker", name, "--mesh", mesh], name)
 
 
 def _fmt_s(seconds):

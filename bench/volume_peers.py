@@ -42,11 +42,7 @@ WORKER_IMPORTS = {
 }
 
 
-def measurement(name, kind):
-    def register(fn):
-        MEASUREMENTS[name] = (kind, fn)
-        return fn
-    return register
+measurement = peers.registrar(MEASUREMENTS)
 
 
 ROWS = [
@@ -177,28 +173,6 @@ def p_poisson_amd(mesh):
     return _peer_poisson(mesh, "amd")
 
 
-class Workers(peers.Workers):
-    """peers.Workers running this script's own measurements."""
-
-    def run(self, kind, args, name=None):
-        import subprocess
-        cmd = [self.python[kind], os.path.abspath(__file__)] + args
-        proc = subprocess.run(cmd, env=self.env[kind], stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True)
-        for line in proc.stderr.splitlines():
-            if line.strip():
-                self.messages.setdefault(line.strip(), set()).add(name or args[0])
-        if proc.returncode != 0:
-            tail = proc.stderr.strip().splitlines()[-1:] or [""]
-            print("volume_peers: %s failed (exit %d) %s" % (" ".join(cmd), proc.returncode,
-                                                            tail[0]), file=sys.stderr, flush=True)
-            return {"failed": "exit %d" % proc.returncode}
-        return json.loads(proc.stdout.strip().splitlines()[-1])
-
-    def measure(self, name, mesh):
-        return self.run(MEASUREMENTS[name][0], ["--worker", name, "--mesh", mesh], name)
-
-
 def report(sizes, rows, results):
     lines = ["| job | tetrahedra | vtkDEC min – median – max | peer | peer min – median – max "
              "| ratio of medians | RSS growth vtkDEC / peer | target | check vtkDEC | check peer |",
@@ -268,7 +242,8 @@ def main(argv=None):
     jobs = [x.strip() for x in args.jobs.split(",") if x.strip()]
     rows = [r for r in ROWS if r[0] in jobs]
     build = os.path.abspath(args.build)
-    workers = Workers(build, peers.ensure_venv(os.path.abspath(args.venv)))
+    workers = peers.Workers(build, peers.ensure_venv(os.path.abspath(args.venv)), __file__,
+                            MEASUREMENTS)
     folder = tempfile.mkdtemp(prefix="vtkdec-volume-peers-")
     results = {}
     try:
