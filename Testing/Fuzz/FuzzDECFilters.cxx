@@ -3,6 +3,7 @@
 // arbitrary cells (out-of-range ids, repeated ids, quads, lines) and arbitrary
 // arrays (wrong lengths, NaN) through the core and every DEC filter. A filter
 // may refuse the input; it must never crash, hang or read out of bounds.
+#include "FuzzDECBytes.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDECAngleDefect.h"
@@ -44,32 +45,7 @@
 
 namespace
 {
-/// Reads bytes from the fuzz input, 0 once it is exhausted.
-struct Bytes
-{
-  const std::uint8_t* Data;
-  std::size_t Size;
-  std::size_t Position = 0;
-  std::uint8_t Next() { return this->Position < this->Size ? this->Data[this->Position++] : 0; }
-};
-
-double Coordinate(Bytes& bytes, double scale)
-{
-  const std::uint8_t b = bytes.Next();
-  switch (b)
-  {
-    case 255:
-      return std::numeric_limits<double>::quiet_NaN();
-    case 254:
-      return std::numeric_limits<double>::infinity();
-    case 253:
-      return 1e300;
-    case 252:
-      return 1e-300;
-    default:
-      return (static_cast<int>(b) - 126) * scale;
-  }
-}
+using Bytes = FuzzDECBytes;
 
 vtkSmartPointer<vtkPolyData> MakeMesh(Bytes& bytes)
 {
@@ -80,8 +56,8 @@ vtkSmartPointer<vtkPolyData> MakeMesh(Bytes& bytes)
   points->SetDataTypeToDouble();
   for (int i = 0; i < numberOfPoints; ++i)
   {
-    const double x = Coordinate(bytes, scale), y = Coordinate(bytes, scale),
-                 z = Coordinate(bytes, scale);
+    const double x = FuzzDECCoordinate(bytes, scale), y = FuzzDECCoordinate(bytes, scale),
+                 z = FuzzDECCoordinate(bytes, scale);
     points->InsertNextPoint(x, y, z);
   }
   vtkNew<vtkCellArray> polys, lines;
@@ -111,7 +87,7 @@ vtkSmartPointer<vtkPolyData> MakeMesh(Bytes& bytes)
   u->SetNumberOfTuples(numberOfValues);
   for (vtkIdType i = 0; i < u->GetNumberOfValues(); ++i)
   {
-    u->SetValue(i, Coordinate(bytes, 0.01));
+    u->SetValue(i, FuzzDECCoordinate(bytes, 0.01));
   }
   mesh->GetPointData()->AddArray(u);
   vtkNew<vtkDoubleArray> w;
