@@ -28,14 +28,21 @@
  * boundary vertices, the corners of the triangles of one tetrahedron, keep their u0 values).
  * Points used by no tetrahedron keep their u0 values.
  *
- * The implicit steps solve with one sparse Cholesky factorization (vtkDECLinearSolver:
- * CHOLMOD when built with it, Eigen's SimplicialLDLT otherwise) of M + shift K on the free
- * vertices, reused for every step and kept between executions while the grid (the same
- * complex, unchanged), Mass, Formulation, Scheme, BoundaryCondition and alpha dt are the
- * same: a new u0, or Time together with NumberOfSteps at a fixed step, does not refactor.
- * GetNumberOfFactorizations() counts the factorizations done. (The surfaces' conjugate
- * gradients, long-time path, intrinsic Delaunay and animation time steps have no volume
- * counterpart here: every implicit step is a direct solve.)
+ * The steps are DEC::Core's vtkDECHeatSolver, the one of vtkDECHeatSolve, on the volume K and
+ * M (vtkDECLaplaceSystem). The implicit steps solve with one sparse Cholesky factorization
+ * (vtkDECLinearSolver: CHOLMOD when built with it, Eigen's SimplicialLDLT otherwise) of
+ * M + shift K on the free vertices, reused for every step, from the process-wide
+ * vtkDECFactorizationCache: shared with every solver of the same system and held by this
+ * filter between executions while the grid (the same complex, unchanged), Mass,
+ * Formulation, Scheme, BoundaryCondition and alpha dt are the same: a new u0, or Time
+ * together with NumberOfSteps at a fixed step, does not refactor.
+ * GetNumberOfFactorizations() counts the factorizations this filter had to do. When alpha dt
+ * is so large that the mass sinks below the rounding of alpha dt K (alpha dt max(K_vv / M_v)
+ * > 1e10) a Neumann run takes the surfaces' long-time path (a fixed-point iteration on K
+ * with one vertex pinned per component, well conditioned at any step); a Dirichlet run
+ * solves M + shift K directly at any step. (The surfaces' conjugate gradients,
+ * intrinsic Delaunay and animation time steps have no volume counterpart here: every
+ * implicit step is a direct solve.)
  *
  * Output: a shallow copy of the input with the point array OutputArrayName (default
  * "Heat", a primal 0-form) and the field data "HeatTime" (the t reached, in the grid's
@@ -44,7 +51,8 @@
  * Errors: an initial condition that is not a point array; a non-positive
  * DiffusionCoefficient or a non-finite Time; a vertex with a non-positive mass (Mass
  * Circumcentric on a poorly shaped grid: use Barycentric); a system that is not positive
- * definite; a solution that is not finite (forward Euler beyond its bound).
+ * definite; a long-time iteration that does not converge; a solution that is not finite
+ * (forward Euler beyond its bound).
  *
  * @sa vtkDECHeatSolve vtkDECVolumePoissonSolve vtkDECVolumeAlgorithm
  */
@@ -178,8 +186,9 @@ public:
   ///@{
   /**
    * Keep the sparse factorization between updates, so that a new initial condition or
-   * number of steps at the same step is solved without refactoring. Default on. Off: it is
-   * released when the update ends.
+   * number of steps at the same step is solved without refactoring. Default on. Off: this
+   * filter lets go of it when the update ends (it is freed unless another solver of the same
+   * system still holds it).
    */
   vtkSetMacro(KeepFactorizations, bool);
   vtkGetMacro(KeepFactorizations, bool);

@@ -3,8 +3,8 @@
 #include "vtkDECPropertyRange.h"
 
 #include "vtkDECFilterUtilities.h"
-#include "vtkDECLaplaceSystem.h"
 #include "vtkDECLinearSolver.h"
+#include "vtkDECPoissonSolver.h"
 #include "vtkDECVolumeUtilities.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
@@ -17,10 +17,8 @@
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkWeakPointer.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 
 vtkStandardNewMacro(vtkDECVolumePoissonSolve);
@@ -30,16 +28,11 @@ vtkDECSetEnumPropertyMacro(vtkDECVolumePoissonSolve, Mass, MASS_BARYCENTRIC, MAS
 vtkDECSetEnumPropertyMacro(vtkDECVolumePoissonSolve, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace volume = vtkDECVolumeUtilities;
-using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
 
-/// The factor of K on the unknowns, and what it was made from (kept between executions).
+/// The solver; it holds its factor (from vtkDECFactorizationCache) between executions.
 struct vtkDECVolumePoissonSolve::vtkInternals
 {
-  vtkWeakPointer<vtkDECComplex> Complex;
-  vtkMTimeType ComplexTime = 0;
-  int Formulation = -1;
-  std::vector<int> Unknowns;
-  std::shared_ptr<const vtkDECLinearSolver> Factor;
+  vtkDECPoissonSolver Solver;
 };
 
 vtkDECVolumePoissonSolve::vtkDECVolumePoissonSolve()
@@ -174,201 +167,65 @@ int vtkDECVolumePoissonSolve::Execute(vtkDECVolumeExecution& execution)
     vtkWarningMacro("the Dirichlet point selection holds no point of the grid: the problem is "
                     "solved as a Neumann one (compatibility correction and mean-zero gauge)");
   }
-  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(nv, ncomp);
+  Eigen::MatrixXd heldValues = Eigen::MatrixXd::Zero(nv, ncomp);
   for (vtkIdType v = 0; values && v < nv; ++v)
   {
     for (Eigen::Index c = 0; held[v] && c < ncomp; ++c)
     {
-      u(v, c) = values->GetComponent(v, static_cast<int>(c));
+      heldValues(v, c) = values->GetComponent(v, static_cast<int>(c));
     }
   }
-  if (!u.allFinite())
+  if (!heldValues.allFinite())
   {
     vtkErrorMacro("the Dirichlet values contain NaN or Inf on held points");
     return 0;
   }
 
-  // ---- K and M -----------------------------------------------------------------------------
-  const std::vector<double>& star1 = core.VolumeStar(1, this->Formulation);
-  const SparseMatrix stiffness = core.Stiffness(
-    Eigen::Map<const Eigen::VectorXd>(star1.data(), static_cast<Eigen::Index>(star1.size())));
-  const std::vector<double>& mass = core.VolumeStar(0, this->Mass);
-  for (vtkIdType v = 0; v < nv; ++v)
+  // ---- solve (vtkDECPoissonSolver: compatibility, gauge, the shared factor of K) ----------
+  vtkDECFilterUtilities::LaplaceOptions options;
+  options.Formulation = this->Formulation;
+  options.Mass = this->Mass;
+  vtkDECLaplaceOptions coreOptions;
+  vtkDECPoissonSolver& solver = this->Internals->Solver;
+  if (!vtkDECFilterUtilities::ToCoreOptions(options, coreOptions, error) ||
+    !solver.SetSystem(complex, coreOptions, error))
   {
-    if (core.VertexIsReferenced[v] && !(mass[v] > 0.0))
-    {
-      vtkErrorMacro(<< "vertex " << v << " has a non-positive mass (" << mass[v]
-                    << ", Mass " << vtkDECOptions::GetGeometryName(this->Mass)
-                    << "); the Poisson solve needs a positive mass: use Mass Barycentric");
-      return 0;
-    }
+    vtkErrorMacro(<< error);
+    return 0;
   }
   this->UpdateProgress(0.1);
-
-  // ---- unknowns, pinned vertices, compatibility --------------------------------------------
-  // Every component with no held vertex floats: its smallest vertex is pinned to 0, f loses
-  // its M-weighted mean there, and u gets M-weighted mean zero (vtkDECPoissonSolver's rules).
-  const std::vector<vtkIdType>& component = core.VertexComponents();
-  const vtkIdType ncomponents = core.NumberOfComponents();
-  std::vector<unsigned char> componentHeld(ncomponents, 0);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (held[v])
-    {
-      componentHeld[component[v]] = 1;
-    }
-  }
-  std::vector<vtkIdType> floatingIndex(ncomponents, -1);
-  vtkIdType nfloating = 0;
-  std::vector<int> unknown(nv, -1);
-  int nunknown = 0;
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (!core.VertexIsReferenced[v] || held[v])
-    {
-      continue;
-    }
-    const vtkIdType c = component[v];
-    if (!componentHeld[c] && floatingIndex[c] < 0)
-    {
-      floatingIndex[c] = nfloating++; // pinned, not an unknown
-      continue;
-    }
-    unknown[v] = nunknown++;
-  }
-  auto floating = [&](vtkIdType v) {
-    return core.VertexIsReferenced[v] ? floatingIndex[component[v]] : -1;
+  vtkDECPoissonSolver::Result result;
+  auto progress = [this](double fraction) {
+    this->UpdateProgress(0.1 + 0.85 * fraction);
+    return !this->CheckAbort();
   };
-  Eigen::MatrixXd f = form.Values;
-  Eigen::MatrixXd correction = Eigen::MatrixXd::Zero(nfloating, ncomp);
-  Eigen::MatrixXd largest = Eigen::MatrixXd::Zero(nfloating, ncomp);
-  Eigen::VectorXd totalMass = Eigen::VectorXd::Zero(nfloating);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    const vtkIdType k = floating(v);
-    if (k >= 0)
-    {
-      totalMass[k] += mass[v];
-    }
-  }
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    const vtkIdType k = floating(v);
-    if (k >= 0)
-    {
-      correction.row(k) += (mass[v] / totalMass[k]) * f.row(v);
-      largest.row(k) = largest.row(k).cwiseMax(f.row(v).cwiseAbs());
-    }
-  }
-  for (vtkIdType k = 0; k < nfloating; ++k)
-  {
-    for (Eigen::Index c = 0; c < ncomp; ++c)
-    {
-      if (std::abs(correction(k, c)) > 1e-8 * largest(k, c))
-      {
-        vtkWarningMacro("the source has a non-zero mean "
-          << correction(k, c) << " (component " << c << ") on a connected part with no held "
-          << "point (Neumann): Delta u = f has no solution unless the integral of f is 0; "
-             "solved with f minus its mean (field array CompatibilityCorrection)");
-        break;
-      }
-    }
-  }
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    const vtkIdType k = floating(v);
-    if (k >= 0)
-    {
-      f.row(v) -= correction.row(k);
-    }
-  }
-
-  // ---- factor K on the unknowns, or reuse the kept factor -----------------------------------
-  vtkInternals& kept = *this->Internals;
-  if (nunknown > 0 &&
-    !(kept.Factor && kept.Complex == complex && kept.ComplexTime == complex->GetMTime() &&
-      kept.Formulation == this->Formulation && kept.Unknowns == unknown))
-  {
-    kept.Factor.reset();
-    auto factor = std::make_shared<vtkDECLinearSolver>();
-    const SparseMatrix reduced =
-      vtkDECLaplaceSystem::Restrict(stiffness, 1.0, Eigen::VectorXd(), unknown, nunknown);
-    const bool factored = factor->Factorize(reduced, error, [this](double fraction) {
-      this->UpdateProgress(0.1 + 0.8 * fraction);
-      return !this->CheckAbort();
-    });
-    if (!factored && error.empty())
-    {
-      vtkDECFilterUtilities::ReportAbort(this);
-      return 1;
-    }
-    if (!factored)
-    {
-      vtkErrorMacro(<< error << ". The stiffness K = d0^T *1 d0 must be positive definite on "
-                                "the free vertices: negative circumcentric weights (poorly "
-                                "shaped tetrahedra) can break this; try the Barycentric DEC "
-                                "formulation");
-      return 0;
-    }
-    ++this->NumberOfFactorizations;
-    kept.Factor = factor;
-    kept.Complex = complex;
-    kept.ComplexTime = complex->GetMTime();
-    kept.Formulation = this->Formulation;
-    kept.Unknowns = unknown;
-  }
-  if (this->CheckAbort())
-  {
-    vtkDECFilterUtilities::ReportAbort(this);
-    return 1;
-  }
-
-  // ---- right-hand side -M f - K_(free, held) u_held, solve, gauge -------------------------
-  if (nunknown > 0)
-  {
-    const Eigen::MatrixXd heldFlux = stiffness * u; // u is zero off the held points here
-    Eigen::MatrixXd rhs(nunknown, ncomp);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      if (unknown[v] >= 0)
-      {
-        rhs.row(unknown[v]) = -mass[v] * f.row(v) - heldFlux.row(v);
-      }
-    }
-    const Eigen::MatrixXd solution = kept.Factor->Solve(rhs);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      if (unknown[v] >= 0)
-      {
-        u.row(v) = solution.row(unknown[v]);
-      }
-    }
-  }
-  if (nfloating > 0)
-  {
-    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(nfloating, ncomp);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      const vtkIdType k = floating(v);
-      if (k >= 0)
-      {
-        mean.row(k) += (mass[v] / totalMass[k]) * u.row(v);
-      }
-    }
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      const vtkIdType k = floating(v);
-      if (k >= 0)
-      {
-        u.row(v) -= mean.row(k);
-      }
-    }
-  }
+  const bool solved = solver.Solve(held, form.Values, heldValues, result, error, progress);
   if (!this->KeepFactorizations)
   {
     this->Internals.reset(new vtkInternals); // the factor's memory goes back now
   }
-  if (!u.allFinite())
+  if (!solved)
+  {
+    vtkErrorMacro(<< error << ". The stiffness K = d0^T *1 d0 must be positive definite on "
+                              "the free vertices: negative circumcentric weights (poorly "
+                              "shaped tetrahedra) can break this; try the Barycentric DEC "
+                              "formulation");
+    return 0;
+  }
+  this->NumberOfFactorizations += result.Factored ? 1 : 0;
+  if (result.Aborted || this->CheckAbort())
+  {
+    vtkDECFilterUtilities::ReportAbort(this);
+    return 1;
+  }
+  for (const auto& mean : result.NonZeroMeans)
+  {
+    vtkWarningMacro("the source has a non-zero mean "
+      << mean.first << " (component " << mean.second << ") on a connected part with no held "
+      << "point (Neumann): Delta u = f has no solution unless the integral of f is 0; "
+         "solved with f minus its mean (field array CompatibilityCorrection)");
+  }
+  if (!result.Solution.allFinite())
   {
     vtkErrorMacro("the solution is not finite");
     return 0;
@@ -376,19 +233,20 @@ int vtkDECVolumePoissonSolve::Execute(vtkDECVolumeExecution& execution)
 
   // ---- output --------------------------------------------------------------------------------
   vtkUnstructuredGrid* output = execution.Output;
-  volume::StoreForm(output, volume::Element::Vertex, u, this->OutputArrayName, 0, false);
+  volume::StoreForm(
+    output, volume::Element::Vertex, result.Solution, this->OutputArrayName, 0, false);
   vtkFieldData* fieldData = output->GetFieldData();
   vtkDECFilterUtilities::SetFieldValue<vtkStringArray>(
-    fieldData, "DECSolver", nunknown > 0 ? vtkDECLinearSolver::BackendName() : "none");
+    fieldData, "DECSolver", result.NumberOfUnknowns > 0 ? vtkDECLinearSolver::BackendName() : "none");
   auto corrections = vtkSmartPointer<vtkDoubleArray>::New();
   corrections->SetName("CompatibilityCorrection");
   corrections->SetNumberOfComponents(static_cast<int>(ncomp));
-  corrections->SetNumberOfTuples(nfloating);
-  for (vtkIdType k = 0; k < nfloating; ++k)
+  corrections->SetNumberOfTuples(result.Correction.rows());
+  for (vtkIdType k = 0; k < result.Correction.rows(); ++k)
   {
     for (Eigen::Index c = 0; c < ncomp; ++c)
     {
-      corrections->SetTypedComponent(k, static_cast<int>(c), correction(k, c));
+      corrections->SetTypedComponent(k, static_cast<int>(c), result.Correction(k, c));
     }
   }
   fieldData->RemoveArray("CompatibilityCorrection");

@@ -42,14 +42,15 @@
  * that component (exact: one vertex per such component is pinned to 0, then the mean is
  * subtracted).
  *
- * Factorization. One sparse Cholesky factorization (vtkDECLinearSolver: CHOLMOD when built
- * with it, Eigen's SimplicialLDLT otherwise; field data string "DECSolver") of K restricted
- * to the unknowns. It is kept between executions while the grid (the same complex,
- * unchanged), Formulation and the set of unknowns (BoundaryCondition and the fixed set) are:
- * a new f, new held values or a new Mass (M enters the right-hand side only) cost two
- * triangular solves. GetNumberOfFactorizations() counts the factorizations done. (The
- * surface filters' process-wide vtkDECFactorizationCache assembles surface matrices and is
- * not used here: the factor is this filter's own.)
+ * The solve is DEC::Core's vtkDECPoissonSolver, the one of vtkDECPoissonSolve, on the volume
+ * K and M (vtkDECLaplaceSystem). Factorization: one sparse Cholesky factorization
+ * (vtkDECLinearSolver: CHOLMOD when built with it, Eigen's SimplicialLDLT otherwise; field
+ * data string "DECSolver") of K restricted to the unknowns, from the process-wide
+ * vtkDECFactorizationCache: shared with every solver of the same system (the same complex,
+ * unchanged, Formulation and set of unknowns) and held by this filter between executions.
+ * A new f, new held values or a new Mass (M enters the right-hand side only) cost two
+ * triangular solves. GetNumberOfFactorizations() counts the factorizations this filter had
+ * to do.
  *
  * Output: a shallow copy of the input with the point array OutputArrayName (default
  * "Solution", a primal 0-form; points used by no tetrahedron get 0) and the field arrays
@@ -155,7 +156,8 @@ public:
   ///@{
   /**
    * Keep the sparse factorization between updates, so that a new right-hand side is solved
-   * without refactoring. Default on. Off: it is released when the update ends.
+   * without refactoring. Default on. Off: this filter lets go of it when the update ends
+   * (it is freed unless another solver of the same system still holds it).
    */
   vtkSetMacro(KeepFactorizations, bool);
   vtkGetMacro(KeepFactorizations, bool);

@@ -132,6 +132,13 @@ vtkDECLaplaceSystem::SparseMatrix vtkDECFactorizationCache::Assemble(
     error = "no complex";
     return vtkDECLaplaceSystem::SparseMatrix();
   }
+  if (key.Complex->GetPrivate().Dimension == 3 &&
+    key.MatrixKind != vtkDECSystemKey::Kind::ShiftedLaplace &&
+    key.MatrixKind != vtkDECSystemKey::Kind::Stiffness)
+  {
+    error = "the coexact Hodge and triangulation systems are defined on surfaces only";
+    return vtkDECLaplaceSystem::SparseMatrix();
+  }
   if (key.MatrixKind == vtkDECSystemKey::Kind::CoexactHodge)
   {
     return AssembleCoexact(key);
@@ -146,12 +153,20 @@ vtkDECLaplaceSystem::SparseMatrix vtkDECFactorizationCache::Assemble(
       withMass ? triangulation->Mass(vtkDECOptions::Mixed) : Eigen::VectorXd(), key.Unknowns,
       key.NumberOfUnknowns);
   }
+  auto& core = key.Complex->GetPrivate();
+  const bool withMass = key.MatrixKind == vtkDECSystemKey::Kind::ShiftedLaplace;
+  vtkDECLaplaceOptions laplace = key.Laplace;
+  if (!withMass && core.Dimension == 3)
+  {
+    // Make() normalizes an unused mass to Mixed, which a volume refuses: any volume mass
+    // builds the same K.
+    laplace.Mass = vtkDECLaplaceOptions::MassType::Barycentric;
+  }
   vtkDECLaplaceSystem system;
-  if (!system.Build(key.Complex->GetPrivate(), key.Laplace, error))
+  if (!system.Build(core, laplace, error))
   {
     return vtkDECLaplaceSystem::SparseMatrix();
   }
-  const bool withMass = key.MatrixKind == vtkDECSystemKey::Kind::ShiftedLaplace;
   return vtkDECLaplaceSystem::Restrict(system.Stiffness, key.Shift,
     withMass ? system.Mass : Eigen::VectorXd(), key.Unknowns, key.NumberOfUnknowns);
 }

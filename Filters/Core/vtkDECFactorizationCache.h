@@ -7,7 +7,8 @@
  * the complex (identity and MTime), the kind of matrix, the Laplace options, the shift and
  * the unknowns. Assemble() builds the matrix from the key and nothing else, so a key
  * cannot miss an option that changes the matrix: every solver (heat, Poisson, geodesics,
- * Hodge) asks Acquire() for its factor and gets the one already factored for an equal key,
+ * Hodge; on surfaces and, for the ShiftedLaplace and Stiffness kinds, on volumes) asks
+ * Acquire() for its factor and gets the one already factored for an equal key,
  * or a new one.
  *
  * The cache holds its factors weakly: a factor lives as long as a solver holds the
@@ -109,7 +110,8 @@ public:
     vtkDECLinearSolver::Method method = vtkDECLinearSolver::Method::Direct,
     long long solves = 1);
 
-  /// The matrix `key` names, built from the key alone.
+  /// The matrix `key` names, built from the key alone (on a volume complex the ShiftedLaplace
+  /// and Stiffness kinds only; the others are refused with `error`).
   static vtkDECLaplaceSystem::SparseMatrix Assemble(const vtkDECSystemKey& key, std::string& error);
 
   /// Factorizations done by Acquire() in this process (tests).

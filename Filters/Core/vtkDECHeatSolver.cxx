@@ -150,7 +150,8 @@ bool vtkDECHeatSolver::Setup(vtkDECComplex* complex, const Options& options, std
       {
         std::ostringstream text;
         text << "vertex " << v << " has a non-positive mass (" << mass[v]
-             << "); heat flow needs a positive mass: use Mass Mixed or Barycentric";
+             << "); heat flow needs a positive mass: use Mass "
+             << (core.Dimension == 3 ? "Barycentric" : "Mixed or Barycentric");
         error = text.str();
         return false;
       }

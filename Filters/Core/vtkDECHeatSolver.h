@@ -3,8 +3,9 @@
  * @class   vtkDECHeatSolver
  * @brief   heat flow du/dt = alpha Delta u on the vertices, factored once and stepped many times
  *
- * Private to DEC::Core (not wrapped, Eigen); the solver of vtkDECHeatSolve, usable outside
- * the pipeline. Setup() builds K and M (vtkDECLaplaceSystem) and the unknowns (referenced
+ * Private to DEC::Core (not wrapped, Eigen); the solver of vtkDECHeatSolve and
+ * vtkDECVolumeHeatSolve (a volume complex: the volume K and M of vtkDECLaplaceSystem),
+ * usable outside the pipeline. Setup() builds K and M (vtkDECLaplaceSystem) and the unknowns (referenced
  * vertices, minus the boundary for Dirichlet); Advance() takes steps of dt:
  * - backward Euler (M + alpha dt K) u' = M u, Crank-Nicolson (M + alpha dt/2 K) u' =
  *   (M - alpha dt/2 K) u, forward Euler u' = u - alpha dt M^-1 K u; held (Dirichlet)

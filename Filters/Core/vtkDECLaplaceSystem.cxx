@@ -18,6 +18,32 @@ bool vtkDECLaplaceSystem::Build(
                                                              : vtkDECOptions::Mixed;
   this->Flips = 0;
   this->NegativeWeights = 0;
+  if (core.Dimension == 3)
+  {
+    // A grid of tetrahedra: K from the volume *1 (the cotan formulation's is the P1
+    // stiffness), M the volume *0. Intrinsic Delaunay and the Mixed mass are surface notions.
+    if (options.IntrinsicDelaunay || options.Mass == MassType::Mixed)
+    {
+      error = options.IntrinsicDelaunay
+        ? "IntrinsicDelaunay is defined on surfaces only"
+        : "the Mixed mass is defined on surfaces only: use Barycentric or Circumcentric";
+      return false;
+    }
+    const int starType = options.Formulation == Formulation::Cotan
+      ? vtkDECOptions::Circumcentric
+      : vtkDECOptions::Barycentric;
+    const auto& star1 = core.VolumeStar(1, starType);
+    this->Stiffness = core.Stiffness(
+      Eigen::Map<const Eigen::VectorXd>(star1.data(), static_cast<Eigen::Index>(star1.size())));
+    const auto& mass = core.VolumeStar(0, massCode);
+    this->Mass =
+      Eigen::Map<const Eigen::VectorXd>(mass.data(), static_cast<Eigen::Index>(mass.size()));
+    if (options.Formulation == Formulation::Cotan)
+    {
+      this->NegativeWeights = CountNegativeWeights(this->Stiffness);
+    }
+    return true;
+  }
   if (options.IntrinsicDelaunay)
   {
     // Cotan weights of the intrinsic Delaunay triangulation (vtkDECIntrinsicTriangulation.h).

@@ -11,6 +11,9 @@
  *   or the cotan weights of the intrinsic Delaunay triangulation;
  * - M, the lumped mass (V values; 0 at isolated points): barycentric, signed circumcentric
  *   (Voronoi) or mixed (Meyer et al. 2003) dual areas.
+ * On a volume complex (Dimension 3) K comes from the volume *1 (Cotan: the P1 stiffness)
+ * and M is the volume *0 (barycentric or circumcentric dual volumes); IntrinsicDelaunay and
+ * the Mixed mass are refused there.
  *
  * Nothing here warns: Build() returns counts (NegativeWeights, Flips) and the filters say
  * what they mean to a user.

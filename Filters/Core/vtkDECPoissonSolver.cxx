@@ -35,7 +35,8 @@ bool vtkDECPoissonSolver::SetSystem(
     {
       std::ostringstream text;
       text << "vertex " << v << " has a non-positive mass (" << mass[v]
-           << "); the Poisson solve needs a positive mass: use Mass Mixed or Barycentric";
+           << "); the Poisson solve needs a positive mass: use Mass "
+           << (core.Dimension == 3 ? "Barycentric" : "Mixed or Barycentric");
       error = text.str();
       return false;
     }

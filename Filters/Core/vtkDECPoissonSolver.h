@@ -3,8 +3,9 @@
  * @class   vtkDECPoissonSolver
  * @brief   Delta u = f on the vertices with held values, factored once and solved many times
  *
- * Private to DEC::Core (not wrapped, Eigen); the solver of vtkDECPoissonSolve, usable outside
- * the pipeline. With Delta = -M^-1 K, Solve() finds u with K u = -M f on the unknowns and
+ * Private to DEC::Core (not wrapped, Eigen); the solver of vtkDECPoissonSolve and
+ * vtkDECVolumePoissonSolve (a volume complex: the volume K and M of vtkDECLaplaceSystem),
+ * usable outside the pipeline. With Delta = -M^-1 K, Solve() finds u with K u = -M f on the unknowns and
  * u = the given values on the held vertices. Every connected component with no held vertex
  * (a closed surface, or Neumann) is "floating": f loses its mass-weighted mean there (the
  * compatibility correction, since the integral of K u is 0), its smallest vertex is pinned,

@@ -248,6 +248,32 @@ def test_factor_reused_for_a_new_initial_condition_and_the_same_step():
     assert solver.GetNumberOfFactorizations() == 3
 
 
+def test_factor_is_shared_with_another_solve_of_the_same_system():
+    """The factor comes from the shared cache: a second filter with the same grid, options and
+    step uses the first one's while it is held, and it is factored again once nobody holds it."""
+    grid = meshes.tetrahedral_box(4, jitter=0.2, seed=14)
+    p = coordinates(grid)
+    K, mass, _, _ = p1_system(grid)
+    first, _, _, _ = heat(grid, bump(p), Time=0.05, NumberOfSteps=5)
+    assert first.GetNumberOfFactorizations() == 1
+    second, _, u, _ = heat(grid, p[:, 0], Time=0.05, NumberOfSteps=5)
+    assert second.GetNumberOfFactorizations() == 0
+    reference = p[:, 0].copy()
+    step = (sp.diags(mass) + 0.01 * K).tocsc()
+    for _ in range(5):
+        reference = spla.spsolve(step, mass * reference)
+    assert np.abs(u - reference).max() < 1e-12
+    other, _, _, _ = heat(grid, p[:, 0], Time=0.05, NumberOfSteps=4)
+    assert other.GetNumberOfFactorizations() == 1  # another step: another system
+    first.SetKeepFactorizations(False)
+    second.SetKeepFactorizations(False)
+    heat(grid, bump(p), solver=first)
+    heat(grid, bump(p), solver=second)
+    assert first.GetNumberOfFactorizations() + second.GetNumberOfFactorizations() == 1
+    third, _, _, _ = heat(grid, bump(p), Time=0.05, NumberOfSteps=5)
+    assert third.GetNumberOfFactorizations() == 1  # released by both: factored again
+
+
 def test_initial_condition_that_is_not_a_point_array_is_refused():
     grid = meshes.tetrahedral_box(3)
     array = numpy_to_vtk(np.ones(grid.GetNumberOfCells()), deep=1)

@@ -312,6 +312,30 @@ def test_factor_reused_for_new_sources_values_and_mass():
     assert solver.GetNumberOfFactorizations() == 4
 
 
+def test_factor_is_shared_with_another_solve_of_the_same_system():
+    """The factor comes from the shared cache: a second filter on the same grid, options and
+    unknowns uses the first one's while it is held, and it is factored again once nobody
+    holds it."""
+    grid = meshes.tetrahedral_box(4, jitter=0.2, seed=13)
+    p = coordinates(grid)
+    K, mass, boundary = p1_system(grid)
+    exact, f = exp_problem(p)
+    first, _, _, _ = poisson(grid, f, values=exact)
+    assert first.GetNumberOfFactorizations() == 1
+    second, _, u, _ = poisson(grid, f, values=exact)
+    assert second.GetNumberOfFactorizations() == 0
+    assert np.abs(u - fem_dirichlet(K, mass, f, boundary, exact)).max() < 1e-10
+    neumann, _, _, _ = poisson(grid, f, BoundaryCondition=0, expect_warnings=True)
+    assert neumann.GetNumberOfFactorizations() == 1  # other unknowns: another system
+    first.SetKeepFactorizations(False)
+    second.SetKeepFactorizations(False)
+    poisson(grid, 2 * f, values=exact, solver=first)
+    poisson(grid, 2 * f, values=exact, solver=second)
+    assert first.GetNumberOfFactorizations() + second.GetNumberOfFactorizations() == 1
+    third, _, _, _ = poisson(grid, f, values=exact)
+    assert third.GetNumberOfFactorizations() == 1  # released by both: factored again
+
+
 # ---------------------------------------------------------------- refused input
 
 def run_expecting_error(solver):
