@@ -57,6 +57,12 @@ XML_TEXTS = {
     "Mass": {"Barycentric": 0, "Circumcentric": 1, "Mixed": 3},
     "Formulation": {"Barycentric DEC": 0, "Cotan": 1},
 }
+# The volume proxies offer the same codes without the surface-only ones (Incentric, Mixed).
+VOLUME_XML_TEXTS = {
+    "DualType": {"Barycentric": 0, "Circumcentric": 1},
+    "Mass": {"Barycentric": 0, "Circumcentric": 1},
+    "Formulation": {"Barycentric DEC": 0, "Cotan": 1},
+}
 
 PLUGIN = os.path.join(os.path.dirname(__file__), "..", "..", "Plugin")
 
@@ -144,7 +150,8 @@ def test_xml_enumerations_use_the_shared_codes():
         if prop not in XML_TEXTS:
             continue
         seen.add(prop)
-        assert entries == XML_TEXTS[prop], (path, prop, entries)
+        expected = VOLUME_XML_TEXTS if proxy.startswith("DECVolume") else XML_TEXTS
+        assert entries == expected[prop], (path, prop, entries)
         # The XML default is the C++ default.
         cls = getattr(vtkdec, "vtk" + proxy)
         assert getattr(cls(), "Get" + prop)() == default, (path, prop)
