@@ -22,7 +22,9 @@ set(classes
   vtkDECHodgeDecomposition
   vtkDECCurvature
   vtkDECGeodesicDistance
-  vtkDECVolumeAlgorithm)
+  vtkDECVolumeAlgorithm
+  vtkDECVolumeDualAlgorithm
+  vtkDECVolumeLaplaceAlgorithm)
 
 # The volume filters (grids of tetrahedra); while they are being written, a class is built
 # once its source exists.

@@ -15,7 +15,9 @@
  * would turn a code into another meaning. vtkDECSetEnumPropertyMacro accepts
  * exactly the listed codes; any other value is refused with a warning that
  * names the property, the value and the accepted codes, and the property
- * keeps its value.
+ * keeps its value. vtkDECSetEnumPropertyFromListMacro takes the accepted codes as an
+ * expression evaluated at each call, for a base class whose subclasses accept different
+ * codes (the volume filters' DualType and Mass).
  */
 
 #ifndef vtkDECPropertyRange_h
@@ -26,7 +28,7 @@
 
 #include <string>           // For the warning text
 
-#include <initializer_list> // For the accepted codes
+#include <vector>           // For the accepted codes
 
 #define vtkDECSetClampedPropertyMacro(cls, name, type, lo, hi)                                    \
   void cls::Set##name(type value)                                                                  \
@@ -52,9 +54,14 @@
 
 // Set##name accepts exactly the vtkDECOptions::Geometries codes listed after `name`.
 #define vtkDECSetEnumPropertyMacro(cls, name, ...)                                                 \
+  vtkDECSetEnumPropertyFromListMacro(cls, name, (std::vector<int>{ __VA_ARGS__ }))
+
+// The same, with the accepted codes an expression (a std::vector<int>) evaluated at each call:
+// for a base class whose subclasses accept different codes.
+#define vtkDECSetEnumPropertyFromListMacro(cls, name, acceptedCodes)                               \
   void cls::Set##name(int value)                                                                   \
   {                                                                                                \
-    const std::initializer_list<int> accepted = { __VA_ARGS__ };                                   \
+    const std::vector<int> accepted = acceptedCodes;                                               \
     bool known = false;                                                                            \
     for (const int code : accepted)                                                                \
     {                                                                                              \

@@ -5,7 +5,6 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDECFilterUtilities.h"
-#include "vtkDECPropertyRange.h"
 #include "vtkDECVolumeUtilities.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -25,7 +24,10 @@
 
 vtkStandardNewMacro(vtkDECVolumeDualMesh);
 
-vtkDECSetEnumPropertyMacro(vtkDECVolumeDualMesh, DualType, BARYCENTRIC, CIRCUMCENTRIC, INCENTRIC);
+vtkDECVolumeDualMesh::vtkDECVolumeDualMesh()
+  : vtkDECVolumeDualAlgorithm(BARYCENTRIC, /*acceptsIncentric=*/true)
+{
+}
 
 namespace
 {
@@ -96,10 +98,8 @@ vtkSmartPointer<vtkDataArray> ZeroArrayLike(vtkDataArray* source, vtkIdType tupl
 
 int vtkDECVolumeDualMesh::Execute(vtkDECVolumeExecution& execution)
 {
-  if (this->DualType == INCENTRIC)
+  if (!this->CheckVolumeDualType())
   {
-    vtkErrorMacro("DualType Incentric is defined on surfaces only (the incenter of a "
-                  "triangle); on a grid of tetrahedra use Barycentric (0) or Circumcentric (1)");
     return 0;
   }
   vtkUnstructuredGrid* input = execution.Input;
@@ -243,5 +243,4 @@ int vtkDECVolumeDualMesh::Execute(vtkDECVolumeExecution& execution)
 void vtkDECVolumeDualMesh::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DualType: " << vtkDECOptions::GetGeometryName(this->DualType) << "\n";
 }

@@ -40,8 +40,10 @@
  * *2 times its area, summed over all its tetrahedra. The grid needs a metric (a zero-volume
  * tetrahedron has no circumcenter): it is an error (vtkDECVolumeAlgorithm).
  *
- * DualType: BARYCENTRIC (default: every dual vertex inside its tetrahedron, every length
- * positive, as for vtkDECDualMesh) or CIRCUMCENTRIC. Incentric, a surface dual, is an error.
+ * DualType (vtkDECVolumeDualAlgorithm), where the dual vertices sit: BARYCENTRIC (default:
+ * centroids, every dual vertex inside its tetrahedron, every length positive, as for
+ * vtkDECDualMesh) or CIRCUMCENTRIC (circumcenters). INCENTRIC is accepted for symmetry with
+ * vtkDECDualMesh but is defined on surfaces only: running with it is an error.
  *
  * @sa vtkDECDualMesh vtkDECVolumeHodgeStar vtkDECVolumeAlgorithm
  */
@@ -50,45 +52,29 @@
 #define vtkDECVolumeDualMesh_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkDECOptions.h"    // For the option codes
-#include "vtkDECVolumeAlgorithm.h"
+#include "vtkDECVolumeDualAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECVolumeDualMesh : public vtkDECVolumeAlgorithm
+class DECFILTERS_EXPORT vtkDECVolumeDualMesh : public vtkDECVolumeDualAlgorithm
 {
 public:
   static vtkDECVolumeDualMesh* New();
-  vtkTypeMacro(vtkDECVolumeDualMesh, vtkDECVolumeAlgorithm);
+  vtkTypeMacro(vtkDECVolumeDualMesh, vtkDECVolumeDualAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// DualType codes: aliases of vtkDECOptions (the codes of vtkDECDualMesh).
-  enum DualTypes
+  /// The surface code of vtkDECDualMesh's DualType that SetDualType accepts (see DualType).
+  enum SurfaceDualTypes
   {
-    BARYCENTRIC = vtkDECOptions::Barycentric,
-    CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
     INCENTRIC = vtkDECOptions::Incentric
   };
 
-  ///@{
-  /**
-   * Where the dual vertices sit: BARYCENTRIC (centroids) or CIRCUMCENTRIC (circumcenters).
-   * INCENTRIC is accepted for symmetry with vtkDECDualMesh but is defined on surfaces only:
-   * running with it is an error. Default BARYCENTRIC.
-   */
-  virtual void SetDualType(int value); // a code other than 0, 1, 2: a warning, unchanged
-  vtkGetMacro(DualType, int);
-  void SetDualTypeToBarycentric() { this->SetDualType(BARYCENTRIC); }
-  void SetDualTypeToCircumcentric() { this->SetDualType(CIRCUMCENTRIC); }
-  ///@}
-
 protected:
-  vtkDECVolumeDualMesh() = default;
+  vtkDECVolumeDualMesh();
   ~vtkDECVolumeDualMesh() override = default;
 
   int Execute(vtkDECVolumeExecution& execution) override;
   bool ReadsInputForm() override { return false; }
   bool CopiesInput() override { return false; }
 
-  int DualType = BARYCENTRIC;
 
 private:
   vtkDECVolumeDualMesh(const vtkDECVolumeDualMesh&) = delete;

@@ -25,8 +25,6 @@ vtkDECSetClampedPropertyMacro(
   vtkDECVolumeHeatSolve, DiffusionCoefficient, double, 0.0, VTK_DOUBLE_MAX);
 vtkDECSetClampedPropertyMacro(vtkDECVolumeHeatSolve, Scheme, int, BACKWARD_EULER, CRANK_NICOLSON);
 vtkDECSetClampedPropertyMacro(vtkDECVolumeHeatSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
-vtkDECSetEnumPropertyMacro(vtkDECVolumeHeatSolve, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC);
-vtkDECSetEnumPropertyMacro(vtkDECVolumeHeatSolve, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace volume = vtkDECVolumeUtilities;
 
@@ -37,7 +35,8 @@ struct vtkDECVolumeHeatSolve::vtkInternals
 };
 
 vtkDECVolumeHeatSolve::vtkDECVolumeHeatSolve()
-  : Internals(new vtkInternals)
+  : vtkDECVolumeLaplaceAlgorithm(/*acceptsMixedMass=*/false)
+  , Internals(new vtkInternals)
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -88,12 +87,9 @@ int vtkDECVolumeHeatSolve::Execute(vtkDECVolumeExecution& execution)
   options.DiffusionCoefficient = this->DiffusionCoefficient;
   options.TimeStep = dt;
   options.Solver = vtkDECLinearSolver::Method::Direct; // every implicit step a direct solve
-  vtkDECFilterUtilities::LaplaceOptions laplace;
-  laplace.Formulation = this->Formulation;
-  laplace.Mass = this->Mass;
   std::string error;
   vtkDECHeatSolver& solver = this->Internals->Solver;
-  if (!vtkDECFilterUtilities::ToCoreOptions(laplace, options.Laplace, error) ||
+  if (!this->GetCoreLaplaceOptions(options.Laplace, error) ||
     !solver.Setup(complex, options, error))
   {
     vtkErrorMacro(<< error);
@@ -178,8 +174,6 @@ void vtkDECVolumeHeatSolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DiffusionCoefficient: " << this->DiffusionCoefficient << "\n";
   os << indent << "Scheme: " << this->Scheme << "\n";
   os << indent << "BoundaryCondition: " << this->BoundaryCondition << "\n";
-  os << indent << "Mass: " << vtkDECOptions::GetGeometryName(this->Mass) << "\n";
-  os << indent << "Formulation: " << vtkDECOptions::GetGeometryName(this->Formulation) << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
   os << indent << "KeepFactorizations: " << this->KeepFactorizations << "\n";
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";

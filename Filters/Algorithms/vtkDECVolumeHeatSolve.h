@@ -12,7 +12,8 @@
  * COTAN, the circumcentric *1: the P1 finite-element stiffness) and M = *0 the lumped mass
  * chosen by Mass (default MASS_BARYCENTRIC, a quarter of each tetrahedron's volume at each
  * corner), so Delta = -M^-1 K has the analyst's sign and u = cos(pi x) in the unit cube with
- * Neumann decays like exp(-pi^2 alpha t).
+ * Neumann decays like exp(-pi^2 alpha t). Mass and Formulation are the properties of
+ * vtkDECVolumeLaplaceAlgorithm; SetMass refuses Mixed (3, a surface mass) with a warning.
  *
  * Schemes (the codes of vtkDECHeatSolve):
  * - BACKWARD_EULER (default): (M + alpha dt K) u_(n+1) = M u_n; unconditionally stable,
@@ -62,16 +63,16 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h"    // For the option codes
-#include "vtkDECVolumeAlgorithm.h"
+#include "vtkDECVolumeLaplaceAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECVolumeHeatSolve : public vtkDECVolumeAlgorithm
+class DECFILTERS_EXPORT vtkDECVolumeHeatSolve : public vtkDECVolumeLaplaceAlgorithm
 {
 public:
   static vtkDECVolumeHeatSolve* New();
-  vtkTypeMacro(vtkDECVolumeHeatSolve, vtkDECVolumeAlgorithm);
+  vtkTypeMacro(vtkDECVolumeHeatSolve, vtkDECVolumeLaplaceAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Scheme codes, those of vtkDECHeatSolve.
@@ -91,18 +92,6 @@ public:
   {
     TIME_ABSOLUTE = 0,
     TIME_VOLUME = 1
-  };
-  /// Mass codes (vtkDECOptions): the volume has no mixed mass (Mixed, 3, is refused).
-  enum MassTypes
-  {
-    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
-    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric
-  };
-  /// Formulation codes (vtkDECOptions): the dual whose *1 builds K.
-  enum FormulationTypes
-  {
-    BARYCENTRIC_DEC = vtkDECOptions::Barycentric,
-    COTAN = vtkDECOptions::Circumcentric
   };
 
   ///@{
@@ -155,29 +144,6 @@ public:
   ///@}
 
   ///@{
-  /**
-   * The lumped mass M = *0: MASS_BARYCENTRIC (default, always positive) or
-   * MASS_CIRCUMCENTRIC (signed circumcentric dual cell volumes). Another code is refused
-   * with a warning and the property keeps its value.
-   */
-  virtual void SetMass(int value);
-  vtkGetMacro(Mass, int);
-  void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
-  void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
-  ///@}
-
-  ///@{
-  /**
-   * Which *1 builds K: COTAN (default, the circumcentric *1, the P1 stiffness) or
-   * BARYCENTRIC_DEC. Another code is refused with a warning.
-   */
-  virtual void SetFormulation(int value);
-  vtkGetMacro(Formulation, int);
-  void SetFormulationToCotan() { this->SetFormulation(COTAN); }
-  void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }
-  ///@}
-
-  ///@{
   /// Name of the output point array. Default "Heat".
   vtkSetStdStringFromCharMacro(OutputArrayName);
   vtkGetCharFromStdStringMacro(OutputArrayName);
@@ -210,8 +176,6 @@ protected:
   double DiffusionCoefficient = 1.0;
   int Scheme = BACKWARD_EULER;
   int BoundaryCondition = NEUMANN;
-  int Mass = MASS_BARYCENTRIC;
-  int Formulation = COTAN;
   std::string OutputArrayName = "Heat";
   bool KeepFactorizations = true;
   int NumberOfFactorizations = 0;

@@ -144,25 +144,10 @@ void AddNorms(vtkFieldData* fd, const char* name, const Eigen::MatrixXd& form,
 }
 
 vtkDECVolumeHodgeDecomposition::vtkDECVolumeHodgeDecomposition()
+  : vtkDECVolumeDualAlgorithm(BARYCENTRIC, /*acceptsIncentric=*/false)
 {
   this->SetNumberOfOutputPorts(3); // ports 1, 2: the 1- and 2-forms on the edges, triangles
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_NONE, "");
-}
-
-void vtkDECVolumeHodgeDecomposition::SetDualType(int value)
-{
-  if (value != BARYCENTRIC && value != CIRCUMCENTRIC)
-  {
-    vtkWarningMacro(<< "DualType " << value << " is not one of its codes " << BARYCENTRIC
-                    << " (Barycentric), " << CIRCUMCENTRIC << " (Circumcentric); it stays "
-                    << this->DualType);
-    return;
-  }
-  if (this->DualType != value)
-  {
-    this->DualType = value;
-    this->Modified();
-  }
 }
 
 void vtkDECVolumeHodgeDecomposition::SetBoundaryCondition(int value)
@@ -451,7 +436,6 @@ int vtkDECVolumeHodgeDecomposition::Execute(vtkDECVolumeExecution& execution)
 void vtkDECVolumeHodgeDecomposition::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DualType: " << vtkDECOptions::GetGeometryName(this->DualType) << "\n";
   os << indent << "BoundaryCondition: "
      << (this->BoundaryCondition == BOUNDARY_RELATIVE ? "Relative" : "Absolute") << "\n";
 }

@@ -47,10 +47,12 @@
  * components) is the field value "CoexactResidual".
  *
  * The Hodge star *1 must be positive, *2 too (a positive *2 makes the two terms of A
- * orthogonal ranges). DualType Barycentric (default) always is. Circumcentric (the signed
- * dual of the P1 stiffness) is one setting away; where its *1 or *2 has a non-positive
- * entry (non-Delaunay grids) the filter warns, naming the first edge or triangle, and uses
- * the barycentric stars. The field string "HodgeStarDualType" names the stars used.
+ * orthogonal ranges). DualType (vtkDECVolumeDualAlgorithm) Barycentric (default) always
+ * is. Circumcentric (the signed dual of the P1 stiffness) is one setting away; where its *1
+ * or *2 has a non-positive entry (non-Delaunay grids) the filter warns, naming the first
+ * edge or triangle, and uses the barycentric stars. Another code (Incentric, a surface dual,
+ * included) is refused by SetDualType with a warning. The field string "HodgeStarDualType"
+ * names the stars used.
  *
  * Output (the input grid, with):
  * - field data 1-forms "Exact", "Coexact", "Harmonic" (E tuples), the 2-form
@@ -74,40 +76,21 @@
 #define vtkDECVolumeHodgeDecomposition_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkDECOptions.h"    // For the DualType codes
-#include "vtkDECVolumeAlgorithm.h"
+#include "vtkDECVolumeDualAlgorithm.h"
 
-class DECFILTERS_EXPORT vtkDECVolumeHodgeDecomposition : public vtkDECVolumeAlgorithm
+class DECFILTERS_EXPORT vtkDECVolumeHodgeDecomposition : public vtkDECVolumeDualAlgorithm
 {
 public:
   static vtkDECVolumeHodgeDecomposition* New();
-  vtkTypeMacro(vtkDECVolumeHodgeDecomposition, vtkDECVolumeAlgorithm);
+  vtkTypeMacro(vtkDECVolumeHodgeDecomposition, vtkDECVolumeDualAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// DualType codes: aliases of vtkDECOptions.
-  enum DualTypes
-  {
-    BARYCENTRIC = vtkDECOptions::Barycentric,
-    CIRCUMCENTRIC = vtkDECOptions::Circumcentric
-  };
   /// BoundaryCondition codes.
   enum BoundaryConditionTypes
   {
     BOUNDARY_ABSOLUTE = 0, ///< tangential: free potentials, harmonic dimension b1
     BOUNDARY_RELATIVE = 1  ///< normal: potentials zero on the boundary, harmonic dimension b2
   };
-
-  ///@{
-  /**
-   * The dual complex of the Hodge stars: BARYCENTRIC (default, always positive) or
-   * CIRCUMCENTRIC (falls back to barycentric with a warning where not positive). Another
-   * value is refused with a warning.
-   */
-  virtual void SetDualType(int value);
-  vtkGetMacro(DualType, int);
-  void SetDualTypeToBarycentric() { this->SetDualType(BARYCENTRIC); }
-  void SetDualTypeToCircumcentric() { this->SetDualType(CIRCUMCENTRIC); }
-  ///@}
 
   ///@{
   /**
@@ -127,7 +110,6 @@ protected:
 
   int Execute(vtkDECVolumeExecution& execution) override;
 
-  int DualType = BARYCENTRIC;
   int BoundaryCondition = BOUNDARY_ABSOLUTE;
 
 private:

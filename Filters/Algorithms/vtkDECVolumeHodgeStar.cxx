@@ -2,7 +2,6 @@
 #include "vtkDECVolumeHodgeStar.h"
 
 #include "vtkDECFilterUtilities.h"
-#include "vtkDECPropertyRange.h"
 #include "vtkDECVolumeUtilities.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -14,11 +13,10 @@
 
 vtkStandardNewMacro(vtkDECVolumeHodgeStar);
 
-vtkDECSetEnumPropertyMacro(vtkDECVolumeHodgeStar, DualType, BARYCENTRIC, CIRCUMCENTRIC, INCENTRIC);
-
 namespace volume = vtkDECVolumeUtilities;
 
 vtkDECVolumeHodgeStar::vtkDECVolumeHodgeStar()
+  : vtkDECVolumeDualAlgorithm(CIRCUMCENTRIC, /*acceptsIncentric=*/true)
 {
   this->SetNumberOfOutputPorts(3); // ports 1, 2: the 1- and 2-forms on the edges, triangles
   this->SetInputArrayToProcess(
@@ -27,10 +25,8 @@ vtkDECVolumeHodgeStar::vtkDECVolumeHodgeStar()
 
 int vtkDECVolumeHodgeStar::Execute(vtkDECVolumeExecution& execution)
 {
-  if (this->DualType == INCENTRIC)
+  if (!this->CheckVolumeDualType())
   {
-    vtkErrorMacro("DualType Incentric is defined on surfaces only (the incenter of a "
-                  "triangle); on a grid of tetrahedra use Barycentric (0) or Circumcentric (1)");
     return 0;
   }
   auto& core = execution.Complex->GetPrivate();
@@ -93,7 +89,6 @@ int vtkDECVolumeHodgeStar::Execute(vtkDECVolumeExecution& execution)
 void vtkDECVolumeHodgeStar::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DualType: " << vtkDECOptions::GetGeometryName(this->DualType) << "\n";
   os << indent << "Inverse: " << this->Inverse << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
 }

@@ -19,6 +19,10 @@
  * star is zero the inverse is not defined, the filter writes 0 and warns with the count and
  * the first such element. *3 does not depend on the dual.
  *
+ * DualType (vtkDECVolumeDualAlgorithm): CIRCUMCENTRIC (default) or BARYCENTRIC. INCENTRIC is
+ * accepted for symmetry with vtkDECHodgeStar but is defined on surfaces only: running with
+ * it is an error.
+ *
  * The grid needs a metric: a zero-volume tetrahedron is an error (vtkDECVolumeAlgorithm). The
  * output array (default "HodgeStar") carries vtkDECComplex::FORM_DEGREE() (3 - k, or k with
  * Inverse) and FORM_IS_DUAL(). When the input carries FORM_IS_DUAL and it contradicts Inverse,
@@ -32,39 +36,22 @@
 #define vtkDECVolumeHodgeStar_h
 
 #include "DECFiltersModule.h" // For export macro
-#include "vtkDECOptions.h"    // For the option codes
-#include "vtkDECVolumeAlgorithm.h"
+#include "vtkDECVolumeDualAlgorithm.h"
 
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECVolumeHodgeStar : public vtkDECVolumeAlgorithm
+class DECFILTERS_EXPORT vtkDECVolumeHodgeStar : public vtkDECVolumeDualAlgorithm
 {
 public:
   static vtkDECVolumeHodgeStar* New();
-  vtkTypeMacro(vtkDECVolumeHodgeStar, vtkDECVolumeAlgorithm);
+  vtkTypeMacro(vtkDECVolumeHodgeStar, vtkDECVolumeDualAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// DualType codes: aliases of vtkDECOptions (the codes of vtkDECHodgeStar).
-  enum DualTypes
+  /// The surface code of vtkDECHodgeStar's DualType that SetDualType accepts (see DualType).
+  enum SurfaceDualTypes
   {
-    BARYCENTRIC = vtkDECOptions::Barycentric,
-    CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
     INCENTRIC = vtkDECOptions::Incentric
   };
-
-  ///@{
-  /**
-   * Which dual complex: BARYCENTRIC (dual vertices at the centroids of the tetrahedra,
-   * triangles and edges; positive stars) or CIRCUMCENTRIC (at the circumcenters; signed
-   * stars, d0^T *1 d0 the P1 stiffness). INCENTRIC is accepted for symmetry with
-   * vtkDECHodgeStar but is defined on surfaces only: running with it is an error. Default
-   * CIRCUMCENTRIC.
-   */
-  virtual void SetDualType(int value); // a code other than 0, 1, 2: a warning, unchanged
-  vtkGetMacro(DualType, int);
-  void SetDualTypeToBarycentric() { this->SetDualType(BARYCENTRIC); }
-  void SetDualTypeToCircumcentric() { this->SetDualType(CIRCUMCENTRIC); }
-  ///@}
 
   ///@{
   /// Map a dual (3-k)-form back to the primal k-form (*^-1). Default off.
@@ -85,7 +72,6 @@ protected:
 
   int Execute(vtkDECVolumeExecution& execution) override;
 
-  int DualType = CIRCUMCENTRIC;
   bool Inverse = false;
   std::string OutputArrayName = "HodgeStar";
 

@@ -3,7 +3,6 @@
 
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECLaplaceSystem.h"
-#include "vtkDECPropertyRange.h"
 #include "vtkDECVolumeUtilities.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
@@ -13,13 +12,11 @@
 
 vtkStandardNewMacro(vtkDECVolumeLaplacian);
 
-vtkDECSetEnumPropertyMacro(
-  vtkDECVolumeLaplacian, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC, MASS_MIXED);
-vtkDECSetEnumPropertyMacro(vtkDECVolumeLaplacian, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace volume = vtkDECVolumeUtilities;
 
 vtkDECVolumeLaplacian::vtkDECVolumeLaplacian()
+  : vtkDECVolumeLaplaceAlgorithm(/*acceptsMixedMass=*/true)
 {
   // Default input: the active point scalars.
   this->SetInputArrayToProcess(
@@ -28,10 +25,8 @@ vtkDECVolumeLaplacian::vtkDECVolumeLaplacian()
 
 int vtkDECVolumeLaplacian::Execute(vtkDECVolumeExecution& execution)
 {
-  if (this->Mass == MASS_MIXED)
+  if (!this->CheckVolumeMass())
   {
-    vtkErrorMacro("Mass Mixed (Voronoi areas clamped on obtuse triangles) is defined on "
-                  "surfaces only; on a grid of tetrahedra use Barycentric (0) or Circumcentric (1)");
     return 0;
   }
   const volume::Form& form = execution.Form;
@@ -79,8 +74,6 @@ int vtkDECVolumeLaplacian::Execute(vtkDECVolumeExecution& execution)
 void vtkDECVolumeLaplacian::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mass: " << vtkDECOptions::GetGeometryName(this->Mass) << "\n";
-  os << indent << "Formulation: " << vtkDECOptions::GetGeometryName(this->Formulation) << "\n";
   os << indent << "Weak: " << this->Weak << "\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";
 }

@@ -17,6 +17,7 @@
  * lengths). Linear functions have L u = 0 at every interior vertex with the cotan formulation,
  * exactly (P1 reproduces them), and L 1 = 0 with either.
  *
+ * Mass and Formulation are vtkDECVolumeLaplaceAlgorithm's properties.
  * Mass (the lumped M, the *0 dual cell volumes): MASS_BARYCENTRIC (default: a quarter of each
  * incident tetrahedron, always positive) or MASS_CIRCUMCENTRIC (signed Voronoi volumes, which
  * can be zero or negative next to badly shaped tetrahedra: those vertices get 0 and a
@@ -37,46 +38,22 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h"    // For the option codes
-#include "vtkDECVolumeAlgorithm.h"
+#include "vtkDECVolumeLaplaceAlgorithm.h"
 
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECVolumeLaplacian : public vtkDECVolumeAlgorithm
+class DECFILTERS_EXPORT vtkDECVolumeLaplacian : public vtkDECVolumeLaplaceAlgorithm
 {
 public:
   static vtkDECVolumeLaplacian* New();
-  vtkTypeMacro(vtkDECVolumeLaplacian, vtkDECVolumeAlgorithm);
+  vtkTypeMacro(vtkDECVolumeLaplacian, vtkDECVolumeLaplaceAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Mass codes: aliases of vtkDECOptions, the codes of vtkDECLaplaceAlgorithm.
-  enum MassTypes
+  /// The surface code of vtkDECLaplacian's Mass that SetMass accepts (see Mass).
+  enum SurfaceMassTypes
   {
-    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
-    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric,
     MASS_MIXED = vtkDECOptions::Mixed
   };
-  /// Formulation codes: the dual of *1, aliases of vtkDECOptions (cotan = circumcentric *1).
-  enum FormulationTypes
-  {
-    BARYCENTRIC_DEC = vtkDECOptions::Barycentric,
-    COTAN = vtkDECOptions::Circumcentric
-  };
-
-  ///@{
-  /// Lumped mass M (dual cell volumes). Default MASS_BARYCENTRIC; MASS_MIXED is surface-only.
-  virtual void SetMass(int value); // MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC or MASS_MIXED; else a warning, unchanged
-  vtkGetMacro(Mass, int);
-  void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
-  void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
-  ///@}
-
-  ///@{
-  /// Which *1 builds the operator: COTAN (circumcentric, the P1 stiffness) or BARYCENTRIC_DEC. Default COTAN.
-  virtual void SetFormulation(int value); // COTAN or BARYCENTRIC_DEC; else a warning, unchanged
-  vtkGetMacro(Formulation, int);
-  void SetFormulationToCotan() { this->SetFormulation(COTAN); }
-  void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }
-  ///@}
 
   ///@{
   /// Output the integrated (weak) Laplacian, without dividing by the mass. Default off.
@@ -97,8 +74,6 @@ protected:
 
   int Execute(vtkDECVolumeExecution& execution) override;
 
-  int Mass = MASS_BARYCENTRIC;
-  int Formulation = COTAN;
   bool Weak = false;
   std::string OutputArrayName = "Laplacian";
 

@@ -24,8 +24,6 @@
 vtkStandardNewMacro(vtkDECVolumePoissonSolve);
 
 vtkDECSetClampedPropertyMacro(vtkDECVolumePoissonSolve, BoundaryCondition, int, NEUMANN, DIRICHLET);
-vtkDECSetEnumPropertyMacro(vtkDECVolumePoissonSolve, Mass, MASS_BARYCENTRIC, MASS_CIRCUMCENTRIC);
-vtkDECSetEnumPropertyMacro(vtkDECVolumePoissonSolve, Formulation, BARYCENTRIC_DEC, COTAN);
 
 namespace volume = vtkDECVolumeUtilities;
 
@@ -36,7 +34,8 @@ struct vtkDECVolumePoissonSolve::vtkInternals
 };
 
 vtkDECVolumePoissonSolve::vtkDECVolumePoissonSolve()
-  : Internals(new vtkInternals)
+  : vtkDECVolumeLaplaceAlgorithm(/*acceptsMixedMass=*/false)
+  , Internals(new vtkInternals)
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -182,12 +181,9 @@ int vtkDECVolumePoissonSolve::Execute(vtkDECVolumeExecution& execution)
   }
 
   // ---- solve (vtkDECPoissonSolver: compatibility, gauge, the shared factor of K) ----------
-  vtkDECFilterUtilities::LaplaceOptions options;
-  options.Formulation = this->Formulation;
-  options.Mass = this->Mass;
   vtkDECLaplaceOptions coreOptions;
   vtkDECPoissonSolver& solver = this->Internals->Solver;
-  if (!vtkDECFilterUtilities::ToCoreOptions(options, coreOptions, error) ||
+  if (!this->GetCoreLaplaceOptions(coreOptions, error) ||
     !solver.SetSystem(complex, coreOptions, error))
   {
     vtkErrorMacro(<< error);
@@ -260,8 +256,6 @@ void vtkDECVolumePoissonSolve::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BoundaryCondition: " << this->BoundaryCondition << "\n";
-  os << indent << "Mass: " << vtkDECOptions::GetGeometryName(this->Mass) << "\n";
-  os << indent << "Formulation: " << vtkDECOptions::GetGeometryName(this->Formulation) << "\n";
   os << indent << "DirichletPointIds: "
      << (this->DirichletPointIds ? this->DirichletPointIds->GetNumberOfIds() : 0) << " ids\n";
   os << indent << "OutputArrayName: " << this->OutputArrayName << "\n";

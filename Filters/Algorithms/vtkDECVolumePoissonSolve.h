@@ -15,7 +15,8 @@
  * stiffness matrix, and with the default Mass MASS_BARYCENTRIC M is the lumped P1 mass
  * (a quarter of each tetrahedron's volume at each of its corners): the solution is then the
  * P1 finite-element solution with a lumped right-hand side, second order in L2 on smooth
- * problems.
+ * problems. Mass and Formulation are the properties of vtkDECVolumeLaplaceAlgorithm; SetMass
+ * refuses Mixed (3, a surface mass) with a warning.
  *
  * Boundary conditions (BoundaryCondition, the codes of vtkDECOptions as on surfaces):
  * - DIRICHLET (default): u is held on a set of fixed points and the equation holds at the
@@ -72,36 +73,24 @@
 
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECOptions.h"    // For the option codes
-#include "vtkDECVolumeAlgorithm.h"
+#include "vtkDECVolumeLaplaceAlgorithm.h"
 #include "vtkIdList.h"       // For vtkSetSmartPointerMacro
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
-class DECFILTERS_EXPORT vtkDECVolumePoissonSolve : public vtkDECVolumeAlgorithm
+class DECFILTERS_EXPORT vtkDECVolumePoissonSolve : public vtkDECVolumeLaplaceAlgorithm
 {
 public:
   static vtkDECVolumePoissonSolve* New();
-  vtkTypeMacro(vtkDECVolumePoissonSolve, vtkDECVolumeAlgorithm);
+  vtkTypeMacro(vtkDECVolumePoissonSolve, vtkDECVolumeLaplaceAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum BoundaryConditionTypes
   {
     NEUMANN = vtkDECOptions::Neumann,
     DIRICHLET = vtkDECOptions::Dirichlet
-  };
-  /// Mass codes (vtkDECOptions): the volume has no mixed mass (Mixed, 3, is refused).
-  enum MassTypes
-  {
-    MASS_BARYCENTRIC = vtkDECOptions::Barycentric,
-    MASS_CIRCUMCENTRIC = vtkDECOptions::Circumcentric
-  };
-  /// Formulation codes (vtkDECOptions): the dual whose *1 builds K.
-  enum FormulationTypes
-  {
-    BARYCENTRIC_DEC = vtkDECOptions::Barycentric,
-    COTAN = vtkDECOptions::Circumcentric
   };
 
   ///@{
@@ -110,31 +99,6 @@ public:
   vtkGetMacro(BoundaryCondition, int);
   void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(NEUMANN); }
   void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(DIRICHLET); }
-  ///@}
-
-  ///@{
-  /**
-   * The lumped mass M = *0: MASS_BARYCENTRIC (default: a quarter of each tetrahedron's
-   * volume at each corner, always positive) or MASS_CIRCUMCENTRIC (signed circumcentric dual
-   * cell volumes, which can be negative on poorly shaped grids). Another code is refused with
-   * a warning and the property keeps its value.
-   */
-  virtual void SetMass(int value);
-  vtkGetMacro(Mass, int);
-  void SetMassToBarycentric() { this->SetMass(MASS_BARYCENTRIC); }
-  void SetMassToCircumcentric() { this->SetMass(MASS_CIRCUMCENTRIC); }
-  ///@}
-
-  ///@{
-  /**
-   * Which *1 builds K = d0^T *1 d0: COTAN (default, the signed circumcentric *1: K is the P1
-   * finite-element stiffness exactly) or BARYCENTRIC_DEC (*1 from the barycentric dual faces,
-   * positive but less accurate). Another code is refused with a warning.
-   */
-  virtual void SetFormulation(int value);
-  vtkGetMacro(Formulation, int);
-  void SetFormulationToCotan() { this->SetFormulation(COTAN); }
-  void SetFormulationToBarycentricDEC() { this->SetFormulation(BARYCENTRIC_DEC); }
   ///@}
 
   ///@{
@@ -176,8 +140,6 @@ protected:
   int Execute(vtkDECVolumeExecution& execution) override;
 
   int BoundaryCondition = DIRICHLET;
-  int Mass = MASS_BARYCENTRIC;
-  int Formulation = COTAN;
   vtkSmartPointer<vtkIdList> DirichletPointIds;
   std::string OutputArrayName = "Solution";
   bool KeepFactorizations = true;

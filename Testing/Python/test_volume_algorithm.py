@@ -22,10 +22,13 @@ from vtkmodules.vtkCommonExecutionModel import vtkUnstructuredGridAlgorithm
 
 import dectest
 
+# The abstract bases of the volume filters (their properties once, as for the surface bases).
+ABSTRACT = {"vtkDECVolumeAlgorithm", "vtkDECVolumeDualAlgorithm", "vtkDECVolumeLaplaceAlgorithm"}
+
 SUBCLASSES = sorted(
     name for name in dir(vtkdec)
     if name.startswith("vtkDECVolume") and isinstance(getattr(vtkdec, name), type)
-    and name != "vtkDECVolumeAlgorithm"
+    and name not in ABSTRACT
     and issubclass(getattr(vtkdec, name), vtkdec.vtkDECVolumeAlgorithm))
 
 
