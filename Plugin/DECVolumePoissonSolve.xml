@@ -17,9 +17,11 @@
         Dirichlet boundary condition (default) u is held on the fixed points,
         by default the boundary vertices (the corners of the boundary
         triangles), at the values of the Dirichlet Values array (0 when None).
-        A Fixed Points mask (non-zero means fixed; Extract Selection with
-        Preserve Topology on gives vtkInsidedness) replaces the fixed set;
-        boundary points not in it then get the zero-flux condition. With
+        A Dirichlet Selection (the active selection when the filter is
+        created) and a Fixed Points mask (non-zero means fixed; Extract
+        Selection with Preserve Topology on gives vtkInsidedness) replace the
+        fixed set with the union of their points; boundary points not in it
+        then get the zero-flux condition. With
         Neumann nothing is held: the mass-weighted mean of f is removed on
         every connected part (field array CompatibilityCorrection, with a
         warning when it is not negligible) and the solution has mass-weighted
@@ -45,6 +47,31 @@
           The grid of tetrahedra with the source f (and optionally the held
           values and a fixed-point mask) as point arrays.
         </Documentation>
+      </InputProperty>
+      <InputProperty name="Selection"
+                     label="Dirichlet Selection"
+                     command="SetSelectionConnection"
+                     panel_visibility="default">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkSelection" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional selection of held points (Dirichlet only). Select points of
+          the grid in the render view (Select Points On, Select Points
+          Through, or any other selection tool) before creating the filter:
+          the active selection is copied here, as Extract Selection does; Copy
+          Active Selection replaces it by the current one. Its points join the
+          Fixed Points mask in replacing the default fixed set (the boundary
+          vertices); a selection of cells holds the points of those
+          tetrahedra. In Python: DirichletSelection.
+        </Documentation>
+        <Hints>
+          <SelectionInput />
+        </Hints>
       </InputProperty>
       <StringVectorProperty name="SelectInputArray"
                             command="SetInputArrayToProcess"
@@ -177,6 +204,8 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu />
+        <!-- Copies the input's active selection into Selection when the filter is created. -->
+        <InitializationHelper class="vtkSMExtractSelectionProxyInitializationHelper" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -5,6 +5,7 @@
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECLinearSolver.h"
 #include "vtkDECPoissonSolver.h"
+#include "vtkDECSelectedPoints.h"
 #include "vtkDECVolumeUtilities.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
@@ -15,6 +16,7 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSelection.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -37,6 +39,7 @@ vtkDECVolumePoissonSolve::vtkDECVolumePoissonSolve()
   : vtkDECVolumeLaplaceAlgorithm(/*acceptsMixedMass=*/false)
   , Internals(new vtkInternals)
 {
+  this->SetNumberOfInputPorts(2); // port 1: the optional Dirichlet selection
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
@@ -87,6 +90,17 @@ vtkDataArray* OptionalPointArray(vtkAlgorithm* self, int index, vtkUnstructuredG
 }
 }
 
+int vtkDECVolumePoissonSolve::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkSelection");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
 int vtkDECVolumePoissonSolve::Execute(vtkDECVolumeExecution& execution)
 {
   const volume::Form& form = execution.Form;
@@ -112,8 +126,11 @@ int vtkDECVolumePoissonSolve::Execute(vtkDECVolumeExecution& execution)
     vtkErrorMacro(<< error);
     return 0;
   }
+  vtkSelection* dirichletSelection = this->GetNumberOfInputConnections(1) > 0
+    ? vtkSelection::GetData(execution.InputVector[1], 0)
+    : nullptr;
   std::vector<unsigned char> held(nv, 0);
-  const bool selection = mask || this->DirichletPointIds;
+  const bool selection = mask || this->DirichletPointIds || dirichletSelection;
   if (this->BoundaryCondition == NEUMANN)
   {
     if (selection || values)
@@ -143,6 +160,12 @@ int vtkDECVolumePoissonSolve::Execute(vtkDECVolumeExecution& execution)
         return 0;
       }
       held[v] = 1;
+    }
+    // The complex's vertices are the grid's points: the grid is both input and "surface".
+    if (!vtkDECSelectedPoints::Mark(dirichletSelection, input, input, held, error))
+    {
+      vtkErrorMacro(<< "Dirichlet selection: " << error);
+      return 0;
     }
   }
   else

@@ -22,10 +22,15 @@
  * - DIRICHLET (default): u is held on a set of fixed points and the equation holds at the
  *   others. The fixed set is, by default, the boundary vertices (the corners of the
  *   triangles that belong to one tetrahedron). The union of the point ids given with
- *   SetDirichletPointIds() and of the points where the point array selected with
+ *   SetDirichletPointIds(), of the points where the point array selected with
  *   SetInputArrayToProcess(2, ...) is non-zero (a mask: Extract Selection with Preserve
- *   Topology on gives one, "vtkInsidedness") replaces it; boundary vertices outside it then
- *   get the natural (zero-flux) condition. A given fixed set that holds no point of the grid
+ *   Topology on gives one, "vtkInsidedness") and of the points of the grid that the
+ *   vtkSelection on input port 1 selects (SetSelectionConnection; in ParaView the active
+ *   selection, copied when the filter is created or with Copy Active Selection; any kind
+ *   ParaView makes, evaluated on the grid as Extract Selection does, with its expression and
+ *   inverse flag; a selection of cells holds the points of those tetrahedra; its ids are the
+ *   grid's) replaces it; boundary vertices outside it then get the natural (zero-flux)
+ *   condition. A given fixed set that holds no point of the grid
  *   is warned about and the problem solved as a Neumann one. The held values are those of the
  *   point array selected with SetInputArrayToProcess(1, ...) (as many components as f; its
  *   values elsewhere are not used), or 0 when no such array is selected (no name, an empty
@@ -60,7 +65,8 @@
  *
  * Errors: a source that is not a point array; a Dirichlet values or mask array that is not
  * found or has the wrong number of tuples or components; non-finite held values; a fixed
- * point id out of range; a vertex with a non-positive mass (Mass Circumcentric on a grid
+ * point id out of range; a Dirichlet selection of elements other than points and cells, or
+ * mixing the two; a vertex with a non-positive mass (Mass Circumcentric on a grid
  * whose circumcentric dual cells are negative: use Barycentric); a stiffness that is not
  * positive definite on the free vertices (negative circumcentric weights on a poorly shaped
  * grid: use the Barycentric DEC formulation).
@@ -111,6 +117,9 @@ public:
   vtkGetSmartPointerMacro(DirichletPointIds, vtkIdList);
   ///@}
 
+  /// An optional vtkSelection of held points (or of cells, whose points are held) on input port 1.
+  void SetSelectionConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
   ///@{
   /// Name of the output point array. Default "Solution".
   vtkSetStdStringFromCharMacro(OutputArrayName);
@@ -137,6 +146,8 @@ protected:
   vtkDECVolumePoissonSolve();
   ~vtkDECVolumePoissonSolve() override;
 
+  /// Port 1 takes the optional vtkSelection of held points.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int Execute(vtkDECVolumeExecution& execution) override;
 
   int BoundaryCondition = DIRICHLET;

@@ -83,9 +83,9 @@ PROXIES = {
                             "Formulation", "TimeScale", "OutputArrayName",
                             "KeepFactorizations"}),
     "DECVolumePoissonSolve": ("DEC Volume Poisson Solve", "vtkDECVolumePoissonSolve",
-                              {"Input", "SelectInputArray", "DirichletValues", "FixedPoints",
-                               "BoundaryCondition", "Mass", "Formulation", "OutputArrayName",
-                               "KeepFactorizations"}),
+                              {"Input", "DirichletSelection", "SelectInputArray",
+                               "DirichletValues", "FixedPoints", "BoundaryCondition", "Mass",
+                               "Formulation", "OutputArrayName", "KeepFactorizations"}),
     "DECVolumeHodgeDecomposition": ("DEC Volume Hodge Decomposition",
                                     "vtkDECVolumeHodgeDecomposition",
                                     {"Input", "SelectInputArray", "DualType",
@@ -418,7 +418,8 @@ def main():
                 prop = proxy.GetProperty(prop_name).SMProperty
                 command = prop.GetCommand()
                 commands.add(command)
-                if command in ("SetInputConnection", "SetInputArrayToProcess"):
+                if command in ("SetInputConnection", "SetInputArrayToProcess",
+                               "SetSelectionConnection"):
                     continue
                 getter = getattr(fresh, "Get" + command[3:], None)
                 if getter is None:
@@ -524,6 +525,33 @@ def main():
             Delete(proxy)
         Delete(sphere)
 
+    def xml_selection_input():
+        """DEC Volume Poisson Solve's Dirichlet Selection is an input like Extract Selection's
+        (XML name Selection, Python name DirichletSelection, the SelectionInput hint, a
+        vtkSelection only, empty by default) and the proxy copies the active selection when
+        it is created, as the surface Poisson proxy does."""
+        proxy = make("DECVolumePoissonSolve", Input=tetrahedralize)
+        prop = proxy.SMProxy.GetProperty("Selection")
+        if prop is None or not prop.IsA("vtkSMInputProperty") or \
+                prop.GetCommand() != "SetSelectionConnection":
+            raise AssertionError("no input property Selection calling SetSelectionConnection")
+        if proxy.GetProperty("DirichletSelection") is None:
+            raise AssertionError("no Python property DirichletSelection")
+        hints = prop.GetHints()
+        if not hints or hints.FindNestedElementByName("SelectionInput") is None:
+            raise AssertionError("Selection has no SelectionInput hint")
+        types = prop.FindDomain("vtkSMDataTypeDomain")
+        if types is None or types.IsInDomain(tetrahedralize.SMProxy):
+            raise AssertionError("Selection takes a grid")
+        if prop.GetNumberOfProxies() != 0:
+            raise AssertionError("Selection is not empty by default")
+        helper = proxy.SMProxy.GetHints().FindNestedElementByName("InitializationHelper")
+        if helper is None or helper.GetAttribute("class") != \
+                "vtkSMExtractSelectionProxyInitializationHelper":
+            raise AssertionError("the proxy copies no active selection when created")
+        Delete(proxy)
+        return "(DECVolumePoissonSolve.DirichletSelection)"
+
     def xml_menu():
         """Filters > DEC ends with the 11 volume proxies, each listed once."""
         path = os.path.join(SOURCE_DIR, "Plugin", "DECFiltersMenu.xml")
@@ -542,6 +570,7 @@ def main():
     check("xml.enumerations", xml_enumerations)
     check("xml.ranges", xml_ranges)
     check("xml.input_domains", xml_input_domains)
+    check("xml.selection_input", xml_selection_input)
     check("xml.menu", xml_menu)
 
     # --- The pipeline ---------------------------------------------------------

@@ -2,7 +2,9 @@
 unit cube against manufactured solutions (zero and non-zero Dirichlet data, regular and
 jittered grids), exact reproduction of linear functions, equality with the P1 finite-element
 system assembled here from the coordinates (Dirichlet, mask, Neumann), the Neumann
-compatibility correction and gauge, factor reuse, and refused input."""
+compatibility correction and gauge, factor reuse, the Dirichlet selection on input port 1 (ids
+of points, a frustum, ids of cells) against the P1 system with the same held points, and refused
+input."""
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -11,7 +13,8 @@ import scipy.sparse.linalg as spla
 import vtkdec
 from vtkdec import meshes
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIdTypeArray
+from vtkmodules.vtkCommonDataModel import vtkSelection, vtkSelectionNode
 
 import dectest
 
@@ -63,12 +66,15 @@ def fem_dirichlet(K, mass, f, held, g):
     return u
 
 
-def poisson(grid, f, values=None, mask=None, expect_warnings=False, solver=None, **settings):
+def poisson(grid, f, values=None, mask=None, expect_warnings=False, solver=None, selection=None,
+            **settings):
     add_point_array(grid, "f", f)
     if solver is None:
         solver = vtkdec.vtkDECVolumePoissonSolve()
         solver.SetInputArrayToProcess(0, 0, 0, POINTS, "f")
     solver.SetInputData(grid)
+    if selection is not None:
+        solver.SetInputData(1, selection)
     if values is not None:
         add_point_array(grid, "g", values)
         solver.SetInputArrayToProcess(1, 0, 0, POINTS, "g")
@@ -202,6 +208,114 @@ def test_dirichlet_point_ids_hold_those_points():
     _, _, u, _ = poisson(grid, f, DirichletPointIds=ids)
     reference = fem_dirichlet(K, mass, f, mask, np.zeros(len(p)))
     assert np.abs(u - reference).max() < 1e-10 * np.abs(reference).max()
+
+
+def id_selection(ids, field=vtkSelectionNode.POINT):
+    """A vtkSelection of ids (content INDICES), as ParaView's Select Points (Cells) On makes it."""
+    selected = vtkIdTypeArray()
+    for i in ids:
+        selected.InsertNextValue(int(i))
+    node = vtkSelectionNode()
+    node.SetFieldType(field)
+    node.SetContentType(vtkSelectionNode.INDICES)
+    node.SetSelectionList(selected)
+    selection = vtkSelection()
+    selection.AddNode(node)
+    return selection
+
+
+def frustum_selection(x, y, z):
+    """The frustum of Select Points Through: the box x[0] < x < x[1], ... as its 8 homogeneous
+    corners in vtkFrustumSelector's order (x, then y, then near z[1] and far z[0])."""
+    corners = vtkDoubleArray()
+    corners.SetNumberOfComponents(4)
+    for cx in x:
+        for cy in y:
+            for cz in (z[1], z[0]):
+                corners.InsertNextTuple4(cx, cy, cz, 1.0)
+    node = vtkSelectionNode()
+    node.SetFieldType(vtkSelectionNode.POINT)
+    node.SetContentType(vtkSelectionNode.FRUSTUM)
+    node.SetSelectionList(corners)
+    selection = vtkSelection()
+    selection.AddNode(node)
+    return selection
+
+
+def held_by_selection(kind, grid):
+    """A selection of that kind and the points it must hold, found here from the coordinates
+    (ids, a box between the grid lines) or the cells (the corners of the selected tetrahedra)."""
+    p = coordinates(grid)
+    _, tets = meshes.grid_to_arrays(grid)
+    held = np.zeros(len(p), dtype=bool)
+    if kind == "point ids":
+        ids = np.flatnonzero((p[:, 2] == 1.0) | (np.abs(p - 0.5).max(axis=1) < 0.2))
+        held[ids] = True
+        return id_selection(ids), held
+    if kind == "frustum":
+        # Planes half-way between grid lines: the jitter (1/30 at most) never crosses them.
+        box = [(0.25, 0.75), (0.25, 0.75), (7 / 12, 2.0)]
+        held[:] = np.all([(p[:, k] > box[k][0]) & (p[:, k] < box[k][1]) for k in range(3)],
+                         axis=0)
+        return frustum_selection(*box), held
+    cells = np.arange(0, len(tets), 7)
+    held[tets[cells].ravel()] = True
+    return id_selection(cells, vtkSelectionNode.CELL), held
+
+
+@pytest.mark.parametrize("kind", ["point ids", "frustum", "cell ids"])
+def test_dirichlet_selection_holds_exactly_its_points(kind):
+    grid = meshes.tetrahedral_box(6, jitter=0.2, seed=11)
+    p = coordinates(grid)
+    selection, held = held_by_selection(kind, grid)
+    assert 0 < held.sum() < len(p) and not np.array_equal(held, p1_system(grid)[2])
+    f = np.cos(p[:, 0]) + p[:, 1] * p[:, 2]
+    g = np.sin(p[:, 0] + 2 * p[:, 1]) - p[:, 2]
+    K, mass, _ = p1_system(grid)
+    _, out, u, _ = poisson(grid, f, values=g, selection=selection)
+    assert out.GetFieldData().GetArray("NumberOfFixedPoints").GetValue(0) == held.sum()
+    np.testing.assert_array_equal(u[held], g[held])
+    reference = fem_dirichlet(K, mass, f, held, g)
+    assert np.abs(u - reference).max() < 1e-10 * np.abs(reference).max()
+
+
+def test_dirichlet_selection_joins_the_mask_and_the_ids():
+    grid = meshes.tetrahedral_box(5, jitter=0.2, seed=12)
+    p = coordinates(grid)
+    face = p[:, 0] == 0.0
+    corner = np.flatnonzero(p[:, 0] + p[:, 1] + p[:, 2] == 3.0)
+    top = np.flatnonzero(p[:, 2] == 1.0)
+    ids = vtkIdList()
+    ids.InsertNextId(int(corner[0]))
+    held = face.copy()
+    held[top] = True
+    held[corner] = True
+    f = np.ones(len(p))
+    K, mass, _ = p1_system(grid)
+    _, out, u, _ = poisson(grid, f, mask=face.astype(float), selection=id_selection(top),
+                           DirichletPointIds=ids)
+    assert out.GetFieldData().GetArray("NumberOfFixedPoints").GetValue(0) == held.sum()
+    reference = fem_dirichlet(K, mass, f, held, np.zeros(len(p)))
+    assert np.abs(u - reference).max() < 1e-10 * np.abs(reference).max()
+
+
+def test_dirichlet_selection_is_ignored_with_neumann_and_mixed_kinds_are_refused():
+    grid = meshes.tetrahedral_box(4)
+    p = coordinates(grid)
+    f = p[:, 0] - 0.5
+    _, _, _, warnings = poisson(grid, f, selection=id_selection([0, 1]), expect_warnings=True,
+                                BoundaryCondition=vtkdec.vtkDECVolumePoissonSolve.NEUMANN)
+    assert any("Neumann" in w and "ignored" in w for w in warnings), warnings
+    mixed = id_selection([0])
+    mixed.AddNode(id_selection([1], vtkSelectionNode.CELL).GetNode(0))
+    solver = vtkdec.vtkDECVolumePoissonSolve()
+    add_point_array(grid, "f", f)
+    solver.SetInputArrayToProcess(0, 0, 0, POINTS, "f")
+    solver.SetInputData(grid)
+    solver.SetInputData(1, mixed)
+    out, errors, _ = dectest.run_filter(solver)
+    assert errors and "Dirichlet selection" in errors[0], errors
+    assert out.GetNumberOfPoints() == 0
 
 
 def test_multiple_components_are_solved_separately():
