@@ -106,7 +106,7 @@ bool SolveSemiDefinite(const SparseMatrix& a, const Eigen::MatrixXd& b, Eigen::M
   shift.setFromTriplets(diagonal.begin(), diagonal.end());
   const SparseMatrix regularised = a + shift;
   vtkDECLinearSolver solver;
-  if (!solver.Factorize(regularised, error))
+  if (!solver.Factorize(regularised, error, nullptr, 3))
   {
     return false;
   }
@@ -261,7 +261,7 @@ int vtkDECVolumeHodgeDecomposition::Execute(vtkDECVolumeExecution& execution)
     vtkDECLinearSolver exactSolver;
     const SparseMatrix stiffness = vtkDECLaplaceSystem::Restrict(
       core.Stiffness(star1), 1.0, Eigen::VectorXd(), vertexIndex, nvertexUnknowns);
-    if (!exactSolver.Factorize(stiffness, error))
+    if (!exactSolver.Factorize(stiffness, error, nullptr, 3))
     {
       vtkErrorMacro(<< "exact part: " << error);
       return 0;

@@ -252,7 +252,8 @@ std::shared_ptr<const vtkDECLinearSolver> vtkDECFactorizationCache::Acquire(
   }
   else
   {
-    if (!solver->Factorize(matrix, error, vtkDECStageProgress(progress, 0.2, 1.0)))
+    if (!solver->Factorize(matrix, error, vtkDECStageProgress(progress, 0.2, 1.0),
+          key.Complex ? key.Complex->GetDimension() : 2))
     {
       return nullptr;
     }

@@ -86,7 +86,7 @@ std::string DiagnoseNotPositiveDefinite(const vtkDECComplexPrivate::SparseMatrix
 }
 
 bool vtkDECLinearSolver::Factorize(const vtkDECComplexPrivate::SparseMatrix& matrix,
-  std::string& error, const std::function<bool(double)>& progress)
+  std::string& error, const std::function<bool(double)>& progress, int dimension)
 {
   this->Ready = false;
   this->Chosen = Method::Direct;
@@ -97,15 +97,29 @@ bool vtkDECLinearSolver::Factorize(const vtkDECComplexPrivate::SparseMatrix& mat
   // A fresh backend: CHOLMOD keeps symbolic state between compute() calls.
   this->Impl.reset(new Backend);
   error.clear();
+  (void)dimension; // Eigen's LDL^T orders by AMD in any dimension
 #ifdef VTKDEC_HAS_CHOLMOD
   {
     // One ordering, AMD. CHOLMOD's default also tries METIS on these meshes and keeps the
     // better: that costs more than it gains. Measured, a whole vtkDECHeatSolve step (direct)
     // on the icosphere (2 cores, OpenBLAS), 327k / 1.31M triangles: default
     // 2.4 / 9.3 s, AMD 1.0 / 5.9 s, METIS 1.7 / 7.5 s, nested dissection 1.6 / 8.0 s.
+    // On a volume it is the other way round: AMD fills twice as much as a nested dissection.
+    // Measured on the interior block of the P1 stiffness of a jittered 55^3 box (998,250
+    // tetrahedra, 157,464 unknowns; scikit-sparse, the same CHOLMOD): AMD 9.75 s (153.6M
+    // entries in L), METIS 6.37 s, nested dissection 6.01 s (83.9M), CHOLMOD's default
+    // (AMD, then METIS when the fill is high) 6.08 s. The default is kept there: it needs no
+    // partitioning library to be right.
     cholmod_common& common = this->Impl->Solver.cholmod();
-    common.nmethods = 1;
-    common.method[0].ordering = CHOLMOD_AMD;
+    if (dimension == 3)
+    {
+      common.nmethods = 0;
+    }
+    else
+    {
+      common.nmethods = 1;
+      common.method[0].ordering = CHOLMOD_AMD;
+    }
     common.postorder = 1;
   }
 #endif

@@ -53,7 +53,12 @@ public:
    * be interrupted inside the library.
    */
   bool Factorize(const vtkDECComplexPrivate::SparseMatrix& matrix, std::string& error,
-    const std::function<bool(double)>& progress = nullptr);
+    const std::function<bool(double)>& progress = nullptr, int dimension = 2);
+  /**
+   * The fill-reducing ordering is chosen by `dimension`, the dimension of the complex the
+   * system lives on, as measured (CHOLMOD): AMD alone on surfaces (2), CHOLMOD's own choice
+   * between AMD and METIS on volumes (3), where a nested dissection halves the fill.
+   */
 
   /**
    * Keep `matrix` (full symmetric storage) for conjugate gradients; false with `error` when
