@@ -270,7 +270,7 @@ bool vtkDECComplexPrivate::ReadPoints(vtkPoints* points, std::string& error)
 namespace
 {
 template <typename Index>
-void BuildEdgeTables(vtkDECComplexPrivate& core)
+void BuildEdgeTables(vtkDECComplexPrivate& core, void* scratch, std::size_t scratchBytes)
 {
   const vtkIdType nv = core.NumberOfVertices;
   const vtkIdType nf = core.NumberOfTriangles();
@@ -287,8 +287,15 @@ void BuildEdgeTables(vtkDECComplexPrivate& core)
     return std::min(tri[(k + 1) % 3], tri[(k + 2) % 3]);
   };
   // Every slot is written by the sort: no zero fill first.
-  std::unique_ptr<HalfEdge<Index>[]> halfEdges(new HalfEdge<Index>[3 * nf]);
-  vtkDECParallel::AdviseHugePages(halfEdges.get(), sizeof(HalfEdge<Index>) * 3 * nf);
+  std::unique_ptr<HalfEdge<Index>[]> owned;
+  HalfEdge<Index>* halfEdgeSlots = static_cast<HalfEdge<Index>*>(scratch);
+  if (!scratch || scratchBytes < sizeof(HalfEdge<Index>) * 3 * nf)
+  {
+    owned.reset(new HalfEdge<Index>[3 * nf]);
+    halfEdgeSlots = owned.get();
+    vtkDECParallel::AdviseHugePages(halfEdgeSlots, sizeof(HalfEdge<Index>) * 3 * nf);
+  }
+  HalfEdge<Index>* const halfEdges = halfEdgeSlots;
   std::vector<vtkIdType> bucket;
   vtkDECParallel::CountingSort(3 * nf, nv, smallerEnd, bucket, [&](vtkIdType h, vtkIdType slot) {
     const auto& tri = core.Triangles[h / 3];
@@ -302,8 +309,8 @@ void BuildEdgeTables(vtkDECComplexPrivate& core)
     {
       // Stable: half-edges of one edge stay in corner (hence triangle) order. Insertion sort
       // for the usual few entries, a merge sort for a high-valence vertex (no O(n^2)).
-      HalfEdge<Index>* first = halfEdges.get() + bucket[v];
-      HalfEdge<Index>* last = halfEdges.get() + bucket[v + 1];
+      HalfEdge<Index>* first = halfEdges + bucket[v];
+      HalfEdge<Index>* last = halfEdges + bucket[v + 1];
       if (last - first < 2)
       {
         continue; // also keeps pointer arithmetic off an empty (null) table
@@ -345,6 +352,7 @@ void BuildEdgeTables(vtkDECComplexPrivate& core)
   const vtkIdType ne = firstEdge[nv];
   vtkDECParallel::ReserveLarge(core.TriangleEdges, nf);
   core.TriangleEdges.resize(nf);
+  vtkDECParallel::ReserveLarge(core.TriangleEdgeSigns, nf);
   core.TriangleEdgeSigns.resize(nf);
   vtkDECParallel::ReserveLarge(core.EdgeTriangles, 3 * nf);
   core.EdgeTriangles.resize(3 * nf);
@@ -354,6 +362,7 @@ void BuildEdgeTables(vtkDECComplexPrivate& core)
   core.Edges.clear();
   vtkDECParallel::ReserveLarge(core.Edges, ne);
   core.Edges.resize(ne);
+  vtkDECParallel::ReserveLarge(core.EdgeHasOrientationConflict, ne);
   core.EdgeHasOrientationConflict.assign(ne, 0);
   vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
@@ -419,16 +428,16 @@ void BuildEdgeTables(vtkDECComplexPrivate& core)
 }
 }
 
-void vtkDECComplexPrivate::BuildEdges(bool wideIndices)
+void vtkDECComplexPrivate::BuildEdges(bool wideIndices, void* scratch, std::size_t scratchBytes)
 {
   constexpr vtkIdType narrow = std::numeric_limits<std::int32_t>::max();
   if (!wideIndices && 6 * this->NumberOfTriangles() + 1 < narrow && this->NumberOfVertices < narrow)
   {
-    BuildEdgeTables<std::int32_t>(*this);
+    BuildEdgeTables<std::int32_t>(*this, scratch, scratchBytes);
   }
   else
   {
-    BuildEdgeTables<vtkIdType>(*this);
+    BuildEdgeTables<vtkIdType>(*this, scratch, scratchBytes);
   }
 }
 
@@ -1030,6 +1039,7 @@ const std::vector<unsigned char>& vtkDECComplexPrivate::TriangleIsDegenerate()
   {
     const auto& areas = this->TriangleAreas();
     const auto& lengths = this->EdgeLengths();
+    vtkDECParallel::ReserveLarge(flags, this->Triangles.size());
     flags.resize(this->Triangles.size());
     vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType t = begin; t < end; ++t)
@@ -1163,6 +1173,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
   if (dualType == vtkDECComplex::Barycentric)
   {
     // A third of each triangle to each corner, in triangle order.
+    vtkDECParallel::ReserveLarge(areas, this->NumberOfVertices);
     areas.assign(this->NumberOfVertices, 0.0);
     for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
     {
@@ -1180,6 +1191,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
     // order (a per-corner table first would cost more memory traffic than it saves).
     const std::vector<double>& cots = this->CornerCotangents();
     const std::vector<double>& lengths = this->EdgeLengths();
+    vtkDECParallel::ReserveLarge(areas, this->NumberOfVertices);
     areas.assign(this->NumberOfVertices, 0.0);
     for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
     {
@@ -1219,6 +1231,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
       }
     }
   });
+  vtkDECParallel::ReserveLarge(areas, this->NumberOfVertices);
   areas.assign(this->NumberOfVertices, 0.0);
   for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
   {
@@ -1241,6 +1254,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexMixedAreas()
   const auto& triangleAreas = this->TriangleAreas();
   const auto& lengths = this->EdgeLengths();
   const auto& cots = this->CornerCotangents();
+  vtkDECParallel::ReserveLarge(areas, this->NumberOfVertices);
   areas.assign(this->NumberOfVertices, 0.0);
   for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
   {

@@ -47,7 +47,10 @@ public:
   /// Edges, incidences and the vertex flags from Triangles (called by Build).
   /// The sort runs on 32-bit entries when 6F and V fit in them, else on 64-bit ones;
   /// `wideIndices` forces the latter (the tables are the same: the tests compare them).
-  void BuildEdges(bool wideIndices = false);
+  /// `scratch` (optional, `scratchBytes` long) is memory the caller no longer needs, used for
+  /// the sort when it is large enough (the volume build hands over its face buffer: no fresh
+  /// pages to fault in).
+  void BuildEdges(bool wideIndices = false, void* scratch = nullptr, std::size_t scratchBytes = 0);
 
   // ---- topology (filled by Build) -------------------------------------
   vtkIdType NumberOfVertices = 0;

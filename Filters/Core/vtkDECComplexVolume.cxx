@@ -249,7 +249,10 @@ bool vtkDECComplexPrivate::BuildVolume(vtkUnstructuredGrid* grid, std::string& e
   this->Triangles.resize(nf);
   vtkDECParallel::ReserveLarge(this->TetrahedronTriangles, nt);
   this->TetrahedronTriangles.resize(nt);
+  vtkDECParallel::ReserveLarge(this->TetrahedronTriangleSigns, nt);
   this->TetrahedronTriangleSigns.resize(nt);
+  this->TriangleTetrahedronOffsets.clear();
+  vtkDECParallel::ReserveLarge(this->TriangleTetrahedronOffsets, nf + 1);
   this->TriangleTetrahedronOffsets.assign(nf + 1, 0);
   vtkDECParallel::ReserveLarge(this->TriangleTetrahedra, 4 * nt);
   this->TriangleTetrahedra.resize(4 * nt);
@@ -282,9 +285,11 @@ bool vtkDECComplexPrivate::BuildVolume(vtkUnstructuredGrid* grid, std::string& e
     }
   });
   this->TriangleTetrahedronOffsets[nf] = static_cast<Index>(4 * nt);
-  faces.reset();
 
-  this->BuildEdges();
+  // The face buffer is done with: the edge sort reuses its pages (F is about 2T, so its 3F
+  // half-edges fit in the 4T face slots).
+  this->BuildEdges(false, faces.get(), sizeof(FaceSlot) * 4 * nt);
+  faces.reset();
 
   // The six edges of each tetrahedron: the face opposite a corner c other than the pair's two
   // holds the edge, opposite the fourth corner d in that (sorted) triangle.
@@ -313,6 +318,7 @@ bool vtkDECComplexPrivate::BuildVolume(vtkUnstructuredGrid* grid, std::string& e
   // (boundary and non-manifold edges by triangle count) do not apply to a volume.
   this->NumberOfNonManifoldEdges = 0;
   this->FirstNonManifoldEdge = -1;
+  vtkDECParallel::ReserveLarge(this->TriangleIsBoundary, nf);
   this->TriangleIsBoundary.assign(nf, 0);
   this->EdgeIsBoundary.assign(this->NumberOfEdges(), 0);
   this->VertexIsBoundary.assign(nv, 0);
@@ -544,6 +550,7 @@ const std::vector<double>& vtkDECComplexPrivate::VolumeStar(int degree, int dual
   {
     // *3 = 1 / |volume|: a 3-form's value is its integral over the tetrahedron.
     auto& star = cache[3];
+    vtkDECParallel::ReserveLarge(star, nt);
     star.resize(nt);
     vtkDECParallel::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType t = begin; t < end; ++t)
@@ -562,6 +569,7 @@ const std::vector<double>& vtkDECComplexPrivate::VolumeStar(int degree, int dual
     // |centroid(t) - centroid(f)|. One pass over the triangles: *2 = length / area(f).
     const auto& centers = this->TetrahedronDualPoints(dualType);
     auto& star = cache[2];
+    vtkDECParallel::ReserveLarge(star, sizes[2]);
     star.resize(sizes[2]);
     vtkDECParallel::For(0, sizes[2], [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType f = begin; f < end; ++f)
@@ -616,6 +624,7 @@ const std::vector<double>& vtkDECComplexPrivate::VolumeStar(int degree, int dual
   if (!circumcentric && degree == 0)
   {
     auto& star = cache[0];
+    vtkDECParallel::ReserveLarge(star, this->NumberOfVertices);
     star.assign(this->NumberOfVertices, 0.0);
     for (vtkIdType t = 0; t < nt; ++t)
     {
@@ -632,88 +641,98 @@ const std::vector<double>& vtkDECComplexPrivate::VolumeStar(int degree, int dual
   // vertex the pyramids over its edges' dual faces, sum l_ab^2 *1_ab / 6: both at once.
   // Barycentric *1: the dual face of edge ab in t is the triangles (midpoint of ab, centroid
   // of a face of t at ab, centroid of t); *1 = their area / |ab|.
-  std::vector<double> part(6 * nt);
-  vtkDECParallel::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType t = begin; t < end; ++t)
-    {
-      const auto& tet = this->Tetrahedra[t];
-      double x[4][3];
-      x[0][0] = x[0][1] = x[0][2] = 0.0;
-      for (int k = 1; k < 4; ++k)
-      {
-        this->UnitDifference(this->Point(tet[0]), this->Point(tet[k]), x[k]);
-      }
-      if (circumcentric)
-      {
-        const double det = Determinant(x[1], x[2], x[3]); // 6 V, signed, unit scale
-        double g[4][3];
-        vtkMath::Cross(x[2], x[3], g[1]);
-        vtkMath::Cross(x[3], x[1], g[2]);
-        vtkMath::Cross(x[1], x[2], g[3]);
-        for (int i = 0; i < 3; ++i)
-        {
-          g[1][i] /= det;
-          g[2][i] /= det;
-          g[3][i] /= det;
-          g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
-        }
-        const double volume = std::abs(det) / 6.0;
-        for (int m = 0; m < 6; ++m)
-        {
-          part[6 * t + m] = -volume * vtkMath::Dot(g[EdgePairs[m][0]], g[EdgePairs[m][1]]) * L;
-        }
-        continue;
-      }
-      double center[3];
-      for (int i = 0; i < 3; ++i)
-      {
-        center[i] = 0.25 * (x[1][i] + x[2][i] + x[3][i]);
-      }
-      for (int m = 0; m < 6; ++m)
-      {
-        const int a = EdgePairs[m][0], b = EdgePairs[m][1];
-        double area = 0.0;
-        for (int c = 0; c < 4; ++c)
-        {
-          if (c == a || c == b)
-          {
-            continue;
-          }
-          double mid[3], toFace[3], toCenter[3], n[3];
-          for (int i = 0; i < 3; ++i)
-          {
-            mid[i] = 0.5 * (x[a][i] + x[b][i]);
-            toFace[i] = (x[a][i] + x[b][i] + x[c][i]) / 3.0 - mid[i];
-            toCenter[i] = center[i] - mid[i];
-          }
-          vtkMath::Cross(toFace, toCenter, n);
-          area += 0.5 * vtkMath::Norm(n);
-        }
-        part[6 * t + m] = area * L * L;
-      }
-    }
-  });
+  // In blocks of tetrahedra, so that the six values per tetrahedron stay in a small buffer
+  // (reused, in cache) instead of 6T fresh doubles.
+  constexpr vtkIdType block = 1 << 16;
+  std::vector<double> part(6 * std::min(nt, block));
   const auto& lengths = this->EdgeLengths();
   auto& star1 = cache[1];
+  vtkDECParallel::ReserveLarge(star1, sizes[1]);
   star1.assign(sizes[1], 0.0);
   std::vector<double> voronoi;
   if (circumcentric)
   {
+    vtkDECParallel::ReserveLarge(voronoi, this->NumberOfVertices);
     voronoi.assign(this->NumberOfVertices, 0.0);
   }
-  for (vtkIdType t = 0; t < nt; ++t)
+  for (vtkIdType first = 0; first < nt; first += block)
   {
-    const auto& edges = this->TetrahedronEdgeTable[t];
-    for (int m = 0; m < 6; ++m)
-    {
-      const double w = part[6 * t + m];
-      star1[edges[m]] += w;
-      if (circumcentric)
+    const vtkIdType last = std::min(nt, first + block);
+    vtkDECParallel::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
       {
-        const double l = lengths[edges[m]];
-        const double pyramid = l * l * w / 6.0;
-        voronoi[this->Tetrahedra[t][EdgePairs[m][0]]] += pyramid;
-        voronoi[this->Tetrahedra[t][EdgePairs[m][1]]] += pyramid;
+        double* values = part.data() + 6 * (t - first);
+        const auto& tet = this->Tetrahedra[t];
+        double x[4][3];
+        x[0][0] = x[0][1] = x[0][2] = 0.0;
+        for (int k = 1; k < 4; ++k)
+        {
+          this->UnitDifference(this->Point(tet[0]), this->Point(tet[k]), x[k]);
+        }
+        if (circumcentric)
+        {
+          const double det = Determinant(x[1], x[2], x[3]); // 6 V, signed, unit scale
+          double g[4][3];
+          vtkMath::Cross(x[2], x[3], g[1]);
+          vtkMath::Cross(x[3], x[1], g[2]);
+          vtkMath::Cross(x[1], x[2], g[3]);
+          for (int i = 0; i < 3; ++i)
+          {
+            g[1][i] /= det;
+            g[2][i] /= det;
+            g[3][i] /= det;
+            g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
+          }
+          const double volume = std::abs(det) / 6.0;
+          for (int m = 0; m < 6; ++m)
+          {
+            values[m] = -volume * vtkMath::Dot(g[EdgePairs[m][0]], g[EdgePairs[m][1]]) * L;
+          }
+          continue;
+        }
+        double center[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          center[i] = 0.25 * (x[1][i] + x[2][i] + x[3][i]);
+        }
+        for (int m = 0; m < 6; ++m)
+        {
+          const int a = EdgePairs[m][0], b = EdgePairs[m][1];
+          double area = 0.0;
+          for (int c = 0; c < 4; ++c)
+          {
+            if (c == a || c == b)
+            {
+              continue;
+            }
+            double mid[3], toFace[3], toCenter[3], n[3];
+            for (int i = 0; i < 3; ++i)
+            {
+              mid[i] = 0.5 * (x[a][i] + x[b][i]);
+              toFace[i] = (x[a][i] + x[b][i] + x[c][i]) / 3.0 - mid[i];
+              toCenter[i] = center[i] - mid[i];
+            }
+            vtkMath::Cross(toFace, toCenter, n);
+            area += 0.5 * vtkMath::Norm(n);
+          }
+          values[m] = area * L * L;
+        }
+      }
+    });
+    for (vtkIdType t = first; t < last; ++t)
+    {
+      const auto& edges = this->TetrahedronEdgeTable[t];
+      for (int m = 0; m < 6; ++m)
+      {
+        const double w = part[6 * (t - first) + m];
+        star1[edges[m]] += w;
+        if (circumcentric)
+        {
+          const double l = lengths[edges[m]];
+          const double pyramid = l * l * w / 6.0;
+          voronoi[this->Tetrahedra[t][EdgePairs[m][0]]] += pyramid;
+          voronoi[this->Tetrahedra[t][EdgePairs[m][1]]] += pyramid;
+        }
       }
     }
   }
