@@ -566,57 +566,93 @@ const std::vector<double>& vtkDECComplexPrivate::VolumeStar(int degree, int dual
     // Circumcentric: signed, positive where the tetrahedron's circumcenter lies on its own
     // side of f; since circumcenter(t) - circumcenter(f) is normal to f, that is the distance
     // of circumcenter(t) from the plane of f (no circumcenter of f needed). Barycentric:
-    // |centroid(t) - centroid(f)|. One pass over the triangles: *2 = length / area(f).
-    const auto& centers = this->TetrahedronDualPoints(dualType);
+    // |centroid(t) - centroid(f)|. Each tetrahedron's center and four pieces in blocks (a
+    // reused buffer, in parallel), added to their triangles; then *2 = length / area(f).
+    constexpr vtkIdType block = 1 << 16;
+    std::vector<double> part(4 * std::min(nt, block));
     auto& star = cache[2];
     vtkDECParallel::ReserveLarge(star, sizes[2]);
-    star.resize(sizes[2]);
-    vtkDECParallel::For(0, sizes[2], [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType f = begin; f < end; ++f)
-      {
-        const auto& tri = this->Triangles[f];
-        const double* a = this->Point(tri[0]);
-        double u[3], v[3], normal[3];
-        this->UnitDifference(a, this->Point(tri[1]), u);
-        this->UnitDifference(a, this->Point(tri[2]), v);
-        vtkMath::Cross(u, v, normal);
-        const double twiceArea = vtkMath::Normalize(normal); // at unit scale
-        double length = 0.0;
-        for (Index h = this->TriangleTetrahedronOffsets[f]; h < this->TriangleTetrahedronOffsets[f + 1];
-             ++h)
+    star.assign(sizes[2], 0.0);
+    for (vtkIdType first = 0; first < nt; first += block)
+    {
+      const vtkIdType last = std::min(nt, first + block);
+      vtkDECParallel::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType t = begin; t < end; ++t)
         {
-          const Index t = this->TriangleTetrahedra[h];
-          const double* center = centers.data() + 3 * t;
-          double toCenter[3];
-          for (int i = 0; i < 3; ++i)
+          const auto& tet = this->Tetrahedra[t];
+          const double* origin = this->Point(tet[0]);
+          double x[4][3], center[3];
+          x[0][0] = x[0][1] = x[0][2] = 0.0;
+          for (int k = 1; k < 4; ++k)
           {
-            toCenter[i] = (center[i] - a[i]) * this->InverseLengthScale;
+            this->UnitDifference(origin, this->Point(tet[k]), x[k]);
           }
           if (circumcentric)
           {
-            // The corner of t opposite f tells its side.
-            const auto& tet = this->Tetrahedra[t];
-            int k = 0;
-            while (k < 3 && this->TetrahedronTriangles[t][k] != f)
-            {
-              ++k;
-            }
-            double toCorner[3];
-            this->UnitDifference(a, this->Point(tet[k]), toCorner);
-            const double side = vtkMath::Dot(normal, toCorner) >= 0.0 ? 1.0 : -1.0;
-            length += side * vtkMath::Dot(normal, toCenter);
+            TetrahedronCircumcenterOffset(x[1], x[2], x[3], center);
           }
           else
           {
             for (int i = 0; i < 3; ++i)
             {
-              toCenter[i] -= (u[i] + v[i]) / 3.0;
+              center[i] = 0.25 * (x[1][i] + x[2][i] + x[3][i]);
             }
-            length += vtkMath::Norm(toCenter);
+          }
+          for (int k = 0; k < 4; ++k)
+          {
+            int other[3];
+            OtherCorners(k, other);
+            const double* a = x[other[0]];
+            double u[3], v[3], toCenter[3];
+            for (int i = 0; i < 3; ++i)
+            {
+              u[i] = x[other[1]][i] - a[i];
+              v[i] = x[other[2]][i] - a[i];
+              toCenter[i] = center[i] - a[i];
+            }
+            double value;
+            if (circumcentric)
+            {
+              double normal[3], toCorner[3];
+              vtkMath::Cross(u, v, normal);
+              vtkMath::Normalize(normal);
+              for (int i = 0; i < 3; ++i)
+              {
+                toCorner[i] = x[k][i] - a[i];
+              }
+              const double side = vtkMath::Dot(normal, toCorner) >= 0.0 ? 1.0 : -1.0;
+              value = side * vtkMath::Dot(normal, toCenter);
+            }
+            else
+            {
+              for (int i = 0; i < 3; ++i)
+              {
+                toCenter[i] -= (u[i] + v[i]) / 3.0;
+              }
+              value = vtkMath::Norm(toCenter);
+            }
+            part[4 * (t - first) + k] = value;
           }
         }
-        // length * L / (twiceArea / 2 * L^2)
-        star[f] = 2.0 * length / twiceArea * this->InverseLengthScale;
+      });
+      for (vtkIdType t = first; t < last; ++t)
+      {
+        for (int k = 0; k < 4; ++k)
+        {
+          star[this->TetrahedronTriangles[t][k]] += part[4 * (t - first) + k];
+        }
+      }
+    }
+    vtkDECParallel::For(0, sizes[2], [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        const auto& tri = this->Triangles[f];
+        double u[3], v[3], normal[3];
+        this->UnitDifference(this->Point(tri[0]), this->Point(tri[1]), u);
+        this->UnitDifference(this->Point(tri[0]), this->Point(tri[2]), v);
+        vtkMath::Cross(u, v, normal);
+        // length * L / (|u x v| / 2 * L^2), all at unit scale
+        star[f] = 2.0 * star[f] / vtkMath::Norm(normal) * this->InverseLengthScale;
       }
     });
     return star;
