@@ -98,6 +98,18 @@
           its space has dimension b2.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="KeepFactorizations"
+                         command="SetKeepFactorizations"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep the two sparse factorizations between updates (default on) while the grid,
+          the dual type and the boundary condition are unchanged, so that a new 1-form is
+          decomposed without refactoring. Off releases them when the update ends.
+        </Documentation>
+      </IntVectorProperty>
       <OutputPort name="Output" index="0" />
       <OutputPort name="Edges" index="1">
         <Documentation>

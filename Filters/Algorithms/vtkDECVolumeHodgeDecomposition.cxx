@@ -3,6 +3,7 @@
 
 #include "vtkDECBettiNumbers.h"
 #include "vtkDECComplex.h"
+#include "vtkDECFactorizationCache.h"
 #include "vtkDECFilterUtilities.h"
 #include "vtkDECLaplaceSystem.h"
 #include "vtkDECLinearSolver.h"
@@ -15,8 +16,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -88,27 +91,23 @@ SparseMatrix Submatrix(const SparseMatrix& m, const std::vector<int>& rowIndex, 
 
 /**
  * Solve the symmetric positive semi-definite A x = b whose right-hand side is orthogonal to
- * the kernel of A: factor A + eps diag(A) (definite), then refine on A itself. `residual` gets
- * the largest |b - A x| / |b| over the columns (0 for a zero column).
+ * the kernel of A with `solver`, the factor of A + eps diag(A) (definite; made here when
+ * `solver` holds none, `factored` then true), refined on A itself. `residual` gets the largest
+ * |b - A x| / |b| over the columns (0 for a zero column).
  */
-bool SolveSemiDefinite(const SparseMatrix& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& x,
-  double& residual, std::string& error)
+bool SolveSemiDefinite(const SparseMatrix& a, const Eigen::MatrixXd& b, vtkDECLinearSolver& solver,
+  bool& factored, Eigen::MatrixXd& x, double& residual, std::string& error)
 {
-  const Eigen::Index n = a.rows();
-  std::vector<Triplet> diagonal;
-  diagonal.reserve(n);
-  for (Eigen::Index i = 0; i < n; ++i)
+  factored = false;
+  if (!solver.IsFactored())
   {
-    diagonal.emplace_back(static_cast<int>(i), static_cast<int>(i),
-      CoexactRegularisation * a.coeff(i, i));
-  }
-  SparseMatrix shift(n, n);
-  shift.setFromTriplets(diagonal.begin(), diagonal.end());
-  const SparseMatrix regularised = a + shift;
-  vtkDECLinearSolver solver;
-  if (!solver.Factorize(regularised, error, nullptr, 3))
-  {
-    return false;
+    SparseMatrix regularised = a;
+    regularised.diagonal() *= 1.0 + CoexactRegularisation;
+    if (!solver.Factorize(regularised, error, nullptr, 3))
+    {
+      return false;
+    }
+    factored = true;
   }
   x = solver.Solve(b);
   for (int step = 0; step < RefinementSteps; ++step)
@@ -143,12 +142,36 @@ void AddNorms(vtkFieldData* fd, const char* name, const Eigen::MatrixXd& form,
 }
 }
 
+/// The factors kept between updates (KeepFactorizations) and what they were made for.
+struct vtkDECVolumeHodgeFactors
+{
+  /// The exact system's factor, held from the shared vtkDECFactorizationCache.
+  std::shared_ptr<const vtkDECLinearSolver> Exact;
+  /// The co-exact system (regularised; not a system the shared cache knows) and its factor.
+  vtkWeakPointer<vtkDECComplex> Complex;
+  vtkMTimeType ComplexTime = 0;
+  int DualType = -1;
+  int BoundaryCondition = -1;
+  SparseMatrix CoexactMatrix;
+  std::unique_ptr<vtkDECLinearSolver> Coexact;
+
+  bool CoexactFor(vtkDECComplex* complex, int dualType, int boundaryCondition) const
+  {
+    return this->Coexact && this->Coexact->IsFactored() && this->Complex == complex &&
+      this->ComplexTime == complex->GetMTime() && this->DualType == dualType &&
+      this->BoundaryCondition == boundaryCondition;
+  }
+};
+
 vtkDECVolumeHodgeDecomposition::vtkDECVolumeHodgeDecomposition()
   : vtkDECVolumeDualAlgorithm(BARYCENTRIC, /*acceptsIncentric=*/false)
+  , Factors(new vtkDECVolumeHodgeFactors)
 {
   this->SetNumberOfOutputPorts(3); // ports 1, 2: the 1- and 2-forms on the edges, triangles
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_NONE, "");
 }
+
+vtkDECVolumeHodgeDecomposition::~vtkDECVolumeHodgeDecomposition() = default;
 
 void vtkDECVolumeHodgeDecomposition::SetBoundaryCondition(int value)
 {
@@ -256,17 +279,26 @@ int vtkDECVolumeHodgeDecomposition::Execute(vtkDECVolumeExecution& execution)
   }
   Eigen::MatrixXd alpha = Eigen::MatrixXd::Zero(nv, omega.cols());
   std::string error;
+  vtkDECVolumeHodgeFactors& factors = *this->Factors;
   if (nvertexUnknowns > 0)
   {
-    vtkDECLinearSolver exactSolver;
-    const SparseMatrix stiffness = vtkDECLaplaceSystem::Restrict(
-      core.Stiffness(star1), 1.0, Eigen::VectorXd(), vertexIndex, nvertexUnknowns);
-    if (!exactSolver.Factorize(stiffness, error, nullptr, 3))
+    // K = d0^T *1 d0 on the unknowns: the Stiffness system of the formulation whose *1 this is.
+    vtkDECLaplaceOptions options;
+    options.Formulation = dualType == CIRCUMCENTRIC ? vtkDECLaplaceOptions::FormulationType::Cotan
+                                                    : vtkDECLaplaceOptions::FormulationType::BarycentricDEC;
+    options.Mass = vtkDECLaplaceOptions::MassType::Barycentric;
+    bool factored = false;
+    factors.Exact = vtkDECFactorizationCache::Acquire(
+      vtkDECSystemKey::Make(execution.Complex, vtkDECSystemKey::Kind::Stiffness, options, 1.0,
+        vertexIndex),
+      factored, error);
+    if (!factors.Exact)
     {
       vtkErrorMacro(<< "exact part: " << error);
       return 0;
     }
-    alpha = vtkDECLaplaceSystem::SolveOnUnknowns(exactSolver,
+    this->NumberOfFactorizations += factored ? 1 : 0;
+    alpha = vtkDECLaplaceSystem::SolveOnUnknowns(*factors.Exact,
       d0.transpose() * (star1.asDiagonal() * omega), vertexIndex, nvertexUnknowns);
   }
   if (!relative)
@@ -343,12 +375,22 @@ int vtkDECVolumeHodgeDecomposition::Execute(vtkDECVolumeExecution& execution)
   const Eigen::VectorXd star2R = gather(star2, triangleIndex, ntriangleUnknowns);
   const SparseMatrix d1R = Submatrix(d1, triangleIndex, ntriangleUnknowns, edgeIndex, nedgeUnknowns);
   const SparseMatrix d2R = Submatrix(d2, {}, static_cast<int>(d2.rows()), triangleIndex, ntriangleUnknowns);
-  // A = G^T G + H^T H with G = *1^-1/2 d1^T *2 and H = *3^1/2 d2 (*2 times the 2-form Laplacian).
-  const SparseMatrix g =
-    star1R.cwiseSqrt().cwiseInverse().asDiagonal() * SparseMatrix(d1R.transpose()) * star2R.asDiagonal();
-  const SparseMatrix h = star3.cwiseSqrt().asDiagonal() * d2R;
-  const SparseMatrix coexactMatrix =
-    SparseMatrix(SparseMatrix(g.transpose()) * g) + SparseMatrix(SparseMatrix(h.transpose()) * h);
+  if (!factors.CoexactFor(execution.Complex, dualType, this->BoundaryCondition))
+  {
+    // A = G^T G + H^T H with G = *1^-1/2 d1^T *2 and H = *3^1/2 d2 (*2 times the 2-form
+    // Laplacian), factored below on first use.
+    const SparseMatrix g = star1R.cwiseSqrt().cwiseInverse().asDiagonal() *
+      SparseMatrix(d1R.transpose()) * star2R.asDiagonal();
+    const SparseMatrix h = star3.cwiseSqrt().asDiagonal() * d2R;
+    factors.CoexactMatrix =
+      SparseMatrix(SparseMatrix(g.transpose()) * g) + SparseMatrix(SparseMatrix(h.transpose()) * h);
+    factors.Coexact.reset(new vtkDECLinearSolver);
+    factors.Complex = execution.Complex;
+    factors.ComplexTime = execution.Complex->GetMTime();
+    factors.DualType = dualType;
+    factors.BoundaryCondition = this->BoundaryCondition;
+  }
+  const SparseMatrix& coexactMatrix = factors.CoexactMatrix;
   Eigen::MatrixXd omegaR(nedgeUnknowns, omega.cols());
   for (Eigen::Index c = 0; c < omega.cols(); ++c)
   {
@@ -357,12 +399,14 @@ int vtkDECVolumeHodgeDecomposition::Execute(vtkDECVolumeExecution& execution)
   const Eigen::MatrixXd rhs = star2R.asDiagonal() * (d1R * omegaR);
   Eigen::MatrixXd betaR = Eigen::MatrixXd::Zero(ntriangleUnknowns, omega.cols());
   double residual = 0.0;
+  bool coexactFactored = false;
   if (ntriangleUnknowns > 0 &&
-    !SolveSemiDefinite(coexactMatrix, rhs, betaR, residual, error))
+    !SolveSemiDefinite(coexactMatrix, rhs, *factors.Coexact, coexactFactored, betaR, residual, error))
   {
     vtkErrorMacro(<< "co-exact part: " << error);
     return 0;
   }
+  this->NumberOfFactorizations += coexactFactored ? 1 : 0;
   const Eigen::MatrixXd coexactR =
     star1R.cwiseInverse().asDiagonal() * (SparseMatrix(d1R.transpose()) * (star2R.asDiagonal() * betaR));
   Eigen::MatrixXd coexact = omega; // Relative: omega itself on the boundary edges
@@ -429,6 +473,10 @@ int vtkDECVolumeHodgeDecomposition::Execute(vtkDECVolumeExecution& execution)
   utils::SetFieldValue<vtkStringArray>(
     fd, "HodgeStarDualType", vtkDECOptions::GetGeometryName(dualType));
   utils::SetFieldValue<vtkStringArray>(fd, "DECSolver", vtkDECLinearSolver::BackendName());
+  if (!this->KeepFactorizations)
+  {
+    this->Factors.reset(new vtkDECVolumeHodgeFactors);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -438,4 +486,6 @@ void vtkDECVolumeHodgeDecomposition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BoundaryCondition: "
      << (this->BoundaryCondition == BOUNDARY_RELATIVE ? "Relative" : "Absolute") << "\n";
+  os << indent << "KeepFactorizations: " << this->KeepFactorizations << "\n";
+  os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
 }

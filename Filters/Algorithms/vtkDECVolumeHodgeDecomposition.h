@@ -40,7 +40,7 @@
  *     space has dimension b2 (0 in a ball, 0 with a tunnel, 1 with a cavity).
  *
  * Solves: sparse Cholesky (CHOLMOD, or Eigen's SimplicialLDLT in a build without it), each
- * matrix factored once per execution. The co-exact matrix is singular on the harmonic
+ * matrix factored once and kept between executions (KeepFactorizations). The co-exact matrix is singular on the harmonic
  * 2-forms of its complex (b2 > 0 for Absolute, b1 > 0 for Relative); the right-hand side is
  * orthogonal to that kernel, so A + 1e-10 diag(A) is factored and three steps of iterative
  * refinement on the unregularised A follow. The final |b - A beta| / |b| (largest over the
@@ -78,6 +78,10 @@
 #include "DECFiltersModule.h" // For export macro
 #include "vtkDECVolumeDualAlgorithm.h"
 
+#include <memory> // For std::unique_ptr
+
+struct vtkDECVolumeHodgeFactors;
+
 class DECFILTERS_EXPORT vtkDECVolumeHodgeDecomposition : public vtkDECVolumeDualAlgorithm
 {
 public:
@@ -104,15 +108,35 @@ public:
   void SetBoundaryConditionToRelative() { this->SetBoundaryCondition(BOUNDARY_RELATIVE); }
   ///@}
 
+  ///@{
+  /**
+   * Keep the two sparse factorizations between updates while the grid, the dual type used
+   * and BoundaryCondition are unchanged, so that a new 1-form is decomposed without
+   * refactoring. Default on. The exact system's factor comes from the shared
+   * vtkDECFactorizationCache (a Poisson solve of the same system shares it). Off: both are
+   * released when the update ends.
+   */
+  vtkSetMacro(KeepFactorizations, bool);
+  vtkGetMacro(KeepFactorizations, bool);
+  vtkBooleanMacro(KeepFactorizations, bool);
+  ///@}
+
+  /// Number of sparse factorizations done by this filter so far.
+  vtkGetMacro(NumberOfFactorizations, int);
+
 protected:
   vtkDECVolumeHodgeDecomposition();
-  ~vtkDECVolumeHodgeDecomposition() override = default;
+  ~vtkDECVolumeHodgeDecomposition() override;
 
   int Execute(vtkDECVolumeExecution& execution) override;
 
   int BoundaryCondition = BOUNDARY_ABSOLUTE;
+  bool KeepFactorizations = true;
+  int NumberOfFactorizations = 0;
 
 private:
+  std::unique_ptr<vtkDECVolumeHodgeFactors> Factors; // what KeepFactorizations keeps
+
   vtkDECVolumeHodgeDecomposition(const vtkDECVolumeHodgeDecomposition&) = delete;
   void operator=(const vtkDECVolumeHodgeDecomposition&) = delete;
 };

@@ -89,7 +89,7 @@ PROXIES = {
     "DECVolumeHodgeDecomposition": ("DEC Volume Hodge Decomposition",
                                     "vtkDECVolumeHodgeDecomposition",
                                     {"Input", "SelectInputArray", "DualType",
-                                     "BoundaryCondition"}),
+                                     "BoundaryCondition", "KeepFactorizations"}),
 }
 
 # C++ setters that have no XML property on purpose: a vtkIdList (the GUI's way to hold

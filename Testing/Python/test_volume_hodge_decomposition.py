@@ -319,3 +319,40 @@ def test_unknown_codes_are_refused_with_a_warning():
         h.SetDualType(2)
     assert h.GetBoundaryCondition() == ABSOLUTE and h.GetDualType() == 0
     assert len(messages.warnings) == 2, messages.warnings
+
+
+@pytest.mark.parametrize("condition", [0, 1])
+def test_factors_are_kept_for_a_new_form_until_the_grid_changes(condition):
+    grid, cx, _ = mesh("tunnel")
+    rng = np.random.default_rng(11)
+    ne = len(cx.edges)
+    h = H()
+    h.SetBoundaryCondition(condition)
+    h.SetInputData(grid)
+    h.SetInputArrayToProcess(0, 0, 0, FIELD, "omega")
+    outputs = []
+    for run in range(2):
+        omega = rng.standard_normal(ne)
+        add_field(grid, "omega", omega)
+        grid.Modified()  # a new form, the same grid
+        out, errors, warnings = dectest.run_filter(h)
+        assert not errors and not warnings, (errors, warnings)
+        copy = type(out)()
+        copy.DeepCopy(out)
+        outputs.append((omega, copy))
+        # The exact and the co-exact system, each factored once.
+        assert h.GetNumberOfFactorizations() == 2
+    for omega, out in outputs:
+        check_parts(grid, cx, out, omega[:, None], condition)
+    # A new grid (here: its points moved) is factored again; without KeepFactorizations too.
+    points = grid.GetPoints()
+    x = list(points.GetPoint(0))
+    points.SetPoint(0, x[0], x[1], x[2])
+    points.Modified()
+    h.KeepFactorizationsOff()
+    out, errors, _ = dectest.run_filter(h)
+    assert not errors
+    assert h.GetNumberOfFactorizations() == 4
+    h.Modified()  # run again: nothing was kept
+    dectest.run_filter(h)
+    assert h.GetNumberOfFactorizations() == 6
