@@ -34,48 +34,6 @@ namespace
 namespace volume = vtkDECVolumeUtilities;
 using Core = vtkDECComplexPrivate;
 
-/// The center of triangle f: its centroid, or its circumcenter (computed at unit scale).
-void TriangleCenter(const Core& core, vtkIdType f, bool circumcentric, double center[3])
-{
-  const auto& tri = core.Triangles[f];
-  const double* a = core.Point(tri[0]);
-  const double* b = core.Point(tri[1]);
-  const double* c = core.Point(tri[2]);
-  if (!circumcentric)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      center[i] = (a[i] + b[i] + c[i]) / 3.0;
-    }
-    return;
-  }
-  // a + (|u|^2 (v x w) + |v|^2 (w x u)) / (2 |w|^2) with u = b - a, v = c - a, w = u x v.
-  double u[3], v[3], w[3], vw[3], wu[3];
-  core.UnitDifference(a, b, u);
-  core.UnitDifference(a, c, v);
-  vtkMath::Cross(u, v, w);
-  vtkMath::Cross(v, w, vw);
-  vtkMath::Cross(w, u, wu);
-  const double uu = vtkMath::Dot(u, u), vv = vtkMath::Dot(v, v), ww = vtkMath::Dot(w, w);
-  for (int i = 0; i < 3; ++i)
-  {
-    center[i] = a[i] + (uu * vw[i] + vv * wu[i]) / (2.0 * ww) * core.LengthScale;
-  }
-}
-
-/// The sign of triangle f in the boundary of tetrahedron t (its row entry of d2).
-int TriangleSign(const Core& core, vtkIdType t, vtkIdType f)
-{
-  for (int k = 0; k < 4; ++k)
-  {
-    if (core.TetrahedronTriangles[t][k] == f)
-    {
-      return core.TetrahedronTriangleSigns[t][k];
-    }
-  }
-  return 0;
-}
-
 /// A new array like `source` with `tuples` tuples, all zero.
 vtkSmartPointer<vtkDataArray> ZeroArrayLike(vtkDataArray* source, vtkIdType tuples)
 {
@@ -131,7 +89,8 @@ int vtkDECVolumeDualMesh::Execute(vtkDECVolumeExecution& execution)
     if (core.TriangleIsBoundary[f])
     {
       double center[3];
-      TriangleCenter(core, f, circumcentric, center);
+      core.TriangleDualPoint(
+        f, circumcentric ? vtkDECOptions::Circumcentric : vtkDECOptions::Barycentric, center);
       points->SetPoint(next, center);
       tetrahedronIds->SetValue(next, -1);
       boundaryPoint[f] = next++;
@@ -170,12 +129,12 @@ int vtkDECVolumeDualMesh::Execute(vtkDECVolumeExecution& execution)
       {
         firstNonManifold = f;
       }
-      if (TriangleSign(core, t0, f) > 0 && TriangleSign(core, end, f) < 0)
+      if (core.TriangleSign(t0, f) > 0 && core.TriangleSign(end, f) < 0)
       {
         std::swap(start, end);
       }
     }
-    else if (TriangleSign(core, t0, f) > 0)
+    else if (core.TriangleSign(t0, f) > 0)
     {
       std::swap(start, end); // the outside is the minus side
     }

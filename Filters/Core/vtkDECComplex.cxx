@@ -1063,55 +1063,58 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleDualPoints(int dualType
   {
     return centers;
   }
-  const auto& lengths = this->EdgeLengths();
   vtkDECParallel::ReserveLarge(centers, 3 * this->Triangles.size());
   centers.resize(3 * this->Triangles.size());
   vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
-      const auto& tri = this->Triangles[t];
-      const double* a = this->Point(tri[0]);
-      const double* b = this->Point(tri[1]);
-      const double* c = this->Point(tri[2]);
-      double* center = centers.data() + 3 * t;
-      if (dualType == vtkDECComplex::Circumcentric)
-      {
-        // At unit scale: n2 is a fourth power of the lengths.
-        double ab[3], ac[3], n[3], t1[3], t2[3];
-        this->UnitDifference(a, b, ab);
-        this->UnitDifference(a, c, ac);
-        vtkMath::Cross(ab, ac, n);
-        const double n2 = vtkMath::Dot(n, n);
-        vtkMath::Cross(n, ab, t1); // points into the triangle from ab
-        vtkMath::Cross(ac, n, t2);
-        const double sab = vtkMath::Dot(ab, ab), sac = vtkMath::Dot(ac, ac);
-        for (int i = 0; i < 3; ++i)
-        {
-          center[i] = a[i] + (sac * t1[i] + sab * t2[i]) / (2.0 * n2) * this->LengthScale;
-        }
-      }
-      else if (dualType == vtkDECComplex::Incentric)
-      {
-        const auto& te = this->TriangleEdges[t];
-        const double w0 = lengths[te[0]], w1 = lengths[te[1]], w2 = lengths[te[2]];
-        const double sum = w0 + w1 + w2;
-        for (int i = 0; i < 3; ++i)
-        {
-          // Three coincident points: the incenter is that point (the barycenter).
-          center[i] = sum > 0.0 ? (w0 / sum) * a[i] + (w1 / sum) * b[i] + (w2 / sum) * c[i]
-                                : (a[i] + b[i] + c[i]) / 3.0;
-        }
-      }
-      else
-      {
-        for (int i = 0; i < 3; ++i)
-        {
-          center[i] = (a[i] + b[i] + c[i]) / 3.0;
-        }
-      }
+      this->TriangleDualPoint(t, dualType, centers.data() + 3 * t);
     }
   });
   return centers;
+}
+
+void vtkDECComplexPrivate::TriangleDualPoint(vtkIdType t, int dualType, double center[3]) const
+{
+  const auto& tri = this->Triangles[t];
+  const double* a = this->Point(tri[0]);
+  const double* b = this->Point(tri[1]);
+  const double* c = this->Point(tri[2]);
+  if (dualType == vtkDECComplex::Circumcentric)
+  {
+    // At unit scale: n2 is a fourth power of the lengths.
+    double ab[3], ac[3], n[3], t1[3], t2[3];
+    this->UnitDifference(a, b, ab);
+    this->UnitDifference(a, c, ac);
+    vtkMath::Cross(ab, ac, n);
+    const double n2 = vtkMath::Dot(n, n);
+    vtkMath::Cross(n, ab, t1); // points into the triangle from ab
+    vtkMath::Cross(ac, n, t2);
+    const double sab = vtkMath::Dot(ab, ab), sac = vtkMath::Dot(ac, ac);
+    for (int i = 0; i < 3; ++i)
+    {
+      center[i] = a[i] + (sac * t1[i] + sab * t2[i]) / (2.0 * n2) * this->LengthScale;
+    }
+  }
+  else if (dualType == vtkDECComplex::Incentric)
+  {
+    // The side lengths opposite each corner (EdgeLengths' values: the distance is symmetric).
+    const double w0 = this->Distance(b, c), w1 = this->Distance(a, c), w2 = this->Distance(a, b);
+    const double sum = w0 + w1 + w2;
+    for (int i = 0; i < 3; ++i)
+    {
+      // Three coincident points: the incenter is that point (the barycenter).
+      center[i] = sum > 0.0 ? (w0 / sum) * a[i] + (w1 / sum) * b[i] + (w2 / sum) * c[i]
+                            : (a[i] + b[i] + c[i]) / 3.0;
+    }
+  }
+  else
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      center[i] = (a[i] + b[i] + c[i]) / 3.0;
+    }
+  }
 }
 
 const std::vector<double>& vtkDECComplexPrivate::EdgeDualLengths(int dualType)

@@ -199,6 +199,13 @@ public:
   {
     return this->TriangleTetrahedronOffsets[f + 1] - this->TriangleTetrahedronOffsets[f];
   }
+  /// The sign of triangle f in the boundary of tetrahedron t, its entry of d2 (f must be a face of t).
+  int TriangleSign(vtkIdType t, vtkIdType f) const
+  {
+    const auto& faces = this->TetrahedronTriangles[t];
+    const int k = faces[0] == f ? 0 : (faces[1] == f ? 1 : (faces[2] == f ? 2 : 3));
+    return this->TetrahedronTriangleSigns[t][k];
+  }
   /**
    * The six edges of tetrahedron t in the order of its corner pairs
    * (0,1), (0,2), (0,3), (1,2), (1,3), (2,3) (VolumeEdgePairs).
@@ -266,6 +273,8 @@ public:
 
   /// 3F coordinates of the dual vertex of each triangle.
   const std::vector<double>& TriangleDualPoints(int dualType);
+  /// The dual vertex of triangle t alone (what TriangleDualPoints holds for it), uncached.
+  void TriangleDualPoint(vtkIdType t, int dualType, double center[3]) const;
   /// Length of the dual edge (signed for Circumcentric).
   const std::vector<double>& EdgeDualLengths(int dualType);
   /// Area of the dual cell of each vertex (signed for Circumcentric).

@@ -117,24 +117,6 @@ double Determinant(const double u[3], const double v[3], const double w[3])
   return vtkMath::Dot(u, c);
 }
 
-/// Circumcenter of the triangle (a, b, c) relative to a: a + r.
-void TriangleCircumcenterOffset(const double u[3], const double v[3], double r[3])
-{
-  // u = b - a, v = c - a: r = (|u|^2 v - |v|^2 u) x (u x v) / (2 |u x v|^2)
-  double n[3], s[3];
-  vtkMath::Cross(u, v, n);
-  const double uu = vtkMath::Dot(u, u), vv = vtkMath::Dot(v, v), nn = vtkMath::Dot(n, n);
-  for (int i = 0; i < 3; ++i)
-  {
-    s[i] = uu * v[i] - vv * u[i];
-  }
-  vtkMath::Cross(s, n, r);
-  for (int i = 0; i < 3; ++i)
-  {
-    r[i] /= 2.0 * nn;
-  }
-}
-
 /// Circumcenter of the tetrahedron (a, b, c, d) relative to a: a + r.
 void TetrahedronCircumcenterOffset(
   const double u[3], const double v[3], const double w[3], double r[3])
@@ -348,17 +330,8 @@ bool vtkDECComplexPrivate::BuildVolume(vtkUnstructuredGrid* grid, std::string& e
     {
       const vtkIdType t0 = this->TriangleTetrahedra[this->TriangleTetrahedronOffsets[f]];
       const vtkIdType t1 = this->TriangleTetrahedra[this->TriangleTetrahedronOffsets[f] + 1];
-      auto sign = [&](vtkIdType t) {
-        for (int k = 0; k < 4; ++k)
-        {
-          if (this->TetrahedronTriangles[t][k] == f)
-          {
-            return this->TetrahedronTriangleSigns[t][k];
-          }
-        }
-        return static_cast<signed char>(0);
-      };
-      if (sign(t0) == sign(t1) && this->NumberOfOrientationConflictTriangles++ == 0)
+      if (this->TriangleSign(t0, f) == this->TriangleSign(t1, f) &&
+        this->NumberOfOrientationConflictTriangles++ == 0)
       {
         this->FirstOrientationConflictTriangle = f;
       }
@@ -806,13 +779,8 @@ const vtkDECComplexPrivate::SparseMatrix& vtkDECComplexPrivate::D2()
              h < this->TriangleTetrahedronOffsets[f + 1]; ++h)
         {
           const vtkIdType t = this->TriangleTetrahedra[h];
-          int k = 0;
-          while (this->TetrahedronTriangles[t][k] != f)
-          {
-            ++k;
-          }
           d2.innerIndexPtr()[h] = static_cast<int>(t);
-          d2.valuePtr()[h] = this->TetrahedronTriangleSigns[t][k];
+          d2.valuePtr()[h] = this->TriangleSign(t, f);
         }
       }
     });
