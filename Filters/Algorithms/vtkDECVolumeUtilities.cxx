@@ -324,38 +324,6 @@ void FormsOnElements(vtkUnstructuredGrid* source, vtkDECComplex* complex, int de
   }
 }
 
-namespace
-{
-constexpr int Pairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
-
-/// Gradients of the barycentric coordinates of tetrahedron t (4 x 3), from its points.
-void BarycentricGradients(const vtkDECComplexPrivate& core, vtkIdType t, double g[4][3])
-{
-  const auto& tet = core.Tetrahedra[t];
-  double x[3][3];
-  for (int k = 0; k < 3; ++k)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      x[k][i] = core.Point(tet[k + 1])[i] - core.Point(tet[0])[i];
-    }
-  }
-  double c[3];
-  vtkMath::Cross(x[1], x[2], c);
-  const double det = vtkMath::Dot(x[0], c);
-  vtkMath::Cross(x[1], x[2], g[1]);
-  vtkMath::Cross(x[2], x[0], g[2]);
-  vtkMath::Cross(x[0], x[1], g[3]);
-  for (int i = 0; i < 3; ++i)
-  {
-    g[1][i] /= det;
-    g[2][i] /= det;
-    g[3][i] /= det;
-    g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
-  }
-}
-}
-
 Eigen::MatrixXd WhitneySharpOnTetrahedra(vtkDECComplexPrivate& core, const Eigen::VectorXd& oneForm)
 {
   const vtkIdType nt = core.NumberOfTetrahedra();
@@ -365,19 +333,19 @@ Eigen::MatrixXd WhitneySharpOnTetrahedra(vtkDECComplexPrivate& core, const Eigen
     // Whitney form of edge ab: l_a grad l_b - l_b grad l_a; at the centroid (l = 1/4) the
     // field is sum over edges of w_ab (grad l_b - grad l_a) / 4.
     double g[4][3];
-    BarycentricGradients(core, t, g);
+    core.TetrahedronUnitGradients(t, g);
     vtkDECComplexPrivate::Index edges[6];
     core.TetrahedronEdges(t, edges);
     const auto& tet = core.Tetrahedra[t];
     double v[3] = { 0.0, 0.0, 0.0 };
     for (int m = 0; m < 6; ++m)
     {
-      const int a = Pairs[m][0], b = Pairs[m][1];
+      const int a = vtkDECTetrahedronEdgePairs[m][0], b = vtkDECTetrahedronEdgePairs[m][1];
       // The stored value runs along (smaller id -> larger id).
       const double w = (tet[a] < tet[b] ? 1.0 : -1.0) * oneForm[edges[m]];
       for (int i = 0; i < 3; ++i)
       {
-        v[i] += 0.25 * w * (g[b][i] - g[a][i]);
+        v[i] += 0.25 * w * (g[b][i] - g[a][i]) * core.InverseLengthScale; // real gradients
       }
     }
     vectors.row(t) << v[0], v[1], v[2];

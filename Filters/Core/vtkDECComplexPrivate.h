@@ -31,6 +31,10 @@ class vtkPolyData;
 class vtkUnstructuredGrid;
 class vtkDECIntrinsicTriangulation;
 
+/// The corner pairs of the six edges of a tetrahedron, the order of TetrahedronEdges().
+inline constexpr int vtkDECTetrahedronEdgePairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 },
+  { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
 class DECCORE_EXPORT vtkDECComplexPrivate
 {
 public:
@@ -208,7 +212,7 @@ public:
   }
   /**
    * The six edges of tetrahedron t in the order of its corner pairs
-   * (0,1), (0,2), (0,3), (1,2), (1,3), (2,3) (VolumeEdgePairs).
+   * (0,1), (0,2), (0,3), (1,2), (1,3), (2,3) (vtkDECTetrahedronEdgePairs).
    */
   void TetrahedronEdges(vtkIdType t, Index edges[6]) const
   {
@@ -217,6 +221,12 @@ public:
   }
   /// TetrahedronEdges of every tetrahedron (filled by BuildVolume).
   std::vector<std::array<Index, 6>> TetrahedronEdgeTable;
+  /**
+   * Gradients of the barycentric coordinates of tetrahedron t, computed at unit scale (the
+   * real gradients are g / LengthScale). Returns det(b - a, c - a, d - a) at unit scale, six
+   * times the signed volume over LengthScale^3.
+   */
+  double TetrahedronUnitGradients(vtkIdType t, double g[4][3]) const;
   /// Signed volume of each tetrahedron, det(b - a, c - a, d - a) / 6: positive when right-handed.
   const std::vector<double>& TetrahedronVolumes();
   /// Tetrahedra whose volume is zero relative to their longest edge (no metric), and the first.

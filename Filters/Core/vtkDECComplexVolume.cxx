@@ -30,7 +30,7 @@ using Core = vtkDECComplexPrivate;
 using Index = Core::Index;
 
 /// The corner pairs of the six edges of a tetrahedron, in TetrahedronEdges order.
-constexpr int EdgePairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+constexpr auto& EdgePairs = vtkDECTetrahedronEdgePairs;
 
 /// A face of a tetrahedron in the bucket of its smallest vertex: its two larger vertices and
 /// the code 4t + k of the face opposite corner k of tetrahedron t.
@@ -375,6 +375,28 @@ void vtkDECComplexPrivate::ResetVolume()
   this->InvertedTetrahedra = this->FirstInvertedTet = -1;
 }
 
+double vtkDECComplexPrivate::TetrahedronUnitGradients(vtkIdType t, double g[4][3]) const
+{
+  const auto& tet = this->Tetrahedra[t];
+  double x[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    this->UnitDifference(this->Point(tet[0]), this->Point(tet[k + 1]), x[k]);
+  }
+  const double det = Determinant(x[0], x[1], x[2]);
+  vtkMath::Cross(x[1], x[2], g[1]);
+  vtkMath::Cross(x[2], x[0], g[2]);
+  vtkMath::Cross(x[0], x[1], g[3]);
+  for (int i = 0; i < 3; ++i)
+  {
+    g[1][i] /= det;
+    g[2][i] /= det;
+    g[3][i] /= det;
+    g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
+  }
+  return det;
+}
+
 const std::vector<double>& vtkDECComplexPrivate::TetrahedronVolumes()
 {
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
@@ -671,33 +693,22 @@ const std::vector<double>& vtkDECComplexPrivate::VolumeStar(int degree, int dual
       for (vtkIdType t = begin; t < end; ++t)
       {
         double* values = part.data() + 6 * (t - first);
+        if (circumcentric)
+        {
+          double g[4][3];
+          const double volume = std::abs(this->TetrahedronUnitGradients(t, g)) / 6.0;
+          for (int m = 0; m < 6; ++m)
+          {
+            values[m] = -volume * vtkMath::Dot(g[EdgePairs[m][0]], g[EdgePairs[m][1]]) * L;
+          }
+          continue;
+        }
         const auto& tet = this->Tetrahedra[t];
         double x[4][3];
         x[0][0] = x[0][1] = x[0][2] = 0.0;
         for (int k = 1; k < 4; ++k)
         {
           this->UnitDifference(this->Point(tet[0]), this->Point(tet[k]), x[k]);
-        }
-        if (circumcentric)
-        {
-          const double det = Determinant(x[1], x[2], x[3]); // 6 V, signed, unit scale
-          double g[4][3];
-          vtkMath::Cross(x[2], x[3], g[1]);
-          vtkMath::Cross(x[3], x[1], g[2]);
-          vtkMath::Cross(x[1], x[2], g[3]);
-          for (int i = 0; i < 3; ++i)
-          {
-            g[1][i] /= det;
-            g[2][i] /= det;
-            g[3][i] /= det;
-            g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
-          }
-          const double volume = std::abs(det) / 6.0;
-          for (int m = 0; m < 6; ++m)
-          {
-            values[m] = -volume * vtkMath::Dot(g[EdgePairs[m][0]], g[EdgePairs[m][1]]) * L;
-          }
-          continue;
         }
         double center[3];
         for (int i = 0; i < 3; ++i)
