@@ -154,6 +154,8 @@ struct vtkDECVolumeHodgeFactors
   int BoundaryCondition = -1;
   SparseMatrix CoexactMatrix;
   std::unique_ptr<vtkDECLinearSolver> Coexact;
+  /// b1 (Absolute) or b2 (Relative) of that grid, -1 until computed.
+  vtkIdType HarmonicDimension = -1;
 
   bool CoexactFor(vtkDECComplex* complex, int dualType, int boundaryCondition) const
   {
@@ -389,6 +391,7 @@ int vtkDECVolumeHodgeDecomposition::Execute(vtkDECVolumeExecution& execution)
     factors.ComplexTime = execution.Complex->GetMTime();
     factors.DualType = dualType;
     factors.BoundaryCondition = this->BoundaryCondition;
+    factors.HarmonicDimension = -1;
   }
   const SparseMatrix& coexactMatrix = factors.CoexactMatrix;
   Eigen::MatrixXd omegaR(nedgeUnknowns, omega.cols());
@@ -441,8 +444,13 @@ int vtkDECVolumeHodgeDecomposition::Execute(vtkDECVolumeExecution& execution)
   this->UpdateProgress(0.8);
 
   // ---- harmonic dimension -----------------------------------------------------------------
-  const vtkDECBettiNumbers betti = vtkDECBettiNumbers::ComputeVolume(core, BettiWork);
-  const vtkIdType harmonicDimension = relative ? betti.B2 : betti.B1;
+  // A property of the grid: computed once for the factors' grid and condition.
+  if (factors.HarmonicDimension < 0)
+  {
+    const vtkDECBettiNumbers betti = vtkDECBettiNumbers::ComputeVolume(core, BettiWork);
+    factors.HarmonicDimension = relative ? betti.B2 : betti.B1;
+  }
+  const vtkIdType harmonicDimension = factors.HarmonicDimension;
   if (harmonicDimension < 0)
   {
     vtkWarningMacro(<< "the Betti number b" << (relative ? 2 : 1) << " needs more than "
