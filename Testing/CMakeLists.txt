@@ -106,7 +106,7 @@ set_tests_properties(cxx.TestDECComplexCxx PROPERTIES LABELS "cxx")
 # Unit tests of the solver classes of DEC::Core, outside the pipeline. They use the private
 # (Eigen) headers of the core, which are not installed: only the build tree has them.
 foreach (name IN ITEMS TestDECBettiNumbers TestDECComplexTables TestDECFactorizationCache
-    TestDECGeodesicSolver TestDECHeatSolver TestDECHodgeSolver TestDECParallel
+    TestDECCornerAngle TestDECGeodesicSolver TestDECHeatSolver TestDECHodgeSolver TestDECParallel
     TestDECPoissonSolver)
   add_executable(${name} Cxx/${name}.cxx)
   target_link_libraries(${name} PRIVATE DEC::Core Eigen3::Eigen)

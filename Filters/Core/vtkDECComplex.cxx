@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDECComplex.h"
 #include "vtkDECComplexPrivate.h"
+#include "vtkDECCornerAngle.h"
 #include "vtkDECOptions.h"
 #include "vtkDECIntrinsicTriangulation.h"
 #include "vtkDECParallel.h"
@@ -287,16 +288,15 @@ void BuildEdgeTables(vtkDECComplexPrivate& core, void* scratch, std::size_t scra
     return std::min(tri[(k + 1) % 3], tri[(k + 2) % 3]);
   };
   // Every slot is written by the sort: no zero fill first.
-  std::unique_ptr<HalfEdge<Index>[]> owned;
+  vtkDECParallel::LargeBuffer<HalfEdge<Index>> owned;
   HalfEdge<Index>* halfEdgeSlots = static_cast<HalfEdge<Index>*>(scratch);
   if (!scratch || scratchBytes < sizeof(HalfEdge<Index>) * 3 * nf)
   {
-    owned.reset(new HalfEdge<Index>[3 * nf]);
+    owned = vtkDECParallel::NewLargeBuffer<HalfEdge<Index>>(3 * nf);
     halfEdgeSlots = owned.get();
-    vtkDECParallel::AdviseHugePages(halfEdgeSlots, sizeof(HalfEdge<Index>) * 3 * nf);
   }
   HalfEdge<Index>* const halfEdges = halfEdgeSlots;
-  std::vector<vtkIdType> bucket;
+  vtkDECParallel::LargeVector<vtkIdType> bucket;
   vtkDECParallel::CountingSort(3 * nf, nv, smallerEnd, bucket, [&](vtkIdType h, vtkIdType slot) {
     const auto& tri = core.Triangles[h / 3];
     const int k = static_cast<int>(h % 3);
@@ -336,7 +336,7 @@ void BuildEdgeTables(vtkDECComplexPrivate& core, void* scratch, std::size_t scra
 
   // Edges are numbered in (smaller end, larger end) order: count each bucket's distinct ends,
   // then every bucket writes its own edges and half-edge slots (each slot is written once).
-  std::vector<vtkIdType> firstEdge(nv + 1, 0);
+  vtkDECParallel::LargeVector<vtkIdType> firstEdge(nv + 1, 0);
   vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
@@ -490,6 +490,10 @@ void vtkDECComplexPrivate::Reset()
 vtkIdType vtkDECComplexPrivate::NumberOfBoundaryLoops()
 {
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
+  if (this->BoundaryLoops < 0 && this->NumberOfBoundaryEdges == 0)
+  {
+    this->BoundaryLoops = 0; // a closed surface: no table to build
+  }
   if (this->BoundaryLoops < 0)
   {
     // Components of the graph of boundary edges (a loop through a bow-tie
@@ -533,7 +537,7 @@ const std::vector<vtkIdType>& vtkDECComplexPrivate::VertexComponents()
     // Number components in the order of their smallest vertex.
     auto& component = this->ComponentsCache;
     component.assign(this->NumberOfVertices, -1);
-    std::vector<vtkIdType> label(this->NumberOfVertices, -1);
+    vtkDECParallel::LargeVector<vtkIdType> label(this->NumberOfVertices, -1);
     vtkIdType count = 0;
     for (vtkIdType v = 0; v < this->NumberOfVertices; ++v)
     {
@@ -579,21 +583,26 @@ void FindOrientationConflicts(const vtkDECComplexPrivate& core, Defects& defects
 /**
  * Fans around each vertex: the triangles at v, joined where they share an edge at v (i.e. the
  * other end w of that edge), are one fan; a vertex with two or more fans is a bow tie. Corners
- * are grouped by vertex with a counting sort, then each vertex joins its own few corners
- * locally (by shared w), so the work is O(F) with one random read per corner.
+ * are grouped by vertex with a counting sort that carries each corner's two other vertices,
+ * so each vertex then reads its own few corners in one run (no random read per corner) and
+ * joins them locally (by shared w): O(F).
  */
-template <typename Index> // 32-bit when 3F fits: half the memory traffic
 void FindBowTies(const vtkDECComplexPrivate& core, std::vector<unsigned char>& bowTie)
 {
+  using Index = vtkDECComplexPrivate::Index;
   const vtkIdType nv = core.NumberOfVertices;
   const vtkIdType nf = core.NumberOfTriangles();
-  std::unique_ptr<Index[]> corners(new Index[3 * nf]); // every slot is written
-  vtkDECParallel::AdviseHugePages(corners.get(), sizeof(Index) * 3 * nf);
-  std::vector<vtkIdType> start;
+  // Slot s of vertex v's run: the other two vertices of one corner at v (every slot is written).
+  auto others = vtkDECParallel::NewLargeBuffer<std::array<Index, 2>>(3 * nf);
+  vtkDECParallel::LargeVector<vtkIdType> start;
   vtkDECParallel::CountingSort(
     3 * nf, nv, [&core](vtkIdType corner) { return core.Triangles[corner / 3][corner % 3]; },
     start,
-    [&corners](vtkIdType corner, vtkIdType slot) { corners[slot] = static_cast<Index>(corner); });
+    [&](vtkIdType corner, vtkIdType slot) {
+      const auto& tri = core.Triangles[corner / 3];
+      const int k = static_cast<int>(corner % 3);
+      others[slot] = { tri[(k + 1) % 3], tri[(k + 2) % 3] };
+    });
   vtkDECParallel::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
     std::vector<std::array<vtkIdType, 2>> ends; // (other end w, corner index), large fans
     std::vector<int> parent;
@@ -622,30 +631,35 @@ void FindBowTies(const vtkDECComplexPrivate& core, std::vector<unsigned char>& b
           --fans;
         }
       };
-      ends.resize(2 * c);
-      for (vtkIdType i = 0; i < c; ++i)
-      {
-        const vtkIdType corner = corners[start[v] + i];
-        const auto& tri = core.Triangles[corner / 3];
-        const int k = static_cast<int>(corner % 3);
-        ends[2 * i] = { tri[(k + 1) % 3], i };
-        ends[2 * i + 1] = { tri[(k + 2) % 3], i };
-      }
       if (c <= 16)
       {
-        for (vtkIdType i = 0; i < 2 * c; ++i)
+        // The usual few corners: compare every pair of ends (corner i has ends 2i, 2i + 1).
+        Index w[32];
+        for (vtkIdType i = 0; i < c; ++i)
         {
-          for (vtkIdType j = i + 1; j < 2 * c; ++j)
+          w[2 * i] = others[start[v] + i][0];
+          w[2 * i + 1] = others[start[v] + i][1];
+        }
+        for (int i = 0; i < 2 * c; ++i)
+        {
+          for (int j = i + 1; j < 2 * c; ++j)
           {
-            if (ends[i][0] == ends[j][0])
+            if (w[i] == w[j])
             {
-              join(static_cast<int>(ends[i][1]), static_cast<int>(ends[j][1]));
+              join(i / 2, j / 2);
             }
           }
         }
       }
       else
       {
+        ends.resize(2 * c);
+        for (vtkIdType i = 0; i < c; ++i)
+        {
+          const auto& pair = others[start[v] + i];
+          ends[2 * i] = { pair[0], i };
+          ends[2 * i + 1] = { pair[1], i };
+        }
         std::sort(ends.begin(), ends.end());
         for (vtkIdType i = 1; i < 2 * c; ++i)
         {
@@ -716,14 +730,7 @@ const vtkDECComplexPrivate::Defects& vtkDECComplexPrivate::MeshDefects()
   FindOrientationConflicts(*this, *defects);
 
   defects->VertexIsNonManifold.assign(nv, 0);
-  if (3 * nf < std::numeric_limits<std::int32_t>::max())
-  {
-    FindBowTies<std::int32_t>(*this, defects->VertexIsNonManifold);
-  }
-  else
-  {
-    FindBowTies<vtkIdType>(*this, defects->VertexIsNonManifold);
-  }
+  FindBowTies(*this, defects->VertexIsNonManifold);
   const auto firstBowTie =
     std::find(defects->VertexIsNonManifold.begin(), defects->VertexIsNonManifold.end(), 1);
   if (firstBowTie != defects->VertexIsNonManifold.end())
@@ -811,6 +818,10 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeLengths()
     vtkDECParallel::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType e = begin; e < end; ++e)
       {
+        if (e + vtkDECParallel::PrefetchDistance < end)
+        {
+          this->PrefetchPoint(this->Edges[e + vtkDECParallel::PrefetchDistance][1]);
+        }
         lengths[e] = this->Distance(this->Point(this->Edges[e][0]), this->Point(this->Edges[e][1]));
       }
     });
@@ -829,6 +840,7 @@ const std::vector<double>& vtkDECComplexPrivate::TriangleAreas()
     vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType t = begin; t < end; ++t)
       {
+        this->PrefetchTrianglePoints(t + vtkDECParallel::PrefetchDistance, end);
         const auto& tri = this->Triangles[t];
         areas[t] =
           this->TriangleArea(this->Point(tri[0]), this->Point(tri[1]), this->Point(tri[2]));
@@ -856,9 +868,15 @@ double vtkDECComplexPrivate::TriangleArea(const double* a, const double* b, cons
 
 namespace
 {
-/// Fill values[3t + k] = f(u . w, |u x w|) for every corner k of every triangle t,
-/// where u and w are the two edges leaving the corner (at unit scale: angles
-/// and cotangents do not depend on the scale).
+/**
+ * Fill values[3t .. 3t + 2] with f(cosines, sine, largest, values + 3t) for every triangle t:
+ * cosines[k] = u . w and sine = |u x w|, where u and w are the two edges leaving corner k (at
+ * unit scale: angles and cotangents do not depend on the scale), and largest is the corner
+ * opposite the longest edge, whose angle is the largest. |u x w| is twice the area, the same
+ * at every corner: it is computed once, from the two shorter edges (at the largest corner),
+ * whose cross product has the least cancellation, so needles' small angles keep their
+ * relative accuracy.
+ */
 template <typename Function>
 void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& values, Function f)
 {
@@ -867,15 +885,27 @@ void FillCornerValues(const vtkDECComplexPrivate& core, std::vector<double>& val
   vtkDECParallel::For(0, core.NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
+      core.PrefetchTrianglePoints(t + vtkDECParallel::PrefetchDistance, end);
       const auto& tri = core.Triangles[t];
+      double edge[3][3]; // edge k: from corner k + 1 to corner k + 2 (opposite corner k)
+      double squared[3];
       for (int k = 0; k < 3; ++k)
       {
-        double u[3], w[3], n[3];
-        core.UnitDifference(core.Point(tri[k]), core.Point(tri[(k + 1) % 3]), u);
-        core.UnitDifference(core.Point(tri[k]), core.Point(tri[(k + 2) % 3]), w);
-        vtkMath::Cross(u, w, n);
-        values[3 * t + k] = f(vtkMath::Dot(u, w), vtkMath::Norm(n));
+        core.UnitDifference(core.Point(tri[(k + 1) % 3]), core.Point(tri[(k + 2) % 3]), edge[k]);
+        squared[k] = vtkMath::Dot(edge[k], edge[k]);
       }
+      const int largest = squared[0] >= squared[1] ? (squared[0] >= squared[2] ? 0 : 2)
+                                                   : (squared[1] >= squared[2] ? 1 : 2);
+      double n[3];
+      vtkMath::Cross(edge[(largest + 1) % 3], edge[(largest + 2) % 3], n);
+      const double sine = vtkMath::Norm(n);
+      double cosines[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        // The edges leaving corner k are edge k + 2 and -(edge k + 1).
+        cosines[k] = -vtkMath::Dot(edge[(k + 1) % 3], edge[(k + 2) % 3]);
+      }
+      f(cosines, sine, largest, values.data() + 3 * t);
     }
   });
 }
@@ -886,15 +916,23 @@ const std::vector<double>& vtkDECComplexPrivate::CornerAngles()
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
   if (this->CornerAnglesCache.size() != 3 * this->Triangles.size())
   {
-    // atan2 is accurate for needles and for angles near pi.
+    // atan2 (vtkDECCornerAngle) is accurate for needles and for angles near pi. The largest
+    // angle (at least pi/3, so its absolute error is a relative one) is pi minus the other
+    // two: one arctangent fewer per triangle, and the three sum to pi.
+    const double pi = 3.14159265358979323846;
     FillCornerValues(*this, this->CornerAnglesCache,
-      [](double cosine, double sine) { return std::atan2(sine, cosine); });
+      [pi](const double* cosines, double sine, int largest, double* angles) {
+        const int k1 = (largest + 1) % 3, k2 = (largest + 2) % 3;
+        angles[k1] = vtkDECCornerAngle(sine, cosines[k1]);
+        angles[k2] = vtkDECCornerAngle(sine, cosines[k2]);
+        angles[largest] = pi - angles[k1] - angles[k2];
+      });
     // Coincident corners (distinct ids, one point) have no angle: give the
     // triangle the limit of a needle, pi/2 at each of the two coincident
     // corners and 0 at the third (pi/3 each when all three coincide), so every
     // triangle's angles sum to pi and Gauss-Bonnet stays exact. Such a corner's
-    // sine and cosine are both 0, which atan2 turns into 0: only those are checked.
-    const double pi = 3.14159265358979323846;
+    // sine and cosine are both 0, which atan2 turns into 0: only triangles with a 0 are
+    // checked.
     auto& angles = this->CornerAnglesCache;
     vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType t = begin; t < end; ++t)
@@ -933,7 +971,12 @@ const std::vector<double>& vtkDECComplexPrivate::CornerCotangents()
   if (this->CornerCotangentsCache.size() != 3 * this->Triangles.size())
   {
     FillCornerValues(*this, this->CornerCotangentsCache,
-      [](double cosine, double sine) { return cosine / sine; });
+      [](const double* cosines, double sine, int, double* cotangents) {
+        for (int k = 0; k < 3; ++k)
+        {
+          cotangents[k] = cosines[k] / sine;
+        }
+      });
   }
   return this->CornerCotangentsCache;
 }
@@ -955,14 +998,18 @@ const std::vector<double>& vtkDECComplexPrivate::VertexAngleDefects()
   }
   for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
   {
+    this->PrefetchCornerScatter(t + vtkDECParallel::PrefetchDistance, nullptr, defect.data());
     for (int k = 0; k < 3; ++k)
     {
       defect[this->Triangles[t][k]] -= angles[3 * t + k];
     }
   }
   // (pi/2)(2 - m_e) per incident edge with m_e triangles: pi at ordinary
-  // boundary vertices, 0 inside, and Gauss-Bonnet exact everywhere.
-  for (vtkIdType e = 0; e < this->NumberOfEdges(); ++e)
+  // boundary vertices, 0 inside, and Gauss-Bonnet exact everywhere (nothing to add when every
+  // edge has two triangles).
+  const bool everyEdgeInterior =
+    this->NumberOfBoundaryEdges == 0 && this->NumberOfNonManifoldEdges == 0;
+  for (vtkIdType e = 0; !everyEdgeInterior && e < this->NumberOfEdges(); ++e)
   {
     const double correction = 0.5 * pi * (2.0 - static_cast<double>(this->EdgeDegree(e)));
     if (correction != 0.0)
@@ -1004,23 +1051,10 @@ vtkIdType vtkDECComplexPrivate::NumberOfDegenerateTriangles()
   std::lock_guard<std::recursive_mutex> lock(this->Mutex);
   if (this->DegenerateCount < 0)
   {
-    const auto& areas = this->TriangleAreas();
-    const auto& lengths = this->EdgeLengths();
-    this->DegenerateCount = 0;
-    this->FirstDegenerate = -1;
-    for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
-    {
-      const auto& te = this->TriangleEdges[t];
-      const double longest = std::max({ lengths[te[0]], lengths[te[1]], lengths[te[2]] });
-      // Zero area relative to the triangle's own size, so the test is scale free.
-      if (!(2.0 * areas[t] > 1e-12 * longest * longest))
-      {
-        if (this->DegenerateCount++ == 0)
-        {
-          this->FirstDegenerate = t;
-        }
-      }
-    }
+    const auto& flags = this->TriangleIsDegenerate();
+    const auto first = std::find(flags.begin(), flags.end(), 1);
+    this->FirstDegenerate = first == flags.end() ? -1 : static_cast<vtkIdType>(first - flags.begin());
+    this->DegenerateCount = std::count(first, flags.end(), 1);
   }
   return this->DegenerateCount;
 }
@@ -1038,16 +1072,24 @@ const std::vector<unsigned char>& vtkDECComplexPrivate::TriangleIsDegenerate()
   if (flags.size() != this->Triangles.size())
   {
     const auto& areas = this->TriangleAreas();
-    const auto& lengths = this->EdgeLengths();
+    const double scale2 = this->LengthScale * this->LengthScale;
     vtkDECParallel::ReserveLarge(flags, this->Triangles.size());
     flags.resize(this->Triangles.size());
     vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType t = begin; t < end; ++t)
       {
-        const auto& te = this->TriangleEdges[t];
-        const double longest = std::max({ lengths[te[0]], lengths[te[1]], lengths[te[2]] });
-        // The test of NumberOfDegenerateTriangles(), triangle by triangle.
-        flags[t] = !(2.0 * areas[t] > 1e-12 * longest * longest) ? 1 : 0;
+        this->PrefetchTrianglePoints(t + vtkDECParallel::PrefetchDistance, end);
+        // Zero area relative to the triangle's own size (its longest side squared, from its
+        // points at unit scale: no edge table needed), so the test is scale free.
+        const auto& tri = this->Triangles[t];
+        double longest2 = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          double d[3];
+          this->UnitDifference(this->Point(tri[(k + 1) % 3]), this->Point(tri[(k + 2) % 3]), d);
+          longest2 = std::max(longest2, vtkMath::Dot(d, d));
+        }
+        flags[t] = !(2.0 * areas[t] > 1e-12 * (longest2 * scale2)) ? 1 : 0;
       }
     });
   }
@@ -1137,6 +1179,19 @@ const std::vector<double>& vtkDECComplexPrivate::EdgeDualLengths(int dualType)
   vtkDECParallel::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType e = begin; e < end; ++e)
     {
+      const vtkIdType ahead = e + vtkDECParallel::PrefetchDistance;
+      if (ahead < end)
+      {
+        // The edge's triangles' slots and values (edges run in vertex order, triangles not).
+        for (vtkIdType h = this->EdgeTriangleOffsets[ahead];
+             h < this->EdgeTriangleOffsets[ahead + 1]; ++h)
+        {
+          const vtkIdType t = this->EdgeTriangles[h];
+          vtkDECParallel::Prefetch(&this->TriangleEdges[t]);
+          vtkDECParallel::Prefetch(cots ? &(*cots)[3 * t] : centers->data() + 3 * t);
+        }
+        this->PrefetchPoint(this->Edges[ahead][1]);
+      }
       double sum = 0.0;
       double mid[3];
       const double* p = this->Point(this->Edges[e][0]);
@@ -1180,6 +1235,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
     areas.assign(this->NumberOfVertices, 0.0);
     for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
     {
+      this->PrefetchCornerScatter(t + vtkDECParallel::PrefetchDistance, nullptr, areas.data());
       const double third = triangleAreas[t] / 3.0;
       for (vtkIdType v : this->Triangles[t])
       {
@@ -1198,6 +1254,8 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
     areas.assign(this->NumberOfVertices, 0.0);
     for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
     {
+      this->PrefetchCornerScatter(
+        t + vtkDECParallel::PrefetchDistance, lengths.data(), areas.data());
       const auto& tri = this->Triangles[t];
       const auto& te = this->TriangleEdges[t];
       for (int k = 0; k < 3; ++k)
@@ -1261,6 +1319,8 @@ const std::vector<double>& vtkDECComplexPrivate::VertexMixedAreas()
   areas.assign(this->NumberOfVertices, 0.0);
   for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
   {
+    this->PrefetchCornerScatter(
+      t + vtkDECParallel::PrefetchDistance, lengths.data(), areas.data());
     const auto& tri = this->Triangles[t];
     const auto& te = this->TriangleEdges[t];
     const bool obtuse = cots[3 * t] < 0 || cots[3 * t + 1] < 0 || cots[3 * t + 2] < 0;
@@ -1898,11 +1958,14 @@ void vtkDECComplex::GetEdges(vtkIdTypeArray* edges)
   edges->SetNumberOfTuples(this->Private->NumberOfEdges());
   AdviseArray(edges);
   vtkIdType* out = edges->GetPointer(0);
-  for (const auto& e : this->Private->Edges)
-  {
-    *out++ = e[0];
-    *out++ = e[1];
-  }
+  const auto& table = this->Private->Edges;
+  vtkDECParallel::For(0, this->Private->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType e = begin; e < end; ++e)
+    {
+      out[2 * e] = table[e][0];
+      out[2 * e + 1] = table[e][1];
+    }
+  });
 }
 
 vtkSmartPointer<vtkIdTypeArray> vtkDECComplex::NewEdgesArray()

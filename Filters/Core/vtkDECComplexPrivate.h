@@ -15,6 +15,7 @@
 #include "DECCoreModule.h" // For export macro
 
 #include "vtkType.h"
+#include "vtkDECParallel.h" // For Prefetch
 
 #include <Eigen/Sparse>
 
@@ -123,6 +124,41 @@ public:
     r[0] = (b[0] - a[0]) * this->InverseLengthScale;
     r[1] = (b[1] - a[1]) * this->InverseLengthScale;
     r[2] = (b[2] - a[2]) * this->InverseLengthScale;
+  }
+  /// Prefetch (vtkDECParallel::Prefetch) the points of triangle t if t < end.
+  void PrefetchTrianglePoints(vtkIdType t, vtkIdType end) const
+  {
+    if (t < end)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        this->PrefetchPoint(this->Triangles[t][k]);
+      }
+    }
+  }
+  /// Prefetch what a scatter over triangle t (if it exists) reads per edge and writes per corner.
+  void PrefetchCornerScatter(vtkIdType t, const double* perEdge, const double* perVertex) const
+  {
+    if (t < this->NumberOfTriangles())
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (perEdge)
+        {
+          vtkDECParallel::Prefetch(perEdge + this->TriangleEdges[t][k]);
+        }
+        if (perVertex)
+        {
+          vtkDECParallel::Prefetch(perVertex + this->Triangles[t][k]);
+        }
+      }
+    }
+  }
+  void PrefetchPoint(vtkIdType v) const
+  {
+    const double* p = this->Points.data() + 3 * static_cast<std::size_t>(v);
+    vtkDECParallel::Prefetch(p);
+    vtkDECParallel::Prefetch(p + 2); // a point may straddle two cache lines
   }
   /// Distance between two positions, computed at unit scale (no overflow).
   double Distance(const double* a, const double* b) const;

@@ -195,9 +195,8 @@ bool vtkDECComplexPrivate::BuildVolume(vtkUnstructuredGrid* grid, std::string& e
     }
     return m;
   };
-  std::unique_ptr<FaceSlot[]> faces(new FaceSlot[4 * nt]);
-  vtkDECParallel::AdviseHugePages(faces.get(), sizeof(FaceSlot) * 4 * nt);
-  std::vector<vtkIdType> bucket;
+  auto faces = vtkDECParallel::NewLargeBuffer<FaceSlot>(4 * nt);
+  vtkDECParallel::LargeVector<vtkIdType> bucket;
   vtkDECParallel::CountingSort(4 * nt, nv, smallest, bucket, [&](vtkIdType slot, vtkIdType place) {
     const auto& tet = this->Tetrahedra[slot / 4];
     int other[3];

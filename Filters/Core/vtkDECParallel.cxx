@@ -9,8 +9,10 @@
 #include <sys/mman.h>
 
 #include <cstdint>
+#include <cstdlib>
 
 #include <mutex>
+#include <new>
 
 namespace
 {
@@ -57,6 +59,32 @@ vtkDECParallel::SingleThreadedBlas::~SingleThreadedBlas()
       set(BlasThreadsBefore);
     }
   }
+}
+
+void* vtkDECParallel::AllocateLarge(std::size_t bytes)
+{
+  constexpr std::size_t huge = std::size_t(2) << 20;
+  void* data = nullptr;
+  if (bytes >= 2 * huge)
+  {
+    const std::size_t rounded = (bytes + huge - 1) & ~(huge - 1);
+    data = std::aligned_alloc(huge, rounded);
+    vtkDECParallel::AdviseHugePages(data, rounded);
+  }
+  else
+  {
+    data = std::malloc(bytes > 0 ? bytes : 1);
+  }
+  if (!data)
+  {
+    throw std::bad_alloc();
+  }
+  return data;
+}
+
+void vtkDECParallel::FreeLarge(void* data) noexcept
+{
+  std::free(data);
 }
 
 int vtkDECParallel::NumberOfThreads()

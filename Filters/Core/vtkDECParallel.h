@@ -19,6 +19,12 @@
  * its arrays: where the kernel offers them (Debian's default THP mode is "madvise"), one
  * fault maps 2 MiB. Where it does not, nothing changes.
  *
+ * HugePageAllocator / LargeVector / NewLargeBuffer: scratch tables (a counting sort's
+ * histograms, a union-find's parents) allocated 2 MiB-aligned and advised as a whole.
+ *
+ * Prefetch: the loops over triangles and edges read points, lengths and cotangents in an
+ * order that is random in memory; asking for them a few iterations ahead hides the misses.
+ *
  * SingleThreadedBlas: while one is alive, OpenBLAS (when it is the process's BLAS) runs its
  * calls on the calling thread. Two sparse factorizations on two threads (the geodesic solver's
  * heat and Poisson systems) then really run at once; with OpenBLAS's own thread pool they
@@ -35,12 +41,32 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace vtkDECParallel
 {
 /// Ranges smaller than this run on the calling thread (a thread team costs a few microseconds).
 constexpr vtkIdType SerialBelow = 16384;
+
+/**
+ * Ask for the cache line holding `address` ahead of its use, in loops whose reads jump around
+ * memory (a triangle's points, an edge's triangles): the misses then overlap instead of
+ * queueing behind the arithmetic. Changes no result; nothing where the compiler has no such
+ * hint. PrefetchDistance is how many iterations ahead the loops ask (measured on the corner
+ * angles at 1.31M triangles: 4 to 48 iterations ahead all within 10 % of each other, and
+ * about twice as fast as no prefetch).
+ */
+constexpr vtkIdType PrefetchDistance = 12;
+inline void Prefetch(const void* address)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(address);
+#else
+  (void)address;
+#endif
+}
 
 /// Number of threads For() may use (1 without OpenMP).
 DECCORE_EXPORT int NumberOfThreads();
@@ -73,6 +99,55 @@ void ReserveLarge(std::vector<T, Allocator>& vector, std::size_t n)
     fresh.insert(fresh.end(), vector.begin(), vector.end());
     vector.swap(fresh);
   }
+}
+
+/**
+ * A std::allocator for large scratch tables: a block of 4 MiB or more is 2 MiB-aligned and
+ * advised for huge pages as a whole (ReserveLarge can only advise the aligned middle of what
+ * malloc returns); smaller blocks come from malloc. Fresh pages on this path cost a tenth of
+ * 4 KiB faults (64 MiB first touched: 7 ms against 55 ms, measured on the bench machine).
+ */
+DECCORE_EXPORT void* AllocateLarge(std::size_t bytes);
+DECCORE_EXPORT void FreeLarge(void* data) noexcept;
+template <typename T>
+struct HugePageAllocator
+{
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept
+  {
+  }
+  T* allocate(std::size_t n) { return static_cast<T*>(AllocateLarge(n * sizeof(T))); }
+  void deallocate(T* data, std::size_t) noexcept { FreeLarge(data); }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template <typename U>
+  bool operator!=(const HugePageAllocator<U>&) const noexcept
+  {
+    return false;
+  }
+};
+/// A vector of scratch values whose large storage goes on huge pages (HugePageAllocator).
+template <typename T>
+using LargeVector = std::vector<T, HugePageAllocator<T>>;
+
+/// Uninitialised storage for n trivial values (every slot written before it is read), from
+/// AllocateLarge.
+struct FreeLargeDeleter
+{
+  void operator()(void* data) const noexcept { FreeLarge(data); }
+};
+template <typename T>
+using LargeBuffer = std::unique_ptr<T[], FreeLargeDeleter>;
+template <typename T>
+LargeBuffer<T> NewLargeBuffer(std::size_t n)
+{
+  static_assert(std::is_trivial<T>::value, "a LargeBuffer holds trivial values");
+  return LargeBuffer<T>(static_cast<T*>(AllocateLarge(n * sizeof(T))));
 }
 
 /**
@@ -110,14 +185,13 @@ void ForParts(vtkIdType n, int parts, Functor&& functor)
  * buckets + 1, bucket b is [start[b], start[b + 1])) and calls place(i, slot) once per item,
  * items of one bucket in ascending i. Per-thread histograms keep it stable and parallel.
  */
-template <typename Key, typename Place>
-void CountingSort(vtkIdType n, vtkIdType buckets, Key&& key, std::vector<vtkIdType>& start,
-  Place&& place)
+template <typename Key, typename Start, typename Place>
+void CountingSort(vtkIdType n, vtkIdType buckets, Key&& key, Start& start, Place&& place)
 {
   const int parts = n >= SerialBelow ? NumberOfThreads() : 1;
-  std::vector<std::vector<vtkIdType>> count(parts);
+  std::vector<LargeVector<vtkIdType>> count(parts);
   ForParts(n, parts, [&](int part, vtkIdType begin, vtkIdType end) {
-    std::vector<vtkIdType>& mine = count[part];
+    LargeVector<vtkIdType>& mine = count[part];
     mine.assign(buckets, 0);
     for (vtkIdType i = begin; i < end; ++i)
     {
@@ -139,7 +213,7 @@ void CountingSort(vtkIdType n, vtkIdType buckets, Key&& key, std::vector<vtkIdTy
   }
   start[buckets] = total;
   ForParts(n, parts, [&](int part, vtkIdType begin, vtkIdType end) {
-    std::vector<vtkIdType>& cursor = count[part];
+    LargeVector<vtkIdType>& cursor = count[part];
     for (vtkIdType i = begin; i < end; ++i)
     {
       place(i, cursor[key(i)]++);

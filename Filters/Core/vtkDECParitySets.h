@@ -10,6 +10,7 @@
 #ifndef vtkDECParitySets_h
 #define vtkDECParitySets_h
 
+#include "vtkDECParallel.h" // For LargeVector
 #include "vtkType.h"
 
 #include <algorithm>
@@ -96,8 +97,8 @@ public:
   bool IsOdd(vtkIdType x) { return this->Odd[this->Find(x)] != 0; }
 
 private:
-  std::vector<vtkIdType> Parent, Size;
-  std::vector<unsigned char> Parity, Odd;
+  vtkDECParallel::LargeVector<vtkIdType> Parent, Size;
+  vtkDECParallel::LargeVector<unsigned char> Parity, Odd;
 };
 
 #endif
