@@ -29,7 +29,7 @@ int vtkDECAngleDefect::Execute(vtkDECExecution& execution)
   this->UpdateProgress(0.3);
 
   const std::vector<double>& defects = core.VertexAngleDefects();
-  Eigen::VectorXd defect = Eigen::Map<const Eigen::VectorXd>(defects.data(), nv);
+  const Eigen::Map<const Eigen::VectorXd> defect(defects.data(), nv); // no copy
   if (this->CheckAbort())
   {
     vtkDECFilterUtilities::ReportAbort(this);
@@ -69,11 +69,9 @@ int vtkDECAngleDefect::Execute(vtkDECExecution& execution)
   }
 
   // The defect is integrated over the dual cell (dual 2-form); K is pointwise (0-form).
-  Eigen::Map<Eigen::MatrixXd> defectColumn(defect.data(), nv, 1);
-  Eigen::Map<Eigen::MatrixXd> curvatureColumn(curvature.data(), nv, 1);
-  utils::StoreForm(output, complex, utils::Element::Vertex, curvatureColumn, "GaussianCurvature", 0,
-    false);
-  utils::StoreForm(output, complex, utils::Element::Vertex, defectColumn, "AngleDefect", 2, true);
+  utils::StoreForm(
+    output, complex, utils::Element::Vertex, curvature, "GaussianCurvature", 0, false);
+  utils::StoreForm(output, complex, utils::Element::Vertex, defect, "AngleDefect", 2, true);
 
   auto boundary = vtkSmartPointer<vtkUnsignedCharArray>::New();
   boundary->SetName("IsBoundary");

@@ -437,7 +437,8 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex)
 }
 
 vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element where,
-  const Eigen::MatrixXd& values, const std::string& name, int degree, bool dual)
+  const Eigen::Ref<const Eigen::MatrixXd>& values, const std::string& name, int degree,
+  bool dual)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
   array->SetName(name.c_str());
@@ -451,13 +452,16 @@ vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element w
     total = output->GetNumberOfCells();
   }
   array->SetNumberOfTuples(total);
-  vtkDECParallel::AdviseHugePages(array->GetPointer(0), sizeof(double) * total * ncomp);
-  array->Fill(0.0);
+  double* out = array->GetPointer(0);
+  vtkDECParallel::AdviseHugePages(out, sizeof(double) * total * ncomp);
+  // 0 on the cells before and after the triangles (verts and lines; none for other elements).
+  std::fill(out, out + first * ncomp, 0.0);
+  std::fill(out + (first + values.rows()) * ncomp, out + total * ncomp, 0.0);
   for (vtkIdType i = 0; i < values.rows(); ++i)
   {
     for (int c = 0; c < ncomp; ++c)
     {
-      array->SetTypedComponent(first + i, c, values(i, c));
+      out[(first + i) * ncomp + c] = values(i, c);
     }
   }
   vtkDECComplex::MarkForm(array, degree, dual);

@@ -155,7 +155,8 @@ std::string DescribeMeshWarnings(vtkDECComplex* complex);
  * scalars (or vectors for 3 components) of point or cell data.
  */
 vtkDoubleArray* StoreForm(vtkPolyData* output, vtkDECComplex* complex, Element where,
-  const Eigen::MatrixXd& values, const std::string& name, int degree, bool dual);
+  const Eigen::Ref<const Eigen::MatrixXd>& values, const std::string& name, int degree,
+  bool dual);
 
 /// Replace the one-tuple field array `name` of `fieldData` by one holding `value`.
 template <typename ArrayT, typename ValueT>

@@ -188,7 +188,7 @@ void AddEdgeArrays(Core& core, vtkPolyData* output, TopologyFacts& facts)
   const std::vector<double>& angles = core.CornerAngles();
   const std::vector<double>& cots = core.CornerCotangents();
   const std::vector<unsigned char>& degenerate = core.TriangleIsDegenerate();
-  const std::vector<unsigned char>& edgeConflict = core.EdgeHasOrientationConflict;
+  const auto& edgeConflict = core.EdgeHasOrientationConflict;
   auto* weightArray = NewArray<vtkDoubleArray>("CotanWeight", ne);
   auto* signArray = NewArray<vtkSignedCharArray>("CotanWeightSign", ne);
   auto* delaunayArray = NewArray<vtkUnsignedCharArray>("EdgeIsLocallyDelaunay", ne);

@@ -79,7 +79,7 @@ void SizeForWriting(vtkDataArray* array, vtkIdType n)
 
 /// 3V doubles from the points' array, read through its own type when it is float or double.
 /// Returns the first point with a non-finite coordinate, or -1.
-vtkIdType CopyPoints(vtkPoints* points, vtkIdType nv, std::vector<double>& out)
+vtkIdType CopyPoints(vtkPoints* points, vtkIdType nv, vtkDECComplexPrivate::Table<double>& out)
 {
   vtkDECParallel::ReserveLarge(out, 3 * nv);
   out.resize(3 * nv);
@@ -126,7 +126,7 @@ vtkIdType CopyPoints(vtkPoints* points, vtkIdType nv, std::vector<double>& out)
 template <typename Offsets, typename Connectivity>
 std::string ReadTriangles(const Offsets* offsets, const Connectivity* connectivity, vtkIdType nf,
   vtkIdType nv, vtkIdType cellOffset,
-  std::vector<std::array<vtkDECComplexPrivate::Index, 3>>& triangles)
+  vtkDECComplexPrivate::Table<std::array<vtkDECComplexPrivate::Index, 3>>& triangles)
 {
   vtkDECParallel::ReserveLarge(triangles, nf);
   triangles.resize(nf);
@@ -536,6 +536,7 @@ const std::vector<vtkIdType>& vtkDECComplexPrivate::VertexComponents()
     }
     // Number components in the order of their smallest vertex.
     auto& component = this->ComponentsCache;
+    vtkDECParallel::ReserveLarge(component, this->NumberOfVertices);
     component.assign(this->NumberOfVertices, -1);
     vtkDECParallel::LargeVector<vtkIdType> label(this->NumberOfVertices, -1);
     vtkIdType count = 0;

@@ -65,17 +65,20 @@ public:
    * memory of vtkIdType ones; Build refuses a mesh whose ids or 3F do not fit.
    */
   using Index = std::int32_t;
-  std::vector<std::array<Index, 3>> Triangles;
-  std::vector<std::array<Index, 2>> Edges;         ///< (i < j), sorted
-  std::vector<std::array<Index, 3>> TriangleEdges; ///< edge k is opposite corner k
-  std::vector<std::array<signed char, 3>> TriangleEdgeSigns;
-  std::vector<Index> EdgeTriangleOffsets{ 0 }; ///< CSR: triangles of edge e
-  std::vector<Index> EdgeTriangles;            ///< triangle ids
+  /// The complex's tables: tens of megabytes each at a million triangles, on huge pages.
+  template <typename T>
+  using Table = vtkDECParallel::LargeVector<T>;
+  Table<std::array<Index, 3>> Triangles;
+  Table<std::array<Index, 2>> Edges;         ///< (i < j), sorted
+  Table<std::array<Index, 3>> TriangleEdges; ///< edge k is opposite corner k
+  Table<std::array<signed char, 3>> TriangleEdgeSigns;
+  Table<Index> EdgeTriangleOffsets{ 0 }; ///< CSR: triangles of edge e
+  Table<Index> EdgeTriangles;            ///< triangle ids
   /// 1 where two of the edge's triangles cross it the same way (see MeshDefects()).
-  std::vector<unsigned char> EdgeHasOrientationConflict;
-  std::vector<double> Points;                 ///< 3V coordinates
-  std::vector<unsigned char> VertexIsReferenced;
-  std::vector<unsigned char> VertexIsBoundary;
+  Table<unsigned char> EdgeHasOrientationConflict;
+  Table<double> Points;                 ///< 3V coordinates
+  Table<unsigned char> VertexIsReferenced;
+  Table<unsigned char> VertexIsBoundary;
   vtkIdType NumberOfReferencedVertices = 0;
   vtkIdType NumberOfBoundaryEdges = 0;
   vtkIdType NumberOfNonManifoldEdges = 0;

@@ -50,9 +50,9 @@ public:
 
   vtkIdType NumberOfVertices = 0;
   using Index = vtkDECComplexPrivate::Index;
-  std::vector<std::array<Index, 3>> Triangles;     ///< vertex ids, oriented as the input
-  std::vector<std::array<Index, 3>> TriangleEdges; ///< edge k is opposite corner k
-  std::vector<std::array<Index, 2>> Edges;         ///< endpoints (not sorted after flips)
+  vtkDECComplexPrivate::Table<std::array<Index, 3>> Triangles; ///< vertex ids, oriented as the input
+  vtkDECComplexPrivate::Table<std::array<Index, 3>> TriangleEdges; ///< edge k is opposite corner k
+  vtkDECComplexPrivate::Table<std::array<Index, 2>> Edges; ///< endpoints (not sorted after flips)
   std::vector<double> EdgeLengths;
   vtkIdType Flips = 0;        ///< edge flips done
   vtkIdType SkippedFlips = 0; ///< non-Delaunay edges left because the flip is undefined here
