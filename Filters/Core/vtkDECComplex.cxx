@@ -63,18 +63,35 @@ void AdviseStorage(vtkDECComplexPrivate::SparseMatrix& matrix)
   vtkDECParallel::AdviseHugePages(matrix.innerIndexPtr(), nnz * sizeof(int));
 }
 
-/// A VTK array just sized (allocated, not yet written): its storage on huge pages.
-void AdviseArray(vtkDataArray* array)
+/**
+ * array->SetNumberOfValues(n), not yet written, with storage from AllocateLarge: 2 MiB-aligned
+ * and advised whole, so the hundreds of megabytes of operators written into such arrays at a
+ * million triangles fault in huge pages (VTK's own malloc'd buffer could only be advised in its
+ * aligned middle: 46 MB of 4 KiB pages for the operators at 1.31M triangles). The array frees
+ * it (free(), as VTK_DATA_ARRAY_FREE says). If that allocation fails, VTK's own resize
+ * reports it as usual.
+ */
+template <typename ArrayT>
+void SizeForWriting(ArrayT* array, vtkIdType n)
 {
-  vtkDECParallel::AdviseHugePages(array->GetVoidPointer(0),
-    static_cast<std::size_t>(array->GetDataSize()) * array->GetDataTypeSize());
-}
-
-/// array->SetNumberOfValues(n), its storage on huge pages.
-void SizeForWriting(vtkDataArray* array, vtkIdType n)
-{
-  array->SetNumberOfValues(n);
-  AdviseArray(array);
+  using Value = typename ArrayT::ValueType;
+  void* storage = nullptr;
+  try
+  {
+    storage = vtkDECParallel::AllocateLarge(sizeof(Value) * static_cast<std::size_t>(n));
+  }
+  catch (const std::bad_alloc&)
+  {
+    storage = nullptr;
+  }
+  if (!storage)
+  {
+    array->SetNumberOfValues(n);
+    return;
+  }
+  // Keeps the number of components: n values are n / components tuples.
+  array->SetArray(
+    static_cast<Value*>(storage), n, /*save=*/0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
 }
 
 /// 3V doubles from the points' array, read through its own type when it is float or double.
@@ -1249,8 +1266,8 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
   {
     // Voronoi areas, a few products per corner: computed in the scatter itself, in triangle
     // order (a per-corner table first would cost more memory traffic than it saves).
-    const std::vector<double>& cots = this->CornerCotangents();
-    const std::vector<double>& lengths = this->EdgeLengths();
+    const auto& cots = this->CornerCotangents();
+    const auto& lengths = this->EdgeLengths();
     vtkDECParallel::ReserveLarge(areas, this->NumberOfVertices);
     areas.assign(this->NumberOfVertices, 0.0);
     for (vtkIdType t = 0; t < this->NumberOfTriangles(); ++t)
@@ -1270,7 +1287,7 @@ const std::vector<double>& vtkDECComplexPrivate::VertexDualAreas(int dualType)
     return areas;
   }
   // Incentric: two triangles per corner, in parallel, then a serial scatter (no atomics).
-  const std::vector<double>& centers = this->TriangleDualPoints(dualType);
+  const auto& centers = this->TriangleDualPoints(dualType);
   std::vector<double> corner;
   vtkDECParallel::ReserveLarge(corner, 3 * this->Triangles.size());
   corner.resize(3 * this->Triangles.size());
@@ -1355,10 +1372,13 @@ vtkDECComplexPrivate::Vector vtkDECComplexPrivate::Star1(int dualType)
   const auto& dual = this->EdgeDualLengths(dualType);
   const auto& primal = this->EdgeLengths();
   Vector star(static_cast<Eigen::Index>(dual.size()));
-  for (std::size_t e = 0; e < dual.size(); ++e)
-  {
-    star[e] = dual[e] / primal[e];
-  }
+  vtkDECParallel::AdviseHugePages(star.data(), sizeof(double) * dual.size());
+  vtkDECParallel::For(0, this->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType e = begin; e < end; ++e)
+    {
+      star[e] = dual[e] / primal[e];
+    }
+  });
   return star;
 }
 
@@ -1366,10 +1386,13 @@ vtkDECComplexPrivate::Vector vtkDECComplexPrivate::Star2()
 {
   const auto& areas = this->TriangleAreas();
   Vector star(static_cast<Eigen::Index>(areas.size()));
-  for (std::size_t t = 0; t < areas.size(); ++t)
-  {
-    star[t] = 1.0 / areas[t];
-  }
+  vtkDECParallel::AdviseHugePages(star.data(), sizeof(double) * areas.size());
+  vtkDECParallel::For(0, this->NumberOfTriangles(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      star[t] = 1.0 / areas[t];
+    }
+  });
   return star;
 }
 
@@ -1872,8 +1895,7 @@ void vtkDECComplex::GetTriangles(vtkIdTypeArray* triangles)
     return;
   }
   triangles->SetNumberOfComponents(3);
-  triangles->SetNumberOfTuples(this->Private->NumberOfTriangles());
-  AdviseArray(triangles);
+  SizeForWriting(triangles, 3 * this->Private->NumberOfTriangles());
   vtkIdType* out = triangles->GetPointer(0);
   for (const auto& t : this->Private->Triangles)
   {
@@ -1956,8 +1978,7 @@ void vtkDECComplex::GetEdges(vtkIdTypeArray* edges)
     return;
   }
   edges->SetNumberOfComponents(2);
-  edges->SetNumberOfTuples(this->Private->NumberOfEdges());
-  AdviseArray(edges);
+  SizeForWriting(edges, 2 * this->Private->NumberOfEdges());
   vtkIdType* out = edges->GetPointer(0);
   const auto& table = this->Private->Edges;
   vtkDECParallel::For(0, this->Private->NumberOfEdges(), [&](vtkIdType begin, vtkIdType end) {

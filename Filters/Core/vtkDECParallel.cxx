@@ -65,11 +65,13 @@ void* vtkDECParallel::AllocateLarge(std::size_t bytes)
 {
   constexpr std::size_t huge = std::size_t(2) << 20;
   void* data = nullptr;
-  if (bytes >= 2 * huge)
+  if (bytes >= huge)
   {
+    // Only the whole huge pages the block covers are advised: its last partial one stays in
+    // 4 KiB pages, so no block takes more memory than it asked for.
     const std::size_t rounded = (bytes + huge - 1) & ~(huge - 1);
     data = std::aligned_alloc(huge, rounded);
-    vtkDECParallel::AdviseHugePages(data, rounded);
+    vtkDECParallel::AdviseHugePages(data, bytes);
   }
   else
   {

@@ -102,8 +102,8 @@ void ReserveLarge(std::vector<T, Allocator>& vector, std::size_t n)
 }
 
 /**
- * A std::allocator for large scratch tables: a block of 4 MiB or more is 2 MiB-aligned and
- * advised for huge pages as a whole (ReserveLarge can only advise the aligned middle of what
+ * A std::allocator for large tables: a block of 2 MiB or more is 2 MiB-aligned and the whole
+ * huge pages it covers are advised (ReserveLarge can only advise the aligned middle of what
  * malloc returns); smaller blocks come from malloc. Fresh pages on this path cost a tenth of
  * 4 KiB faults (64 MiB first touched: 7 ms against 55 ms, measured on the bench machine).
  */
