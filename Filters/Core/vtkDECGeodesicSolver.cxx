@@ -17,6 +17,7 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 using SparseMatrix = vtkDECComplexPrivate::SparseMatrix;
@@ -88,6 +89,7 @@ struct vtkDECGeodesicSolver::Internals
   std::vector<double> Cotangents; // 3F
   std::vector<double> AngleSums;  // V: the sum of the corner angles at each vertex
   std::vector<double> Layouts;    // 6F: corner k at (x, y) = Layouts[6t + 2k ..]
+  std::vector<double> CornerDivergence; // 3F scratch of each run, kept for the next source
   double Time = 0.0;              // t of level 0
   bool HasBoundary = false;
   bool IsMMatrix = false; // no positive off-diagonal entry in K
@@ -489,32 +491,47 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
   }
 
   // ---- unit directions X = -grad u / |grad u| and their divergence -------
+  // Each triangle's three contributions in parallel, then their sum per vertex in triangle
+  // order (the same numbers as one serial pass: a skipped triangle adds zeros).
+  auto& contribution = cache.CornerDivergence;
+  contribution.resize(3 * static_cast<std::size_t>(nf));
+  const int parts = vtkDECParallel::NumberOfThreads();
+  std::vector<vtkIdType> unresolvedIn(parts, 0);
+  vtkDECParallel::ForParts(nf, parts, [&](int part, vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      double* added = contribution.data() + 3 * t;
+      added[0] = added[1] = added[2] = 0.0;
+      const auto& f = tri.Triangles[t];
+      if (!componentHasSource[components[f[0]]])
+      {
+        continue;
+      }
+      const double top = std::max({ scale[f[0]], scale[f[1]], scale[f[2]] });
+      if (top == minusInfinity)
+      {
+        ++unresolvedIn[part];
+        continue;
+      }
+      double value[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        value[i] = mantissa[f[i]] * std::exp(scale[f[i]] - top);
+      }
+      if (!AddUnitGradientDivergence(
+            cache.Layouts.data() + 6 * t, cache.Cotangents.data() + 3 * t, value, added))
+      {
+        added[0] = added[1] = added[2] = 0.0;
+      }
+    }
+  });
+  unresolved += std::accumulate(unresolvedIn.begin(), unresolvedIn.end(), vtkIdType(0));
   Eigen::VectorXd divergence = Eigen::VectorXd::Zero(nv);
   for (vtkIdType t = 0; t < nf; ++t)
   {
-    const auto& f = tri.Triangles[t];
-    if (!componentHasSource[components[f[0]]])
-    {
-      continue;
-    }
-    const double top = std::max({ scale[f[0]], scale[f[1]], scale[f[2]] });
-    if (top == minusInfinity)
-    {
-      ++unresolved;
-      continue;
-    }
-    double value[3], added[3] = { 0.0, 0.0, 0.0 };
     for (int i = 0; i < 3; ++i)
     {
-      value[i] = mantissa[f[i]] * std::exp(scale[f[i]] - top);
-    }
-    if (AddUnitGradientDivergence(
-          cache.Layouts.data() + 6 * t, cache.Cotangents.data() + 3 * t, value, added))
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        divergence[f[i]] += added[i];
-      }
+      divergence[tri.Triangles[t][i]] += contribution[3 * t + i];
     }
   }
   result.HeatSolves = solves;
