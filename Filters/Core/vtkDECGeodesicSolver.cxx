@@ -518,11 +518,9 @@ bool vtkDECGeodesicSolver::Compute(vtkDECComplex* complex, const Options& option
       {
         value[i] = mantissa[f[i]] * std::exp(scale[f[i]] - top);
       }
-      if (!AddUnitGradientDivergence(
-            cache.Layouts.data() + 6 * t, cache.Cotangents.data() + 3 * t, value, added))
-      {
-        added[0] = added[1] = added[2] = 0.0;
-      }
+      // A flat triangle (no gradient) leaves its zeros.
+      AddUnitGradientDivergence(
+        cache.Layouts.data() + 6 * t, cache.Cotangents.data() + 3 * t, value, added);
     }
   });
   unresolved += std::accumulate(unresolvedIn.begin(), unresolvedIn.end(), vtkIdType(0));

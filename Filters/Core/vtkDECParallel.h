@@ -135,6 +135,13 @@ struct HugePageAllocator
 template <typename T>
 using LargeVector = std::vector<T, HugePageAllocator<T>>;
 
+/// A LargeVector's allocator already advises its storage: reserving is all that is left.
+template <typename T>
+void ReserveLarge(LargeVector<T>& vector, std::size_t n)
+{
+  vector.reserve(n);
+}
+
 /// Uninitialised storage for n trivial values (every slot written before it is read), from
 /// AllocateLarge.
 struct FreeLargeDeleter

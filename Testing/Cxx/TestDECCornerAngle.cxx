@@ -2,26 +2,19 @@
 // vtkDECCornerAngle against the C library's atan2: within 2 units in the last place over the
 // whole half plane sine >= 0 (random directions, each quadrant's edges, needles down to 1e-300
 // and angles near pi), and exact where the value is: 0, pi/2, pi, and 0 for (0, 0).
+#include "TestDECMeshes.h"
 #include "vtkDECCornerAngle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <algorithm>
 #include <cstring>
 #include <random>
 
 namespace
 {
-int failures = 0;
-void Check(bool ok, const char* what)
-{
-  if (!ok)
-  {
-    std::printf("FAILED: %s\n", what);
-    ++failures;
-  }
-}
+using TestDEC::Check;
 
 /// Distance in units in the last place between two non-negative finite doubles.
 std::int64_t UlpDistance(double a, double b)
@@ -101,5 +94,5 @@ int main()
   Check(vtkDECCornerAngle(3.0, 0.0) == 0.5 * pi, "a right angle is pi/2");
   Check(vtkDECCornerAngle(0.0, -2.0) == pi, "a straight angle is pi");
   Check(UlpDistance(vtkDECCornerAngle(1.0, 1.0), 0.25 * pi) <= 1, "(1, 1) is pi/4");
-  return failures == 0 ? 0 : 1;
+  return TestDEC::Failures() == 0 ? 0 : 1;
 }
